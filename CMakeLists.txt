@@ -1,0 +1,113 @@
+# hymesh: step-by-step 2-D hybrid mesh generation after J. Kucwaj (CAMES, 2000).
+# Layers (see README "Layout"): core (no GL) <- render (GL 3.3 calls) <- headless (OSMesa) <- cli;
+# viewer (GLFW + Dear ImGui) uses render and core. Every dependency is a Debian package.
+cmake_minimum_required(VERSION 3.25)
+project(hymesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(HYMESH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+option(HYMESH_WERROR "Treat warnings as errors" OFF)
+if(HYMESH_WERROR)
+  list(APPEND HYMESH_WARNINGS -Werror)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(Catch2 REQUIRED)
+
+# ---- core: geometry, domain, sizing, stages, mesh, io, scene (no GL) ----
+file(GLOB_RECURSE HYMESH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES})
+target_include_directories(hymesh_core PUBLIC src/core src)
+target_link_libraries(hymesh_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})
+target_compile_definitions(hymesh_core PUBLIC HYMESH_VERSION="${PROJECT_VERSION}")
+# Exact predicates rely on IEEE double arithmetic without fused or extended intermediates.
+set_source_files_properties(src/core/geometry/predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+
+# ---- shaders embedded at build time ----
+file(GLOB HYMESH_SHADERS CONFIGURE_DEPENDS shaders/*.vert shaders/*.frag)
+set(HYMESH_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${HYMESH_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HYMESH_SHADER_CPP} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${HYMESH_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders")
+
+# ---- render: GL 3.3 core calls only (resolved against libGL or libOSMesa at the final link) ----
+file(GLOB HYMESH_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+add_library(hymesh_render STATIC ${HYMESH_RENDER_SOURCES} ${HYMESH_SHADER_CPP})
+target_link_libraries(hymesh_render PUBLIC hymesh_core)
+target_compile_options(hymesh_render PRIVATE ${HYMESH_WARNINGS})
+
+# ---- headless: OSMesa context + render + PNG ----
+file(GLOB HYMESH_HEADLESS_SOURCES CONFIGURE_DEPENDS src/headless/*.cpp)
+add_library(hymesh_headless STATIC ${HYMESH_HEADLESS_SOURCES})
+target_link_libraries(hymesh_headless PUBLIC hymesh_render PkgConfig::OSMESA stb)
+target_compile_options(hymesh_headless PRIVATE ${HYMESH_WARNINGS})
+
+# ---- cli: the hymesh program ----
+file(GLOB HYMESH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(hymesh ${HYMESH_CLI_SOURCES})
+target_link_libraries(hymesh PRIVATE hymesh_headless)
+target_compile_options(hymesh PRIVATE ${HYMESH_WARNINGS})
+
+# ---- viewer: GLFW + Dear ImGui window (added when src/viewer has sources) ----
+file(GLOB HYMESH_VIEWER_SOURCES CONFIGURE_DEPENDS src/viewer/*.cpp)
+if(HYMESH_VIEWER_SOURCES)
+  set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+  add_executable(hymesh-view ${HYMESH_VIEWER_SOURCES}
+                 ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+  target_include_directories(hymesh-view PRIVATE /usr/include/imgui /usr/include/imgui/backends)
+  target_link_libraries(hymesh-view PRIVATE hymesh_render PkgConfig::GLFW PkgConfig::IMGUI GL stb)
+  target_compile_options(hymesh-view PRIVATE ${HYMESH_WARNINGS})
+endif()
+
+# ---- tests ----
+include(CTest)
+if(BUILD_TESTING)
+  include(Catch)
+  add_library(hymesh_catch_main STATIC tests/catch_main.cpp)
+  target_link_libraries(hymesh_catch_main PUBLIC Catch2::Catch2)
+
+  file(GLOB HYMESH_UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
+  add_executable(hymesh_unit_tests ${HYMESH_UNIT_TESTS})
+  target_link_libraries(hymesh_unit_tests PRIVATE hymesh_core hymesh_catch_main)
+  target_compile_definitions(hymesh_unit_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  catch_discover_tests(hymesh_unit_tests TEST_PREFIX "unit: ")
+
+  file(GLOB HYMESH_SNAPSHOT_TESTS CONFIGURE_DEPENDS tests/snapshot/*.cpp)
+  if(HYMESH_SNAPSHOT_TESTS)
+    add_executable(hymesh_snapshot_tests ${HYMESH_SNAPSHOT_TESTS})
+    target_link_libraries(hymesh_snapshot_tests PRIVATE hymesh_headless hymesh_catch_main)
+    target_compile_definitions(hymesh_snapshot_tests PRIVATE
+      HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYMESH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    catch_discover_tests(hymesh_snapshot_tests TEST_PREFIX "snapshot: ")
+  endif()
+
+  # Command-line tests: the real program on shipped and broken files (tests/cli/*.sh).
+  file(GLOB HYMESH_CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
+  foreach(script ${HYMESH_CLI_TESTS})
+    get_filename_component(tname ${script} NAME_WE)
+    add_test(NAME "cli: ${tname}" COMMAND bash ${script} $<TARGET_FILE:hymesh> ${CMAKE_SOURCE_DIR}
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+endif()
+
+# ---- benchmarks (programs that report figures; not tests) ----
+file(GLOB HYMESH_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+foreach(src ${HYMESH_BENCH_SOURCES})
+  get_filename_component(bname ${src} NAME_WE)
+  add_executable(${bname} ${src})
+  target_link_libraries(${bname} PRIVATE hymesh_headless)
+endforeach()

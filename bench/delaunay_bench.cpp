@@ -1,0 +1,64 @@
+// Benchmark of the Delaunay kernel of paper §3.2: Bowyer–Watson insertion in batch mode, BRIO
+// order, for 1M uniform random points and for the 1M points of a 1000 x 1000 lattice (the worst
+// case for the exact predicates: nearly every incircle test is degenerate). Prints points/second.
+// Usage: delaunay_bench [point count, default 1000000]
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "mesh/delaunay.hpp"
+#include "mesh/hilbert.hpp"
+
+using namespace hymesh;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void run(const char* name, const std::vector<Vec2>& pts) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<int> order = brio_order(pts, 1);
+  const double t_order = seconds_since(t0);
+  Triangulation dt(pts);
+  const auto t1 = std::chrono::steady_clock::now();
+  dt.insert_all(order);
+  const double t_insert = seconds_since(t1);
+  const double total = t_order + t_insert;
+  std::printf("%-22s n=%zu  order %.3f s  insert %.3f s  total %.3f s  %.0f points/s  triangles %d\n",
+              name, pts.size(), t_order, t_insert, total, static_cast<double>(pts.size()) / total,
+              dt.triangle_count());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000000;
+  std::vector<Vec2> uniform;
+  uniform.reserve(n);
+  uint64_t s = 12345;
+  auto next = [&s] {
+    uint64_t z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const double x = next();
+    uniform.push_back({x, next()});
+  }
+  run("uniform random", uniform);
+
+  const auto side = static_cast<size_t>(std::llround(std::sqrt(static_cast<double>(n))));
+  std::vector<Vec2> lattice;
+  lattice.reserve(side * side);
+  for (size_t i = 0; i < side; ++i)
+    for (size_t j = 0; j < side; ++j) lattice.push_back({static_cast<double>(i), static_cast<double>(j)});
+  run((std::to_string(side) + "x" + std::to_string(side) + " lattice").c_str(), lattice);
+  return 0;
+}

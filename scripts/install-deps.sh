@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hymesh needs to build, test and render, if any is missing.
+# As root it runs apt-get itself; otherwise it prints the exact apt-get line and stops.
+# Usage: scripts/install-deps.sh [--all]   (--all adds the clients used only by the tests:
+#        xvfb for the viewer under a virtual display, gmsh and python3-meshio to read our meshes)
+set -euo pipefail
+
+build_pkgs=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev catch2 libstb-dev
+            libosmesa6-dev libglfw3-dev libimgui-dev libgl-dev)
+test_pkgs=(xvfb xauth gmsh python3-meshio)
+
+want=("${build_pkgs[@]}")
+if [[ "${1:-}" == "--all" ]]; then want+=("${test_pkgs[@]}"); fi
+
+missing=()
+for p in "${want[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+line="apt-get install -y --no-install-recommends ${missing[*]}"
+if [[ $(id -u) -ne 0 ]]; then
+  echo "hymesh: missing Debian packages; run as root:" >&2
+  echo "  apt-get update && $line" >&2
+  exit 1
+fi
+echo "hymesh: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

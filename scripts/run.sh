@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, and shows hymesh at work. With a display and
+# the viewer built it opens the viewer on the NACA0012 example; without one it runs the pipeline
+# on NACA0012 headlessly and renders its figures, printing where they are.
+# Usage: scripts/run.sh [OUT_DIR]   (default OUT_DIR: out/)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install-deps.sh"
+build="${HYMESH_BUILD_DIR:-$root/build}"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j"$(nproc)" --target hymesh
+out="${1:-$root/out}"
+mkdir -p "$out"
+cd "$root"
+if [[ -n "${DISPLAY:-}" && -x "$build/hymesh-view" ]]; then
+  exec "$build/hymesh-view" lessons/domains/naca0012.json
+fi
+echo "No display (or no viewer yet): meshing NACA0012 headlessly."
+"$build/hymesh" check lessons/domains/naca0012.json
+"$build/hymesh" steps lessons/domains/naca0012.json --count 5
+"$build/hymesh" render lessons/domains/naca0012.json -o "$out/naca0012.png"
+"$build/hymesh" render lessons/domains/naca0012.json --view -0.1,-0.35,1.1,0.35 -o "$out/naca0012-airfoil.png"
+"$build/hymesh" render lessons/domains/naca0012.json -o "$out/naca0012.svg"
+"$build/hymesh" figures --out "$out/figures"
+echo "Figures written to $out"

@@ -1,0 +1,136 @@
+// `hymesh render` (the state of the pipeline after N steps, as PNG through OSMesa or as SVG) and
+// `hymesh figures` (regenerates screenshots/ from the shipped domains).
+#include "cli/commands.hpp"
+#include "headless/headless.hpp"
+#include "stages/pipeline.hpp"
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace hymesh {
+
+namespace {
+
+std::pair<int, int> parse_size(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 ||
+      h < 16 || w > 16384 || h > 16384)
+    throw UsageError("--size expects WxH with 16 <= W, H <= 16384, got '" + s + "'");
+  return {w, h};
+}
+
+BBox parse_view(const std::string& s) {
+  double v[4];
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &extra) != 4 || !(v[2] > v[0]) ||
+      !(v[3] > v[1]))
+    throw UsageError("--view expects XMIN,YMIN,XMAX,YMAX with XMIN < XMAX and YMIN < YMAX, got '" + s + "'");
+  BBox b;
+  b.add({v[0], v[1]});
+  b.add({v[2], v[3]});
+  return b;
+}
+
+void check_stage_name(const std::string& name) {
+  for (const auto& n : Pipeline::stage_names())
+    if (n == name) return;
+  std::string list;
+  for (const auto& n : Pipeline::stage_names()) list += (list.empty() ? "" : ", ") + n;
+  throw UsageError("unknown stage '" + name + "' (stages: " + list + ")");
+}
+
+// Moves p to the requested position: global step N, step N within a stage, or a stage's end.
+void position(Pipeline& p, const std::optional<std::string>& stage, std::optional<long> step) {
+  if (!stage) {
+    if (step) p.seek(std::uint64_t(*step));
+    else p.run_to_end();
+    return;
+  }
+  check_stage_name(*stage);
+  if (step) {
+    p.run_to_stage(*stage);
+    for (long k = 0; k < *step && p.current_stage() && p.current_stage()->name() == *stage; ++k) p.step();
+  } else {
+    p.run_to_stage_end(*stage);
+  }
+}
+
+}  // namespace
+
+int cmd_render(const std::vector<std::string>& argv) {
+  Args args(argv, {"-o", "--stage", "--step", "--size", "--palette", "--view"}, {"--help"}, {"--set"});
+  if (args.flag("--help")) {
+    std::puts("usage: hymesh render DOMAIN.json -o OUT.png|OUT.svg [--stage NAME] [--step N]\n"
+              "                     [--size WxH] [--palette light|dark] [--view X0,Y0,X1,Y1] [--set PATH=VALUE ...]\n"
+              "Draws the pipeline state after N global steps (--step N), after N steps of a stage\n"
+              "(--stage NAME --step N), at the end of a stage (--stage NAME), or at the end (default).\n"
+              "PNG is rendered headless with OSMesa (no display needed); SVG comes from the same Scene.\n"
+              "--view zooms to a world box (default: the whole scene). Default size 1600x1200.");
+    return 0;
+  }
+  std::string file = args.one_positional("DOMAIN.json");
+  auto out = args.value("-o");
+  if (!out) throw UsageError("missing -o OUT.png|OUT.svg");
+  std::string ext = std::filesystem::path(*out).extension().string();
+  if (ext != ".png" && ext != ".svg") throw UsageError("-o must end in .png or .svg, got '" + *out + "'");
+  auto [w, h] = parse_size(args.value("--size").value_or("1600x1200"));
+  Palette palette;
+  try {
+    palette = palette_by_name(args.value("--palette").value_or("light"));
+  } catch (const std::invalid_argument&) {
+    throw UsageError("--palette expects light or dark");
+  }
+  std::optional<BBox> view;
+  if (auto v = args.value("--view")) view = parse_view(*v);
+  std::optional<long> step;
+  if (args.value("--step")) step = args.integer("--step", 0, 0, 1L << 60);
+  auto stage = args.value("--stage");
+  if (stage) check_stage_name(*stage);
+
+  auto d = load_domain(file, args.values("--set"));
+  Pipeline p(d);
+  position(p, stage, step);
+  headless::render_scene_to_file(p.draw(), *out, w, h, palette, view);
+  std::printf("%s: step %llu, %s\n", out->c_str(), static_cast<unsigned long long>(p.step_count()),
+              p.finished() ? "pipeline finished" : std::string(p.current_stage()->title()).c_str());
+  return 0;
+}
+
+int cmd_figures(const std::vector<std::string>& argv) {
+  Args args(argv, {"--out", "--domains"}, {"--help"});
+  if (args.flag("--help")) {
+    std::puts("usage: hymesh figures [--out DIR] [--domains DIR]\n"
+              "Regenerates the figures of screenshots/ (default --out screenshots, --domains\n"
+              "lessons/domains, both relative to the working directory: run it from the repository root).");
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  std::filesystem::path out = args.value("--out").value_or("screenshots");
+  std::filesystem::path domains = args.value("--domains").value_or("lessons/domains");
+  std::filesystem::create_directories(out);
+  Palette light = light_palette();
+  auto figure = [&](const std::string& domain, const std::string& name, auto&& place, std::optional<BBox> view) {
+    auto d = load_domain((domains / (domain + ".json")).string(), {});
+    Pipeline p(d, PipelineOptions{false});
+    place(p);
+    std::string path = (out / name).string();
+    headless::render_scene_to_file(p.draw(), path, 1200, 900, light, view);
+    std::printf("%s\n", path.c_str());
+  };
+  auto to_end = [](Pipeline& p) { p.run_to_end(); };
+  for (const char* dom : {"square-hole", "annulus", "naca0012", "binaca0012", "e211"})
+    figure(dom, std::string("sample-") + dom + ".png", to_end, std::nullopt);
+  BBox airfoil_box;
+  airfoil_box.add({-0.1, -0.4});
+  airfoil_box.add({1.1, 0.4});
+  figure("naca0012", "sample-naca0012-airfoil.png", to_end, airfoil_box);
+  BBox leading_edge;
+  leading_edge.add({-0.01, -0.03});
+  leading_edge.add({0.05, 0.03});
+  figure("naca0012", "sample-naca0012-leading-edge.png", to_end, leading_edge);
+  figure("naca0012", "sample-naca0012-midway.png", [](Pipeline& p) { p.seek(120); }, airfoil_box);
+  return 0;
+}
+
+}  // namespace hymesh

@@ -1,0 +1,47 @@
+// The subcommands of the hymesh program and the small argument parser they share.
+#pragma once
+#include "domain/domain.hpp"
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>& args);
+};
+const std::vector<Command>& commands();
+
+// Options of the form --name VALUE or --flag, plus positional arguments.
+class Args {
+ public:
+  Args(const std::vector<std::string>& args, std::vector<std::string> value_options,
+       std::vector<std::string> flags, std::vector<std::string> repeatable = {});
+  bool flag(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;
+  std::vector<std::string> values(const std::string& name) const;
+  long integer(const std::string& name, long dflt, long lo, long hi) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+  std::string one_positional(const char* what) const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> values_;
+  std::vector<std::string> flags_, positional_;
+};
+
+// Reads a domain file, applying --set overrides; prints warnings to stderr.
+std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides);
+
+int cmd_check(const std::vector<std::string>& args);
+int cmd_steps(const std::vector<std::string>& args);
+int cmd_render(const std::vector<std::string>& args);
+int cmd_figures(const std::vector<std::string>& args);
+
+}  // namespace hymesh

@@ -1,0 +1,69 @@
+// The domain model of paper §2: point -> curve -> loop -> domain. A loop is a closed chain of
+// curves (the end of each is the start of the next). Exactly one outer loop, run counter-clockwise;
+// holes run clockwise, so the domain is always on the left of every curve. Interior loops are not
+// holes: they separate zones (e.g. the outer edge of a structured ring) and the domain goes on on
+// both sides of them; they are stored clockwise, like holes, as seen from the unstructured zone
+// outside them.
+// A Domain also carries its density function and the structured-zone requests of the file.
+#pragma once
+#include "geometry/curve.hpp"
+#include "sizing/density.hpp"
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+enum class LoopKind { Outer, Hole, Interior };
+const char* loop_kind_name(LoopKind k);
+
+struct Loop {
+  std::string name;
+  LoopKind kind = LoopKind::Hole;
+  std::vector<Curve> curves;
+  std::string json_path;                 // e.g. "loops[1]"
+  std::vector<std::string> curve_paths;  // e.g. "loops[1].curves[3]"
+};
+
+// A structured quadrilateral ring between two loops (paper §3.1), as requested in the file.
+struct ZoneSpec {
+  std::string json_path;           // "zones[0]"
+  int inner_loop = -1;             // index into Domain::loops (a hole)
+  int outer_loop = -1;             // interior loop or the outer loop; -1 when offset is used
+  double offset_distance = 0;      // > 0: the zone's outer loop is the inner loop offset by this
+  int layers = 2;                  // k
+  std::string distribution = "uniform";  // uniform | geometric | tanh
+  double first_height = 0;         // geometric: first layer height in length units (0: use ratio)
+  double growth_ratio = 1.2;       // geometric
+  double tanh_beta = 2.0;          // tanh
+  std::string outer_reading = "interpolate";  // interpolate | control-points
+  int outer_start = -1;            // index of the outer loop point facing u = 0 (-1: nearest)
+};
+
+struct Domain {
+  std::string name;
+  std::string source_file;  // the file it came from, for messages
+  std::vector<Loop> loops;  // loops[outer_index()] is the outer loop
+  DensityFunction density;
+  std::vector<ZoneSpec> zones;
+  std::vector<std::string> warnings;  // e.g. loops reversed to the domain-on-the-left convention
+
+  int outer_index() const;
+  BBox bounds() const;
+};
+
+// Closed polygon approximating a loop (curve ends included once), for area and inside tests.
+std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve = 16);
+double polygon_signed_area(const std::vector<Vec2>& poly);  // > 0 counter-clockwise
+bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);  // even-odd rule
+
+// Checks the domain (paper §2 rules) and fixes orientation, adding a warning per reversed loop.
+// Throws InputError with a one-line "FILE: PATH: reason" message:
+//  open loop (which curves, gap), self-intersecting loop or two crossing loops (which curves, where),
+//  not exactly one outer loop, hole outside the outer loop, degenerate curves, NaN/inf.
+void validate_and_orient(Domain& d);
+
+// Area of the domain: outer loop minus holes (interior loops do not subtract).
+double domain_area(const Domain& d);
+
+}  // namespace hymesh

@@ -1,0 +1,391 @@
+// Airfoil loops: the NACA 4-digit section formulas and a reader for Selig and Lednicer coordinate
+// files, both giving one counter-clockwise point loop in Selig order (see airfoil.hpp). The reader
+// validates what the later stages rely on (paper §2: boundary loops are simple closed curves):
+// finite numbers, enough distinct points, no repeated consecutive points, and a loop that does not
+// cross or touch itself. The self-intersection test is a sweep over the edges sorted by x with a
+// filtered orientation predicate whose uncertain cases count as collinear, so near-touching edges
+// are reported rather than missed.
+#include "io/airfoil.hpp"
+
+#include "io/input_error.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace hymesh {
+
+namespace {
+
+struct TextLine {
+  int number = 0;  // 1-based line number in the source
+  std::vector<std::string_view> tokens;
+  std::string_view text;  // the whole line without the line break
+};
+
+struct NumberedPoint {
+  Vec2 p;
+  int line = 0;
+};
+
+[[noreturn]] void fail(const std::string& source, int line, const std::string& reason) {
+  throw InputError(source + ":" + std::to_string(line) + ": " + reason);
+}
+
+std::string format_point(Vec2 p) {
+  std::ostringstream out;
+  out << "(" << p.x << ", " << p.y << ")";
+  return out.str();
+}
+
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == '\f' || c == '\v'; }
+
+// Non-blank lines of the text, split into tokens; blank lines only advance the line count.
+std::vector<TextLine> split_lines(std::string_view text, int& total_lines) {
+  std::vector<TextLine> lines;
+  total_lines = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    ++total_lines;
+    TextLine parsed;
+    parsed.number = total_lines;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && is_separator(line[i])) ++i;
+      std::size_t start = i;
+      while (i < line.size() && !is_separator(line[i])) ++i;
+      if (i > start) parsed.tokens.push_back(line.substr(start, i - start));
+    }
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t'))
+      line.remove_suffix(1);
+    parsed.text = line;
+    if (!parsed.tokens.empty()) lines.push_back(parsed);
+    pos = end + 1;
+  }
+  return lines;
+}
+
+// The whole token must be a number; from_chars also accepts "nan" and "inf", which the caller
+// rejects with its own message.
+bool parse_number(std::string_view token, double& value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  if (token.empty()) return false;
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  auto [end, error] = std::from_chars(first, last, value);
+  return error == std::errc() && end == last;
+}
+
+// A name line is one whose first token is not a number. Words such as "NaN" or "Infinity" that
+// from_chars would accept still start a name ("NAN-1 AIRFOIL"), so a number must also start
+// with a digit, a sign or a point.
+bool starts_with_number(std::string_view token) {
+  double value = 0.0;
+  const char c = token.empty() ? '\0' : token.front();
+  const bool numeric_start = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+  return numeric_start && parse_number(token, value);
+}
+
+Vec2 parse_point_line(const TextLine& line, const std::string& source) {
+  double values[2] = {0.0, 0.0};
+  for (std::size_t k = 0; k < line.tokens.size(); ++k) {
+    double value = 0.0;
+    if (!parse_number(line.tokens[k], value))
+      fail(source, line.number,
+           "non-numeric text '" + std::string(line.tokens[k]) + "' (expected two numbers: x y)");
+    if (k < 2) values[k] = value;
+  }
+  if (line.tokens.size() == 1)
+    fail(source, line.number, "expected two numbers (x y), found only one");
+  if (line.tokens.size() > 2)
+    fail(source, line.number,
+         "expected two numbers (x y), found " + std::to_string(line.tokens.size()));
+  for (std::size_t k = 0; k < 2; ++k)
+    if (!std::isfinite(values[k]))
+      fail(source, line.number,
+           "coordinate '" + std::string(line.tokens[k]) + "' is not a finite number (NaN or inf)");
+  return {values[0], values[1]};
+}
+
+std::string file_stem(const std::string& path) {
+  std::size_t slash = path.find_last_of("/\\");
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  std::size_t dot = base.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) base.resize(dot);
+  return base;
+}
+
+// Sign of the orientation of (a, b, c): +1 counter-clockwise, -1 clockwise, 0 collinear or too
+// close to call. The bound is Shewchuk's first-stage error bound for this determinant, so a
+// nonzero answer is always the exact sign.
+int orientation(Vec2 a, Vec2 b, Vec2 c) {
+  const double left = (b.x - a.x) * (c.y - a.y);
+  const double right = (b.y - a.y) * (c.x - a.x);
+  const double det = left - right;
+  const double bound = 3.3306690738754716e-16 * (std::abs(left) + std::abs(right));
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  return 0;
+}
+
+// c is known to be (nearly) collinear with a and b: does it lie within their bounding box?
+bool within_box(Vec2 a, Vec2 b, Vec2 c) {
+  return c.x >= std::min(a.x, b.x) && c.x <= std::max(a.x, b.x) && c.y >= std::min(a.y, b.y) &&
+         c.y <= std::max(a.y, b.y);
+}
+
+// Closed segments [p1,p2] and [q1,q2] share a point (near-collinear contacts count).
+bool segments_touch(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
+  const int o1 = orientation(p1, p2, q1);
+  const int o2 = orientation(p1, p2, q2);
+  const int o3 = orientation(q1, q2, p1);
+  const int o4 = orientation(q1, q2, p2);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  if (o1 == 0 && within_box(p1, p2, q1)) return true;
+  if (o2 == 0 && within_box(p1, p2, q2)) return true;
+  if (o3 == 0 && within_box(q1, q2, p1)) return true;
+  if (o4 == 0 && within_box(q1, q2, p2)) return true;
+  return false;
+}
+
+double signed_area(const std::vector<NumberedPoint>& loop) {
+  double twice_area = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    twice_area += cross(loop[i].p, loop[(i + 1) % loop.size()].p);
+  return 0.5 * twice_area;
+}
+
+// Edges are i -> i+1 (mod n). Two edges that share a vertex may only meet there, i.e. must not
+// fold back along each other; all other pairs must be disjoint.
+void check_simple_loop(const std::vector<NumberedPoint>& loop, const std::string& source) {
+  const std::size_t n = loop.size();
+  auto vertex = [&](std::size_t i) { return loop[i % n].p; };
+
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 a = vertex(i), b = vertex(i + 1), c = vertex(i + 2);
+    if (orientation(a, b, c) == 0 && dot2(b - a, c - b) < 0.0)
+      fail(source, loop[(i + 1) % n].line,
+           "the outline folds back on itself at " + format_point(b));
+  }
+
+  struct EdgeSpan { double xmin, xmax, ymin, ymax; std::size_t index; };
+  std::vector<EdgeSpan> spans(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec2 a = vertex(i), b = vertex(i + 1);
+    spans[i] = {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), i};
+  }
+  std::sort(spans.begin(), spans.end(), [](const EdgeSpan& s, const EdgeSpan& t) {
+    return s.xmin != t.xmin ? s.xmin < t.xmin : s.index < t.index;
+  });
+
+  // Report the lexicographically first crossing pair so the message does not depend on the sweep.
+  bool found = false;
+  std::size_t first_edge = 0, second_edge = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    for (std::size_t t = s + 1; t < n && spans[t].xmin <= spans[s].xmax; ++t) {
+      if (spans[t].ymin > spans[s].ymax || spans[t].ymax < spans[s].ymin) continue;
+      std::size_t i = std::min(spans[s].index, spans[t].index);
+      std::size_t j = std::max(spans[s].index, spans[t].index);
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent: checked above
+      if (!segments_touch(vertex(i), vertex(i + 1), vertex(j), vertex(j + 1))) continue;
+      if (!found || i < first_edge || (i == first_edge && j < second_edge)) {
+        found = true;
+        first_edge = i;
+        second_edge = j;
+      }
+    }
+  }
+  if (found) {
+    auto edge_lines = [&](std::size_t e) {
+      return "lines " + std::to_string(loop[e].line) + "-" + std::to_string(loop[(e + 1) % n].line);
+    };
+    fail(source, loop[second_edge].line,
+         "the outline crosses itself (upper and lower surfaces crossed?): the edge on " +
+             edge_lines(second_edge) + " meets the edge on " + edge_lines(first_edge));
+  }
+}
+
+// Turns the points in Selig order (first and last possibly repeating the trailing edge) into the
+// validated, counter-clockwise loop.
+AirfoilPoints finish_loop(std::vector<NumberedPoint> raw, std::string name,
+                          const std::string& source, int last_line) {
+  if (raw.empty()) fail(source, std::max(last_line, 1), "no coordinates in the file");
+
+  BBox box;
+  for (const NumberedPoint& q : raw) box.add(q.p);
+  const double tolerance = 1e-9 * box.diagonal();
+  auto coincide = [&](Vec2 a, Vec2 b) { return dist(a, b) <= tolerance; };
+
+  for (std::size_t i = 1; i < raw.size(); ++i)
+    if (coincide(raw[i].p, raw[i - 1].p))
+      fail(source, raw[i].line,
+           "point " + format_point(raw[i].p) + " repeats the previous point (line " +
+               std::to_string(raw[i - 1].line) + ")");
+
+  bool blunt = true;
+  if (raw.size() >= 2 && coincide(raw.front().p, raw.back().p)) {
+    raw.pop_back();
+    blunt = false;
+  }
+  if (raw.size() < 5)
+    fail(source, raw.back().line,
+         "only " + std::to_string(raw.size()) + (raw.size() == 1 ? " point" : " points") +
+             ", an airfoil needs at least 5");
+
+  check_simple_loop(raw, source);
+
+  const double area = signed_area(raw);
+  if (std::abs(area) <= 1e-12 * box.diagonal() * box.diagonal())
+    fail(source, raw.back().line, "the outline encloses no area");
+  if (area < 0.0) {
+    // The file ran TE -> lower -> LE -> upper. Reverse, keeping the trailing edge first: with a
+    // blunt edge the other trailing edge point becomes the first one.
+    if (blunt) std::reverse(raw.begin(), raw.end());
+    else std::reverse(raw.begin() + 1, raw.end());
+  }
+
+  AirfoilPoints result;
+  result.name = std::move(name);
+  result.blunt_trailing_edge = blunt;
+  result.points.reserve(raw.size());
+  for (const NumberedPoint& q : raw) result.points.push_back(q.p);
+  return result;
+}
+
+bool is_whole_count(double v) { return v >= 2.0 && v <= 1e7 && std::floor(v) == v; }
+
+}  // namespace
+
+AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_te,
+                    bool cosine_spacing) {
+  if (digits.size() != 4 || !std::all_of(digits.begin(), digits.end(),
+                                         [](char c) { return c >= '0' && c <= '9'; }))
+    throw std::invalid_argument("naca4: '" + digits + "' is not a 4-digit NACA designation");
+  if (points_per_side < 3)
+    throw std::invalid_argument("naca4: points_per_side must be at least 3, got " +
+                                std::to_string(points_per_side));
+  const double max_camber = (digits[0] - '0') / 100.0;
+  const double camber_pos = (digits[1] - '0') / 10.0;
+  const double thickness = std::stoi(digits.substr(2)) / 100.0;
+  if (thickness <= 0.0) throw std::invalid_argument("naca4: '" + digits + "' has zero thickness");
+  if (max_camber > 0.0 && camber_pos <= 0.0)
+    throw std::invalid_argument("naca4: '" + digits + "' has camber but no camber position");
+  const double a4 = closed_te ? -0.1036 : -0.1015;
+
+  auto half_thickness = [&](double x) {
+    return 5.0 * thickness *
+           (0.2969 * std::sqrt(x) + x * (-0.1260 + x * (-0.3516 + x * (0.2843 + x * a4))));
+  };
+  // Mean line y_c and its slope: one parabola ahead of the maximum camber, another behind it.
+  auto mean_line = [&](double x, double& slope) {
+    if (max_camber == 0.0) { slope = 0.0; return 0.0; }
+    const double p = camber_pos, m = max_camber;
+    if (x < p) {
+      slope = 2.0 * m / (p * p) * (p - x);
+      return m / (p * p) * (2.0 * p * x - x * x);
+    }
+    slope = 2.0 * m / ((1.0 - p) * (1.0 - p)) * (p - x);
+    return m / ((1.0 - p) * (1.0 - p)) * ((1.0 - 2.0 * p) + 2.0 * p * x - x * x);
+  };
+
+  const int n = points_per_side;
+  std::vector<Vec2> upper(n), lower(n);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / (n - 1);
+    double x = cosine_spacing ? 0.5 * (1.0 - std::cos(std::numbers::pi * s)) : s;
+    if (i == n - 1) x = 1.0;
+    double slope = 0.0;
+    const double yc = mean_line(x, slope);
+    const double yt = (closed_te && i == n - 1) ? 0.0 : half_thickness(x);
+    const double theta = std::atan(slope);
+    upper[i] = {x - yt * std::sin(theta), yc + yt * std::cos(theta)};
+    lower[i] = {x + yt * std::sin(theta), yc - yt * std::cos(theta)};
+  }
+
+  AirfoilPoints result;
+  result.name = "NACA " + digits;
+  result.blunt_trailing_edge = !closed_te;
+  for (int i = n - 1; i >= 0; --i) result.points.push_back(upper[i]);
+  const int lower_end = closed_te ? n - 1 : n;  // closed: the lower TE is the first point
+  for (int i = 1; i < lower_end; ++i) result.points.push_back(lower[i]);
+  return result;
+}
+
+void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 leading_edge_pos) {
+  if (!(chord > 0.0) || !std::isfinite(chord))
+    throw std::invalid_argument("place_airfoil: chord must be positive and finite");
+  const double angle = angle_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (Vec2& p : airfoil.points) {
+    const Vec2 q = chord * p;
+    // Clockwise rotation by the angle of attack: nose up, trailing edge down.
+    p = leading_edge_pos + Vec2{c * q.x + s * q.y, -s * q.x + c * q.y};
+  }
+}
+
+AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_name) {
+  int total_lines = 0;
+  const std::vector<TextLine> lines = split_lines(text, total_lines);
+  if (lines.empty()) fail(source_name, 1, "empty file (no name line and no coordinates)");
+
+  std::size_t next = 0;
+  std::string name = file_stem(source_name);
+  if (!starts_with_number(lines[0].tokens[0])) {
+    std::string_view trimmed = lines[0].text;
+    while (!trimmed.empty() && (trimmed.front() == ' ' || trimmed.front() == '\t'))
+      trimmed.remove_prefix(1);
+    name = std::string(trimmed);
+    next = 1;
+  }
+  if (next == lines.size())
+    fail(source_name, lines.back().number, "no coordinates after the name line");
+
+  std::vector<NumberedPoint> points;
+  const Vec2 first = parse_point_line(lines[next], source_name);
+  if (first.x > 1.0 && first.y > 1.0) {
+    // Lednicer: counts line, then upper LE -> TE, then lower LE -> TE.
+    const int counts_line = lines[next].number;
+    if (!is_whole_count(first.x) || !is_whole_count(first.y))
+      fail(source_name, counts_line,
+           "Lednicer counts line must hold two whole numbers of points (at least 2 each)");
+    const std::size_t upper_count = static_cast<std::size_t>(first.x);
+    const std::size_t lower_count = static_cast<std::size_t>(first.y);
+    std::vector<NumberedPoint> surface;
+    for (std::size_t k = next + 1; k < lines.size(); ++k)
+      surface.push_back({parse_point_line(lines[k], source_name), lines[k].number});
+    if (surface.size() != upper_count + lower_count)
+      fail(source_name, counts_line,
+           "Lednicer counts line announces " + std::to_string(upper_count) + " upper + " +
+               std::to_string(lower_count) + " lower points, but " +
+               std::to_string(surface.size()) + " follow");
+    for (std::size_t k = upper_count; k-- > 0;) points.push_back(surface[k]);
+    std::size_t lower_start = upper_count;
+    BBox box;
+    for (const NumberedPoint& q : surface) box.add(q.p);
+    if (dist(surface[upper_count].p, surface[0].p) <= 1e-9 * box.diagonal()) ++lower_start;
+    for (std::size_t k = lower_start; k < surface.size(); ++k) points.push_back(surface[k]);
+  } else {
+    points.push_back({first, lines[next].number});
+    for (std::size_t k = next + 1; k < lines.size(); ++k)
+      points.push_back({parse_point_line(lines[k], source_name), lines[k].number});
+  }
+  return finish_loop(std::move(points), std::move(name), source_name, total_lines);
+}
+
+AirfoilPoints read_airfoil_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the airfoil file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  return parse_airfoil(content.str(), path);
+}
+
+}  // namespace hymesh

@@ -1,0 +1,409 @@
+// Domain files: JSON -> Domain (see README.md "Domain files" for the format). A small set of
+// typed accessors keeps the current JSON path so every error says exactly where it is.
+#include "io/domain_json.hpp"
+#include "io/airfoil.hpp"
+#include "io/input_error.hpp"
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hymesh {
+
+using nlohmann::json;
+
+namespace {
+
+class Reader {
+ public:
+  Reader(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+    throw InputError(file_ + ": " + path + ": " + why);
+  }
+
+  static const char* type_of(const json& j) {
+    switch (j.type()) {
+      case json::value_t::null: return "null";
+      case json::value_t::boolean: return "a boolean";
+      case json::value_t::string: return "a string";
+      case json::value_t::array: return "an array";
+      case json::value_t::object: return "an object";
+      default: return "a number";
+    }
+  }
+
+  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> keys) const {
+    std::set<std::string> allowed(keys.begin(), keys.end());
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+      if (!allowed.count(it.key())) {
+        std::string list;
+        for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        fail(path + "." + it.key(), "unknown key (expected one of: " + list + ")");
+      }
+  }
+
+  const json& member(const json& obj, const std::string& path, const char* key) const {
+    if (!obj.is_object()) fail(path, std::string("expected an object, got ") + type_of(obj));
+    auto it = obj.find(key);
+    if (it == obj.end()) fail(path, std::string("missing required key '") + key + "'");
+    return *it;
+  }
+
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) fail(path, std::string("expected a number, got ") + type_of(j));
+    double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "expected a finite number");
+    return v;
+  }
+  double number(const json& obj, const std::string& path, const char* key) const {
+    return number(member(obj, path, key), path + "." + key);
+  }
+  double number_or(const json& obj, const std::string& path, const char* key, double dflt) const {
+    return obj.contains(key) ? number(obj, path, key) : dflt;
+  }
+  int integer(const json& obj, const std::string& path, const char* key, int lo, int hi) const {
+    const json& j = member(obj, path, key);
+    std::string p = path + "." + key;
+    if (!j.is_number_integer()) fail(p, std::string("expected a whole number, got ") + type_of(j));
+    long long v = j.get<long long>();
+    if (v < lo || v > hi) fail(p, "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + std::to_string(v));
+    return int(v);
+  }
+  int integer_or(const json& obj, const std::string& path, const char* key, int lo, int hi, int dflt) const {
+    return obj.contains(key) ? integer(obj, path, key, lo, hi) : dflt;
+  }
+  std::string string(const json& obj, const std::string& path, const char* key) const {
+    const json& j = member(obj, path, key);
+    if (!j.is_string()) fail(path + "." + key, std::string("expected a string, got ") + type_of(j));
+    return j.get<std::string>();
+  }
+  std::string string_or(const json& obj, const std::string& path, const char* key, const std::string& dflt) const {
+    return obj.contains(key) ? string(obj, path, key) : dflt;
+  }
+  bool boolean_or(const json& obj, const std::string& path, const char* key, bool dflt) const {
+    if (!obj.contains(key)) return dflt;
+    const json& j = obj.at(key);
+    if (!j.is_boolean()) fail(path + "." + key, std::string("expected true or false, got ") + type_of(j));
+    return j.get<bool>();
+  }
+  Vec2 point(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 2) fail(path, std::string("expected [x, y], got ") + type_of(j));
+    return {number(j[0], path + "[0]"), number(j[1], path + "[1]")};
+  }
+  Vec2 point(const json& obj, const std::string& path, const char* key) const {
+    return point(member(obj, path, key), path + "." + key);
+  }
+  std::vector<Vec2> points(const json& obj, const std::string& path, const char* key, size_t min_count) const {
+    const json& j = member(obj, path, key);
+    std::string p = path + "." + key;
+    if (!j.is_array()) fail(p, std::string("expected an array of [x, y], got ") + type_of(j));
+    if (j.size() < min_count)
+      fail(p, "needs at least " + std::to_string(min_count) + " points, got " + std::to_string(j.size()));
+    std::vector<Vec2> out;
+    for (size_t i = 0; i < j.size(); ++i) out.push_back(point(j[i], p + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  Curve curve(const json& c, const std::string& path) const {
+    std::string type = string(c, path, "type");
+    if (type == "segment") {
+      only_keys(c, path, {"type", "from", "to"});
+      return Segment{point(c, path, "from"), point(c, path, "to")};
+    }
+    if (type == "arc") {
+      only_keys(c, path, {"type", "from", "to", "center", "ccw"});
+      return Arc{point(c, path, "from"), point(c, path, "to"), point(c, path, "center"),
+                 boolean_or(c, path, "ccw", true)};
+    }
+    if (type == "circle") {
+      only_keys(c, path, {"type", "center", "radius", "start_angle", "ccw"});
+      Vec2 ctr = point(c, path, "center");
+      double r = number(c, path, "radius");
+      if (!(r > 0)) fail(path + ".radius", "radius must be positive");
+      double a0 = number_or(c, path, "start_angle", 0.0) * M_PI / 180.0;
+      Vec2 s = ctr + r * Vec2{std::cos(a0), std::sin(a0)};
+      return Arc{s, s, ctr, boolean_or(c, path, "ccw", true)};
+    }
+    if (type == "bspline" || type == "interpolate") {
+      only_keys(c, path, {"type", "control", "points", "degree", "knots"});
+      int degree = integer_or(c, path, "degree", 1, 7, 3);
+      try {
+        if (type == "interpolate") {
+          std::vector<Vec2> pts = points(c, path, "points", 2);
+          return interpolate_bspline(pts, degree);
+        }
+        std::vector<Vec2> ctrl = points(c, path, "control", size_t(degree) + 1);
+        if (!c.contains("knots")) return make_clamped_bspline(ctrl, degree);
+        const json& k = c.at("knots");
+        if (!k.is_array()) fail(path + ".knots", "expected an array of numbers");
+        std::vector<double> knots;
+        for (size_t i = 0; i < k.size(); ++i) knots.push_back(number(k[i], path + ".knots[" + std::to_string(i) + "]"));
+        return make_bspline(ctrl, knots, degree);
+      } catch (const std::invalid_argument& e) {
+        fail(path, e.what());
+      }
+    }
+    fail(path + ".type", "unknown curve type '" + type + "' (expected segment, arc, circle, bspline or interpolate)");
+  }
+
+  std::vector<Curve> airfoil_curves(const json& a, const std::string& path, bool as_hole) const {
+    only_keys(a, path, {"naca", "file", "points_per_side", "chord", "angle", "leading_edge", "closed_te", "cosine_spacing"});
+    AirfoilPoints af;
+    if (a.contains("naca")) {
+      std::string digits = string(a, path, "naca");
+      int n = integer_or(a, path, "points_per_side", 3, 100000, 80);
+      try {
+        af = naca4(digits, n, boolean_or(a, path, "closed_te", true), boolean_or(a, path, "cosine_spacing", true));
+      } catch (const std::invalid_argument& e) {
+        fail(path + ".naca", e.what());
+      }
+    } else if (a.contains("file")) {
+      std::filesystem::path f = string(a, path, "file");
+      if (f.is_relative()) f = std::filesystem::path(base_dir_) / f;
+      af = read_airfoil_file(f.string());
+    } else {
+      fail(path, "an airfoil needs 'naca' (4 digits) or 'file' (Selig or Lednicer .dat)");
+    }
+    double chord = number_or(a, path, "chord", 1.0);
+    if (!(chord > 0)) fail(path + ".chord", "chord must be positive");
+    Vec2 le = a.contains("leading_edge") ? point(a, path, "leading_edge") : Vec2{0, 0};
+    place_airfoil(af, chord, number_or(a, path, "angle", 0.0), le);
+
+    // Selig order (trailing edge, upper surface, leading edge, lower surface) runs counter-
+    // clockwise; a hole must run clockwise, so reverse it before building the curves.
+    std::vector<Vec2> pts = af.points;
+    // With a sharp edge the trailing edge stays first; a blunt loop is reversed whole, so that it
+    // still starts and ends at the two ends of the blunt edge.
+    if (as_hole) std::reverse(pts.begin() + (af.blunt_trailing_edge ? 0 : 1), pts.end());
+    std::vector<Curve> curves;
+    if (af.blunt_trailing_edge) {
+      // pts[0] and pts.back() are the two ends of the blunt edge: one spline, then a segment.
+      curves.push_back(interpolate_bspline(pts, 3));
+      curves.push_back(Segment{pts.back(), pts.front()});
+    } else {
+      pts.push_back(pts.front());  // the sharp trailing edge is the loop's one corner
+      curves.push_back(interpolate_bspline(pts, 3));
+    }
+    return curves;
+  }
+
+  DensityTerm density_term(const json& d, const std::string& path,
+                           const std::map<std::string, const Loop*>& loops) const {
+    DensityTerm t;
+    t.json_path = path;
+    std::string type = d.contains("type") ? string(d, path, "type") : "constant";
+    if (type == "constant") {
+      only_keys(d, path, {"type", "h"});
+      t.kind = DensityTerm::Kind::Constant;
+      t.h0 = number(d, path, "h");
+      return t;
+    }
+    if (type != "distance")
+      fail(path + ".type", "unknown density type '" + type + "' (expected constant, distance or min)");
+    only_keys(d, path, {"type", "h0", "growth", "hmin", "hmax", "points", "loops"});
+    t.kind = DensityTerm::Kind::Distance;
+    t.h0 = number(d, path, "h0");
+    t.growth = number(d, path, "growth");
+    t.hmin = number_or(d, path, "hmin", 0.0);
+    t.hmax = number_or(d, path, "hmax", 0.0);
+    if (d.contains("points")) t.points = points(d, path, "points", 1);
+    if (d.contains("loops")) {
+      const json& ls = d.at("loops");
+      if (!ls.is_array()) fail(path + ".loops", "expected an array of loop names");
+      for (size_t i = 0; i < ls.size(); ++i) {
+        std::string p = path + ".loops[" + std::to_string(i) + "]";
+        if (!ls[i].is_string()) fail(p, "expected a loop name");
+        auto it = loops.find(ls[i].get<std::string>());
+        if (it == loops.end()) fail(p, "no loop named '" + ls[i].get<std::string>() + "'");
+        std::vector<Vec2> poly = loop_polygon(*it->second, 64);
+        for (size_t k = 0; k < poly.size(); ++k) t.segments.emplace_back(poly[k], poly[(k + 1) % poly.size()]);
+      }
+    }
+    return t;
+  }
+
+  ZoneSpec zone(const json& z, const std::string& path, const std::map<std::string, int>& loop_index) const {
+    only_keys(z, path, {"type", "inner", "outer", "offset", "layers", "distribution", "first_height", "ratio",
+                        "beta", "outer_reading", "outer_start"});
+    ZoneSpec s;
+    s.json_path = path;
+    std::string type = string_or(z, path, "type", "ring");
+    if (type != "ring") fail(path + ".type", "unknown zone type '" + type + "' (expected ring)");
+    auto loop_ref = [&](const char* key) {
+      std::string name = string(z, path, key);
+      auto it = loop_index.find(name);
+      if (it == loop_index.end()) fail(path + "." + key, "no loop named '" + name + "'");
+      return it->second;
+    };
+    s.inner_loop = loop_ref("inner");
+    if (z.contains("outer") && z.contains("offset")) fail(path, "give either 'outer' or 'offset', not both");
+    if (z.contains("outer")) {
+      s.outer_loop = loop_ref("outer");
+    } else if (z.contains("offset")) {
+      s.offset_distance = number(z, path, "offset");
+      if (!(s.offset_distance > 0)) fail(path + ".offset", "offset distance must be positive");
+    } else {
+      fail(path, "a ring needs 'outer' (a loop name) or 'offset' (a distance)");
+    }
+    s.layers = integer_or(z, path, "layers", 1, 10000, 2);
+    s.distribution = string_or(z, path, "distribution", "uniform");
+    if (s.distribution != "uniform" && s.distribution != "geometric" && s.distribution != "tanh")
+      fail(path + ".distribution", "unknown distribution '" + s.distribution + "' (expected uniform, geometric or tanh)");
+    s.first_height = number_or(z, path, "first_height", 0.0);
+    s.growth_ratio = number_or(z, path, "ratio", 1.2);
+    s.tanh_beta = number_or(z, path, "beta", 2.0);
+    if (s.first_height < 0) fail(path + ".first_height", "must not be negative");
+    if (!(s.growth_ratio > 0)) fail(path + ".ratio", "must be positive");
+    if (!(s.tanh_beta > 0)) fail(path + ".beta", "must be positive");
+    s.outer_reading = string_or(z, path, "outer_reading", "interpolate");
+    if (s.outer_reading != "interpolate" && s.outer_reading != "control-points")
+      fail(path + ".outer_reading", "expected interpolate or control-points");
+    s.outer_start = integer_or(z, path, "outer_start", -1, 1 << 30, -1);
+    return s;
+  }
+
+  Domain domain(const json& doc) const {
+    Domain d;
+    d.source_file = file_;
+    if (!doc.is_object()) fail("(top)", std::string("expected an object, got ") + type_of(doc));
+    only_keys(doc, "(top)", {"name", "description", "loops", "density", "zones"});
+    d.name = string_or(doc, "(top)", "name", std::filesystem::path(file_).stem().string());
+    const json& loops = member(doc, "(top)", "loops");
+    if (!loops.is_array() || loops.empty()) fail("loops", "expected a non-empty array of loops");
+    std::map<std::string, int> loop_index;
+    for (size_t i = 0; i < loops.size(); ++i) {
+      std::string path = "loops[" + std::to_string(i) + "]";
+      const json& l = loops[i];
+      only_keys(l, path, {"name", "kind", "curves", "airfoil"});
+      Loop loop;
+      loop.json_path = path;
+      loop.name = string_or(l, path, "name", "loop" + std::to_string(i));
+      std::string kind = string(l, path, "kind");
+      if (kind == "outer") loop.kind = LoopKind::Outer;
+      else if (kind == "hole") loop.kind = LoopKind::Hole;
+      else if (kind == "interior") loop.kind = LoopKind::Interior;
+      else fail(path + ".kind", "unknown loop kind '" + kind + "' (expected outer, hole or interior)");
+      if (loop_index.count(loop.name)) fail(path + ".name", "two loops are named '" + loop.name + "'");
+      if (l.contains("curves") == l.contains("airfoil")) fail(path, "a loop needs either 'curves' or 'airfoil'");
+      if (l.contains("airfoil")) {
+        loop.curves = airfoil_curves(l.at("airfoil"), path + ".airfoil", loop.kind != LoopKind::Outer);
+        for (size_t c = 0; c < loop.curves.size(); ++c)
+          loop.curve_paths.push_back(path + ".airfoil" + (c ? "(trailing edge)" : ""));
+      } else {
+        const json& cs = l.at("curves");
+        if (!cs.is_array() || cs.empty()) fail(path + ".curves", "expected a non-empty array of curves");
+        for (size_t c = 0; c < cs.size(); ++c) {
+          std::string cp = path + ".curves[" + std::to_string(c) + "]";
+          loop.curves.push_back(curve(cs[c], cp));
+          loop.curve_paths.push_back(cp);
+        }
+      }
+      loop_index[loop.name] = int(i);
+      d.loops.push_back(std::move(loop));
+    }
+    validate_and_orient(d);
+
+    std::map<std::string, const Loop*> by_name;
+    for (const Loop& l : d.loops) by_name[l.name] = &l;
+    const json& dens = member(doc, "(top)", "density");
+    if (dens.is_object() && dens.value("type", "") == "min") {
+      only_keys(dens, "density", {"type", "terms"});
+      const json& terms = member(dens, "density", "terms");
+      if (!terms.is_array() || terms.empty()) fail("density.terms", "expected a non-empty array of density terms");
+      for (size_t i = 0; i < terms.size(); ++i)
+        d.density.terms.push_back(density_term(terms[i], "density.terms[" + std::to_string(i) + "]", by_name));
+    } else {
+      if (!dens.is_object()) fail("density", std::string("expected an object, got ") + type_of(dens));
+      d.density.terms.push_back(density_term(dens, "density", by_name));
+    }
+    d.density.validate(file_);
+
+    if (doc.contains("zones")) {
+      const json& zs = doc.at("zones");
+      if (!zs.is_array()) fail("zones", "expected an array of zones");
+      for (size_t i = 0; i < zs.size(); ++i) d.zones.push_back(zone(zs[i], "zones[" + std::to_string(i) + "]", loop_index));
+    }
+    return d;
+  }
+
+ private:
+  std::string file_, base_dir_;
+};
+
+}  // namespace
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into line:column for the message.
+    size_t line = 1, col = 1;
+    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string what = e.what();
+    auto pos = what.find("syntax error");
+    throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " +
+                     (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    std::string what = e.what();
+    auto pos = what.find("] ");
+    throw InputError(path + ": invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
+  }
+}
+
+Domain parse_domain(const json& doc, const std::string& file_name, const std::string& base_dir) {
+  return Reader(file_name, base_dir).domain(doc);
+}
+
+Domain read_domain_file(const std::string& path) {
+  json doc = read_json_file(path);
+  std::string base = std::filesystem::path(path).parent_path().string();
+  return parse_domain(doc, path, base.empty() ? "." : base);
+}
+
+void apply_override(json& doc, const std::string& assignment, const std::string& file_name) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected PATH=VALUE, e.g. zones[0].layers=12");
+  std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  json* node = &doc;
+  size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') { ++i; continue; }
+    if (path[i] == '[') {
+      size_t close = path.find(']', i);
+      if (close == std::string::npos) throw InputError("--set " + assignment + ": unclosed '['");
+      std::string idx = path.substr(i + 1, close - i - 1);
+      size_t k = 0;
+      try { k = std::stoul(idx); } catch (...) { throw InputError("--set " + assignment + ": bad index '" + idx + "'"); }
+      if (!node->is_array() || k >= node->size())
+        throw InputError(file_name + ": " + path.substr(0, close + 1) + ": no such element (from --set)");
+      node = &(*node)[k];
+      i = close + 1;
+      continue;
+    }
+    size_t end = path.find_first_of(".[", i);
+    std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (!node->is_object() || !node->contains(key))
+      throw InputError(file_name + ": " + path.substr(0, end) + ": no such key (from --set)");
+    node = &(*node)[key];
+    i = end == std::string::npos ? path.size() : end;
+  }
+  if (node->is_object() || node->is_array())
+    throw InputError(file_name + ": " + path + ": --set replaces scalars only; this is an " +
+                     (node->is_object() ? "object" : "array"));
+  json parsed = json::parse(value, nullptr, false);
+  *node = parsed.is_discarded() ? json(value) : parsed;
+}
+
+}  // namespace hymesh

@@ -1,0 +1,22 @@
+// Reading a domain file (JSON; the format is documented in README.md "Domain files").
+// Every error is an InputError naming the file, the JSON path and the reason, e.g.
+//   "bad.json: loops[1].curves[3].center: expected [x, y], got a string".
+#pragma once
+#include "domain/domain.hpp"
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace hymesh {
+
+// Reads, parses, validates and orients. Relative airfoil file names are resolved against the
+// directory of path.
+Domain read_domain_file(const std::string& path);
+nlohmann::json read_json_file(const std::string& path);
+// base_dir resolves relative file names inside the document.
+Domain parse_domain(const nlohmann::json& doc, const std::string& file_name, const std::string& base_dir);
+
+// Applies "PATH=VALUE" (e.g. "zones[0].layers=12", "density.h=0.05") to a document: PATH must name
+// an existing scalar; VALUE is parsed as JSON, or taken as a string when it is not JSON.
+void apply_override(nlohmann::json& doc, const std::string& assignment, const std::string& file_name);
+
+}  // namespace hymesh

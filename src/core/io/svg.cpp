@@ -1,0 +1,307 @@
+// Scene -> SVG writer (see svg.hpp). Items are grouped per run of equal roles so a large mesh
+// costs one <path> per run, not one element per triangle. Coordinates are pixels with at most
+// three decimals, printed with std::to_chars (locale-independent, deterministic).
+#include "io/svg.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace hymesh {
+namespace {
+
+void num(std::string& out, double v) {
+  double r = std::round(v * 1000.0) / 1000.0;
+  if (r == 0) r = 0;  // folds -0
+  char buf[48];
+  auto res = std::to_chars(buf, buf + sizeof buf, r, std::chars_format::fixed, 3);
+  char* end = res.ptr;
+  while (end > buf && end[-1] == '0') --end;
+  if (end > buf && end[-1] == '.') --end;
+  out.append(buf, end);
+}
+
+void xy(std::string& out, Vec2 p) {
+  num(out, p.x);
+  out += ',';
+  num(out, p.y);
+}
+
+void colour_attr(std::string& out, const char* name, const Rgba& c) {
+  out += ' ';
+  out += name;
+  out += "=\"";
+  if (c.a <= 0) {
+    out += "none\"";
+    return;
+  }
+  char hex[8];
+  auto channel = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)); };
+  std::snprintf(hex, sizeof hex, "#%02x%02x%02x", channel(c.r), channel(c.g), channel(c.b));
+  out += hex;
+  out += '"';
+  if (c.a < 1) {
+    out += ' ';
+    out += name;
+    out += "-opacity=\"";
+    num(out, c.a);
+    out += '"';
+  }
+}
+
+void width_attr(std::string& out, float w) {
+  out += " stroke-width=\"";
+  num(out, w);
+  out += '"';
+}
+
+void escape_xml(std::string& out, const std::string& text) {
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default:
+        if (static_cast<unsigned char>(c) >= 32 || c == '\n') out += c;
+    }
+  }
+}
+
+// The same culling as the GL renderer: items entirely beyond 64 px of the viewport are dropped.
+struct View {
+  const Camera& cam;
+  bool outside(const Vec2* px, int n) const {
+    const double pad = 64;
+    bool l = true, r = true, t = true, b = true;
+    for (int i = 0; i < n; ++i) {
+      l = l && px[i].x < -pad;
+      r = r && px[i].x > cam.width + pad;
+      t = t && px[i].y < -pad;
+      b = b && px[i].y > cam.height + pad;
+    }
+    return l || r || t || b;
+  }
+};
+
+// Calls emit(item) for each item in runs of equal role, wrapping each run in open/close.
+template <class Items, class Open, class Emit>
+void runs(std::string& out, const Items& items, Open open, Emit emit, const char* close) {
+  bool in_run = false;
+  Role current = Role::Count;
+  for (const auto& item : items) {
+    if (!in_run || item.role != current) {
+      if (in_run) out += close;
+      open(item.role);
+      current = item.role;
+      in_run = true;
+    }
+    emit(item);
+  }
+  if (in_run) out += close;
+}
+
+void text_path(std::string& out, const TextLayout& layout, double x, double y, double grow,
+               const Rgba& colour) {
+  out += "<path";
+  colour_attr(out, "fill", colour);
+  out += " d=\"";
+  for (const TextRect& r : layout.rects) {
+    out += 'M';
+    xy(out, {x + r.x0 - grow, y + r.y0 - grow});
+    out += 'H';
+    num(out, x + r.x1 + grow);
+    out += 'V';
+    num(out, y + r.y1 + grow);
+    out += 'H';
+    num(out, x + r.x0 - grow);
+    out += 'Z';
+  }
+  out += "\"/>\n";
+}
+
+void text_block(std::string& out, const std::string& text, double x, double y,
+                const RoleStyle& style, const Rgba& background) {
+  const TextLayout layout = layout_text(text, style.point_px > 0 ? style.point_px : 14.0f);
+  out += "<g><title>";
+  escape_xml(out, text);
+  out += "</title>\n";
+  text_path(out, layout, x, y, 1.0, background);
+  text_path(out, layout, x, y, 0.0, style.stroke);
+  out += "</g>\n";
+}
+
+}  // namespace
+
+std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+  const View view{cam};
+  std::string out;
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(cam.width) +
+         "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
+         std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
+  if (!scene.title.empty()) {
+    out += "<title>";
+    escape_xml(out, scene.title);
+    out += "</title>\n";
+  }
+  out += "<rect width=\"100%\" height=\"100%\"";
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n";
+
+  auto open_element_group = [&](Role r) {
+    const RoleStyle& s = palette.style(r);
+    out += "<g class=\"";
+    out += role_name(r);
+    out += "\"";
+    colour_attr(out, "fill", s.fill);
+    if (s.line_px > 0) {
+      colour_attr(out, "stroke", s.stroke);
+      width_attr(out, s.line_px);
+      out += " stroke-linejoin=\"round\"";
+    }
+    out += ">\n";
+  };
+  auto polygon = [&](const Vec2* v, int n) {
+    Vec2 px[4];
+    for (int i = 0; i < n; ++i) px[i] = cam.to_pixel(v[i]);
+    if (view.outside(px, n)) return;
+    out += "<polygon points=\"";
+    for (int i = 0; i < n; ++i) {
+      if (i) out += ' ';
+      xy(out, px[i]);
+    }
+    out += "\"/>\n";
+  };
+  runs(out, scene.triangles, open_element_group,
+       [&](const SceneTriangle& t) { polygon(t.v.data(), 3); }, "</g>\n");
+  runs(out, scene.quads, open_element_group, [&](const SceneQuad& q) { polygon(q.v.data(), 4); },
+       "</g>\n");
+
+  runs(out, scene.circles, open_element_group, [&](const SceneCircle& c) {
+    const Vec2 p = cam.to_pixel(c.center);
+    out += "<circle cx=\"";
+    num(out, p.x);
+    out += "\" cy=\"";
+    num(out, p.y);
+    out += "\" r=\"";
+    num(out, c.radius * cam.pixels_per_unit);
+    out += "\"/>\n";
+  }, "</g>\n");
+
+  auto open_line_group = [&](Role r) {
+    const RoleStyle& s = palette.style(r);
+    out += "<g class=\"";
+    out += role_name(r);
+    out += "\" fill=\"none\"";
+    colour_attr(out, "stroke", s.stroke);
+    width_attr(out, s.line_px);
+    out += " stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+  };
+  runs(out, scene.segments, open_line_group, [&](const SceneSegment& s) {
+    const Vec2 px[2] = {cam.to_pixel(s.a), cam.to_pixel(s.b)};
+    if (view.outside(px, 2)) return;
+    out += "<path d=\"M";
+    xy(out, px[0]);
+    out += 'L';
+    xy(out, px[1]);
+    out += "\"/>\n";
+  }, "</g>\n");
+
+  runs(out, scene.arrows, open_line_group, [&](const SceneArrow& a) {
+    const Vec2 p0 = cam.to_pixel(a.from), p1 = cam.to_pixel(a.to);
+    const Vec2 px[2] = {p0, p1};
+    if (view.outside(px, 2)) return;
+    const double line_px = palette.style(a.role).line_px;
+    const double len = dist(p0, p1);
+    const Vec2 dir = len > 1e-9 ? (p1 - p0) / len : Vec2{1, 0};
+    const Vec2 nrm = perp_left(dir);
+    const double head = std::min(4.0 * line_px + 6.0, len);  // as in shaders/sdf.frag
+    const double half_head = 0.4 * head;
+    out += "<path d=\"M";
+    xy(out, p0);
+    out += 'L';
+    xy(out, p1 - dir * (0.8 * head));
+    out += "\"/>\n<polygon stroke=\"none\"";
+    colour_attr(out, "fill", palette.style(a.role).stroke);
+    out += " points=\"";
+    xy(out, p1);
+    out += ' ';
+    xy(out, p1 - dir * head + nrm * half_head);
+    out += ' ';
+    xy(out, p1 - dir * head - nrm * half_head);
+    out += "\"/>\n";
+  }, "</g>\n");
+
+  auto open_point_group = [&](Role r) {
+    out += "<g class=\"";
+    out += role_name(r);
+    out += "\">\n";
+  };
+  runs(out, scene.points, open_point_group, [&](const ScenePoint& pt) {
+    const Vec2 p = cam.to_pixel(pt.p);
+    if (view.outside(&p, 1)) return;
+    const RoleStyle& s = palette.style(pt.role);
+    const double radius = 0.5 * s.point_px;
+    const double half_line = 0.5 * s.line_px;
+    if (s.marker == Marker::Cross) {
+      const double k = std::max(radius - half_line, 0.0) * 0.7071;
+      out += "<path fill=\"none\" stroke-linecap=\"round\"";
+      colour_attr(out, "stroke", s.stroke);
+      width_attr(out, s.line_px);
+      out += " d=\"M";
+      xy(out, p + Vec2{-k, -k});
+      out += 'L';
+      xy(out, p + Vec2{k, k});
+      out += 'M';
+      xy(out, p + Vec2{-k, k});
+      out += 'L';
+      xy(out, p + Vec2{k, -k});
+      out += "\"/>\n";
+      return;
+    }
+    // The outline lies inside the marker's radius, as in the GL renderer.
+    const double inner = (s.marker == Marker::Square ? radius * 0.8862 : radius) - half_line;
+    if (s.marker == Marker::Square) {
+      out += "<rect x=\"";
+      num(out, p.x - inner);
+      out += "\" y=\"";
+      num(out, p.y - inner);
+      out += "\" width=\"";
+      num(out, 2 * inner);
+      out += "\" height=\"";
+      num(out, 2 * inner);
+      out += '"';
+    } else {
+      out += "<circle cx=\"";
+      num(out, p.x);
+      out += "\" cy=\"";
+      num(out, p.y);
+      out += "\" r=\"";
+      num(out, std::max(inner, 0.0));
+      out += '"';
+    }
+    colour_attr(out, "fill", s.fill);
+    if (s.line_px > 0) {
+      colour_attr(out, "stroke", s.stroke);
+      width_attr(out, s.line_px);
+    }
+    out += "/>\n";
+  }, "</g>\n");
+
+  for (const SceneLabel& l : scene.labels) {
+    const Vec2 p = cam.to_pixel(l.p);
+    if (view.outside(&p, 1)) continue;
+    const RoleStyle& s = palette.style(l.role);
+    const TextLayout layout = layout_text(l.text, s.point_px > 0 ? s.point_px : 14.0f);
+    text_block(out, l.text, std::round(p.x - 0.5 * layout.width),
+               std::round(p.y - 0.5 * layout.height), s, palette.background);
+  }
+  if (!scene.title.empty())
+    text_block(out, scene.title, 10, 10, palette.style(Role::Label), palette.background);
+  out += "</svg>\n";
+  return out;
+}
+
+}  // namespace hymesh

@@ -1,0 +1,278 @@
+// Scene helpers: role names, bounds, the stable text form used by snapshot tests, polylines,
+// the two Okabe-Ito palettes (Okabe & Ito, "Color Universal Design", 2008) and the stroke-font
+// text layout shared by the GL renderer and the SVG writer. No paper equation: this is the
+// presentation layer of the step-by-step figures.
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wconversion"
+#endif
+#include <stb/stb_easy_font.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace hymesh {
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::Boundary: return "boundary";
+    case Role::ControlPolygon: return "control_polygon";
+    case Role::Sample: return "sample";
+    case Role::Corner: return "corner";
+    case Role::NewPoint: return "new_point";
+    case Role::StructuredGrid: return "structured_grid";
+    case Role::Quad: return "quad";
+    case Role::Triangle: return "triangle";
+    case Role::FrontEdge: return "front_edge";
+    case Role::ActiveEdge: return "active_edge";
+    case Role::Candidate: return "candidate";
+    case Role::Accepted: return "accepted";
+    case Role::Rejected: return "rejected";
+    case Role::ProximityCircle: return "proximity_circle";
+    case Role::Circumcircle: return "circumcircle";
+    case Role::Cavity: return "cavity";
+    case Role::NewTriangle: return "new_triangle";
+    case Role::Located: return "located";
+    case Role::Highlight: return "highlight";
+    case Role::Label: return "label";
+    case Role::Count: break;
+  }
+  return "unknown";
+}
+
+BBox Scene::bounds() const {
+  BBox box;
+  for (const auto& t : triangles)
+    for (const auto& v : t.v) box.add(v);
+  for (const auto& q : quads)
+    for (const auto& v : q.v) box.add(v);
+  for (const auto& c : circles) {
+    box.add(c.center - Vec2{c.radius, c.radius});
+    box.add(c.center + Vec2{c.radius, c.radius});
+  }
+  for (const auto& s : segments) { box.add(s.a); box.add(s.b); }
+  for (const auto& a : arrows) { box.add(a.from); box.add(a.to); }
+  for (const auto& p : points) box.add(p.p);
+  for (const auto& l : labels) box.add(l.p);
+  return box;
+}
+
+bool Scene::empty() const {
+  return triangles.empty() && quads.empty() && circles.empty() && segments.empty() &&
+         arrows.empty() && points.empty() && labels.empty();
+}
+
+void SceneBuilder::polyline(const std::vector<Vec2>& pts, Role r, bool closed) {
+  for (size_t i = 1; i < pts.size(); ++i) segment(pts[i - 1], pts[i], r);
+  if (closed && pts.size() > 2) segment(pts.back(), pts.front(), r);
+}
+
+namespace {
+
+// Shortest text that reads back as the same value at 9 significant digits ("%.9g" without the
+// locale: std::to_chars never uses a decimal comma). -0 prints as 0.
+void append_number(std::string& out, double v) {
+  if (v == 0) v = 0;  // folds -0
+  char buf[40];
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  out.append(buf, res.ptr);
+}
+
+void append_points(std::string& out, const Vec2* v, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    out += ' ';
+    append_number(out, v[i].x);
+    out += ' ';
+    append_number(out, v[i].y);
+  }
+}
+
+void append_quoted(std::string& out, const std::string& text) {
+  out += '"';
+  for (char c : text) {
+    if (c == '"' || c == '\\') { out += '\\'; out += c; }
+    else if (c == '\n') out += "\\n";
+    else out += c;
+  }
+  out += '"';
+}
+
+void begin_item(std::string& out, const char* kind, Role r) {
+  out += kind;
+  out += ' ';
+  out += role_name(r);
+}
+
+}  // namespace
+
+std::string to_text(const Scene& s) {
+  std::string out;
+  out += "title ";
+  append_quoted(out, s.title);
+  out += '\n';
+  for (const auto& t : s.triangles) {
+    begin_item(out, "triangle", t.role);
+    append_points(out, t.v.data(), 3);
+    out += '\n';
+  }
+  for (const auto& q : s.quads) {
+    begin_item(out, "quad", q.role);
+    append_points(out, q.v.data(), 4);
+    out += '\n';
+  }
+  for (const auto& c : s.circles) {
+    begin_item(out, "circle", c.role);
+    append_points(out, &c.center, 1);
+    out += ' ';
+    append_number(out, c.radius);
+    out += '\n';
+  }
+  for (const auto& g : s.segments) {
+    begin_item(out, "segment", g.role);
+    append_points(out, &g.a, 1);
+    append_points(out, &g.b, 1);
+    out += '\n';
+  }
+  for (const auto& a : s.arrows) {
+    begin_item(out, "arrow", a.role);
+    append_points(out, &a.from, 1);
+    append_points(out, &a.to, 1);
+    out += '\n';
+  }
+  for (const auto& p : s.points) {
+    begin_item(out, "point", p.role);
+    append_points(out, &p.p, 1);
+    out += '\n';
+  }
+  for (const auto& l : s.labels) {
+    begin_item(out, "label", l.role);
+    append_points(out, &l.p, 1);
+    out += ' ';
+    append_quoted(out, l.text);
+    out += '\n';
+  }
+  return out;
+}
+
+namespace {
+
+constexpr Rgba kNone{0, 0, 0, 0};
+constexpr Rgba rgb(int r, int g, int b, float a = 1.0f) {
+  return {static_cast<float>(r) / 255.0f, static_cast<float>(g) / 255.0f,
+          static_cast<float>(b) / 255.0f, a};
+}
+constexpr Rgba with_alpha(Rgba c, float a) { return {c.r, c.g, c.b, a}; }
+// Okabe-Ito colours.
+constexpr Rgba kBlack = rgb(0, 0, 0);
+constexpr Rgba kOrange = rgb(230, 159, 0);
+constexpr Rgba kSkyBlue = rgb(86, 180, 233);
+constexpr Rgba kBluishGreen = rgb(0, 158, 115);
+constexpr Rgba kYellow = rgb(240, 228, 66);
+constexpr Rgba kBlue = rgb(0, 114, 178);
+constexpr Rgba kVermillion = rgb(213, 94, 0);
+constexpr Rgba kReddishPurple = rgb(204, 121, 167);
+
+void set(Palette& p, Role r, RoleStyle s) { p.styles[static_cast<size_t>(r)] = s; }
+
+}  // namespace
+
+Palette light_palette() {
+  Palette p;
+  p.name = "light";
+  p.background = rgb(255, 255, 255);
+  const Rgba ink = rgb(25, 25, 25);
+  set(p, Role::Boundary, {kNone, ink, 2.5f, 0, Marker::Disc});
+  set(p, Role::ControlPolygon, {kNone, with_alpha(kReddishPurple, 0.9f), 1.0f, 0, Marker::Disc});
+  set(p, Role::Sample, {kBlue, kNone, 0, 6, Marker::Disc});
+  set(p, Role::Corner, {ink, kNone, 0, 8, Marker::Square});
+  set(p, Role::NewPoint, {kVermillion, ink, 1.5f, 11, Marker::Disc});
+  set(p, Role::StructuredGrid, {kNone, kBlue, 1.0f, 0, Marker::Disc});
+  set(p, Role::Quad, {rgb(204, 231, 247), kBlue, 1.2f, 0, Marker::Disc});
+  set(p, Role::Triangle, {rgb(253, 248, 214), rgb(90, 90, 90), 1.0f, 0, Marker::Disc});
+  set(p, Role::FrontEdge, {kNone, kOrange, 3.0f, 0, Marker::Disc});
+  set(p, Role::ActiveEdge, {kNone, kVermillion, 5.0f, 0, Marker::Disc});
+  set(p, Role::Candidate, {kNone, kBlue, 2.0f, 11, Marker::Ring});
+  set(p, Role::Accepted, {kBluishGreen, ink, 1.2f, 11, Marker::Disc});
+  set(p, Role::Rejected, {kNone, kVermillion, 2.5f, 11, Marker::Cross});
+  set(p, Role::ProximityCircle, {with_alpha(kSkyBlue, 0.12f), kSkyBlue, 1.5f, 0, Marker::Disc});
+  set(p, Role::Circumcircle, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
+  set(p, Role::Cavity, {with_alpha(kVermillion, 0.35f), kVermillion, 1.5f, 0, Marker::Disc});
+  set(p, Role::NewTriangle, {with_alpha(kBluishGreen, 0.40f), kBluishGreen, 1.5f, 0, Marker::Disc});
+  set(p, Role::Located, {with_alpha(kYellow, 0.65f), kOrange, 2.0f, 0, Marker::Disc});
+  set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
+  set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
+  return p;
+}
+
+Palette dark_palette() {
+  Palette p;
+  p.name = "dark";
+  p.background = rgb(28, 30, 36);
+  const Rgba ink = rgb(235, 235, 235);
+  set(p, Role::Boundary, {kNone, ink, 2.5f, 0, Marker::Disc});
+  set(p, Role::ControlPolygon, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
+  set(p, Role::Sample, {kSkyBlue, kNone, 0, 6, Marker::Disc});
+  set(p, Role::Corner, {ink, kNone, 0, 8, Marker::Square});
+  set(p, Role::NewPoint, {kVermillion, ink, 1.5f, 11, Marker::Disc});
+  set(p, Role::StructuredGrid, {kNone, kSkyBlue, 1.0f, 0, Marker::Disc});
+  set(p, Role::Quad, {rgb(24, 62, 88), kSkyBlue, 1.2f, 0, Marker::Disc});
+  set(p, Role::Triangle, {rgb(52, 56, 66), rgb(160, 160, 160), 1.0f, 0, Marker::Disc});
+  set(p, Role::FrontEdge, {kNone, kOrange, 3.0f, 0, Marker::Disc});
+  set(p, Role::ActiveEdge, {kNone, kVermillion, 5.0f, 0, Marker::Disc});
+  set(p, Role::Candidate, {kNone, kSkyBlue, 2.0f, 11, Marker::Ring});
+  set(p, Role::Accepted, {kBluishGreen, ink, 1.2f, 11, Marker::Disc});
+  set(p, Role::Rejected, {kNone, kVermillion, 2.5f, 11, Marker::Cross});
+  set(p, Role::ProximityCircle, {with_alpha(kSkyBlue, 0.15f), kSkyBlue, 1.5f, 0, Marker::Disc});
+  set(p, Role::Circumcircle, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
+  set(p, Role::Cavity, {with_alpha(kVermillion, 0.40f), kVermillion, 1.5f, 0, Marker::Disc});
+  set(p, Role::NewTriangle, {with_alpha(kBluishGreen, 0.45f), kBluishGreen, 1.5f, 0, Marker::Disc});
+  set(p, Role::Located, {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc});
+  set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
+  set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
+  return p;
+}
+
+Palette palette_by_name(const std::string& name) {
+  if (name == "light") return light_palette();
+  if (name == "dark") return dark_palette();
+  throw std::invalid_argument("unknown palette '" + name + "' (expected light or dark)");
+}
+
+TextLayout layout_text(const std::string& text, float height_px) {
+  // stb_easy_font glyphs are about 7 units tall; an integer scale keeps strokes pixel-aligned.
+  const float scale = std::max(1.0f, std::round(height_px / 7.0f));
+  std::string ascii = text;
+  for (char& c : ascii)
+    if (c != '\n' && (c < 32 || c > 126)) c = '?';
+  // Each quad takes 64 bytes; no glyph of the font has more than 20 segments.
+  std::vector<char> buffer((ascii.size() + 1) * 64 * 24);
+  const int quads = stb_easy_font_print(0, 0, ascii.data(), nullptr, buffer.data(),
+                                        static_cast<int>(buffer.size()));
+  TextLayout layout;
+  layout.rects.reserve(static_cast<size_t>(quads));
+  for (int q = 0; q < quads; ++q) {
+    const char* base = buffer.data() + static_cast<size_t>(q) * 64;
+    float x0, y0, x1, y1;
+    std::memcpy(&x0, base + 0, 4);  // vertex 0: top-left
+    std::memcpy(&y0, base + 4, 4);
+    std::memcpy(&x1, base + 32, 4);  // vertex 2: bottom-right
+    std::memcpy(&y1, base + 36, 4);
+    TextRect r{x0 * scale, y0 * scale, x1 * scale, y1 * scale};
+    layout.width = std::max(layout.width, r.x1);
+    layout.height = std::max(layout.height, r.y1);
+    layout.rects.push_back(r);
+  }
+  return layout;
+}
+
+}  // namespace hymesh

@@ -1,0 +1,125 @@
+// The Scene: the one thing that is drawn (see README "Architecture"). An immutable, GL-free value
+// of typed layers in world coordinates. Items carry a Role, not a colour; a Palette maps roles to
+// colours, line widths and point sizes, so the PNG renderer and the SVG writer draw the same
+// figure. to_text() gives a stable serialisation for snapshot tests that do not depend on Mesa.
+#pragma once
+#include "geometry/vec.hpp"
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+enum class Role : std::uint8_t {
+  Boundary,        // domain curves (flattened)
+  ControlPolygon,  // B-spline control polygon
+  Sample,          // points placed on the boundary
+  Corner,          // curve end points (kept by sampling)
+  NewPoint,        // the point placed by the last step
+  StructuredGrid,  // lines of a structured zone
+  Quad,            // filled quadrilateral element
+  Triangle,        // filled triangle element
+  FrontEdge,       // an edge of the advancing front
+  ActiveEdge,      // the front edge being processed
+  Candidate,       // a candidate point under test
+  Accepted,        // an accepted candidate
+  Rejected,        // a rejected candidate
+  ProximityCircle, // the circle of a proximity check
+  Circumcircle,    // circumcircle tested by Delaunay insertion
+  Cavity,          // triangles removed by Bowyer-Watson insertion
+  NewTriangle,     // triangles created by the last step
+  Located,         // triangle containing the point being inserted
+  Highlight,       // user selection, bad elements
+  Label,           // node / element numbers and annotations
+  Count
+};
+const char* role_name(Role r);
+
+struct ScenePoint { Vec2 p; Role role; };
+struct SceneSegment { Vec2 a, b; Role role; };
+struct SceneTriangle { std::array<Vec2, 3> v; Role role; };
+struct SceneQuad { std::array<Vec2, 4> v; Role role; };
+struct SceneCircle { Vec2 center; double radius; Role role; };
+struct SceneArrow { Vec2 from, to; Role role; };
+struct SceneLabel { Vec2 p; std::string text; Role role; };
+
+struct Scene {
+  std::string title;                 // e.g. "sample boundary: step 12/240"
+  std::vector<SceneTriangle> triangles;  // drawn first (fills, with their edges)
+  std::vector<SceneQuad> quads;
+  std::vector<SceneCircle> circles;
+  std::vector<SceneSegment> segments;
+  std::vector<SceneArrow> arrows;
+  std::vector<ScenePoint> points;
+  std::vector<SceneLabel> labels;    // drawn last
+
+  // Box of everything in the scene (circles included); empty for an empty scene.
+  BBox bounds() const;
+  bool empty() const;
+};
+
+// Stable text form: one item per line, coordinates with 9 significant digits, in layer order.
+std::string to_text(const Scene& s);
+
+class SceneBuilder {
+ public:
+  void title(std::string t) { scene_.title = std::move(t); }
+  void point(Vec2 p, Role r) { scene_.points.push_back({p, r}); }
+  void segment(Vec2 a, Vec2 b, Role r) { scene_.segments.push_back({a, b, r}); }
+  void polyline(const std::vector<Vec2>& pts, Role r, bool closed = false);
+  void triangle(Vec2 a, Vec2 b, Vec2 c, Role r) { scene_.triangles.push_back({{a, b, c}, r}); }
+  void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Role r) { scene_.quads.push_back({{a, b, c, d}, r}); }
+  void circle(Vec2 c, double radius, Role r) { scene_.circles.push_back({c, radius, r}); }
+  void arrow(Vec2 from, Vec2 to, Role r) { scene_.arrows.push_back({from, to, r}); }
+  void label(Vec2 p, std::string text, Role r = Role::Label) {
+    scene_.labels.push_back({p, std::move(text), r});
+  }
+  const Scene& peek() const { return scene_; }
+  Scene build() && { return std::move(scene_); }
+
+ private:
+  Scene scene_;
+};
+
+struct Rgba {
+  float r, g, b, a;
+};
+
+// Shape of a point marker (added for the renderer: candidate/accepted/rejected must differ in
+// shape as well as colour, so they stay distinct in greyscale print).
+enum class Marker : std::uint8_t { Disc, Ring, Cross, Square };
+
+// How a role is drawn: fill/stroke colour, line width and point diameter in pixels.
+struct RoleStyle {
+  Rgba fill;        // triangles, quads, points
+  Rgba stroke;      // lines, outlines of elements and circles, arrows, label text
+  float line_px;    // line width (outlines of elements included)
+  float point_px;   // point diameter; for labels the text height
+  Marker marker = Marker::Disc;  // shape of points of this role
+};
+
+struct Palette {
+  std::string name;
+  Rgba background;
+  std::array<RoleStyle, static_cast<size_t>(Role::Count)> styles;
+  const RoleStyle& style(Role r) const { return styles[static_cast<size_t>(r)]; }
+};
+
+// Light palette for print, dark for the screen; both from the Okabe-Ito colour-blind-safe set.
+Palette light_palette();
+Palette dark_palette();
+// "light" or "dark"; throws std::invalid_argument otherwise.
+Palette palette_by_name(const std::string& name);
+
+// Text of labels and titles is laid out with the stb_easy_font stroke font, so the PNG and the
+// SVG show the same glyphs. A glyph is a set of axis-aligned pixel rectangles; the layout is in
+// pixels relative to the text's top-left corner, y down, for a text of about height_px pixels.
+struct TextRect { float x0, y0, x1, y1; };
+struct TextLayout {
+  std::vector<TextRect> rects;
+  float width = 0, height = 0;  // extent of the whole text in pixels
+};
+TextLayout layout_text(const std::string& text, float height_px);
+
+}  // namespace hymesh

@@ -1,0 +1,165 @@
+// Pipeline: stage order, global step counter, checkpoints for seek/back (see pipeline.hpp).
+// Checkpoints are taken every checkpoint_interval_ steps; when more than kMaxCheckpoints exist,
+// every other one is dropped and the interval doubles, so memory stays bounded on long runs
+// while seeking anywhere costs at most one interval of replayed steps.
+#include "stages/pipeline.hpp"
+#include "stages/sample_boundary.hpp"
+#include <cstdio>
+#include <cstring>
+
+namespace hymesh {
+
+namespace {
+
+struct StageKind {
+  const char* name;
+  const char* title;
+  std::unique_ptr<Stage> (*make)(const PipelineState&);
+};
+
+const std::vector<StageKind>& stage_kinds() {
+  static const std::vector<StageKind> kinds = {
+      {"sample", "Sample boundary",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<SampleBoundaryStage>(s); }},
+  };
+  return kinds;
+}
+
+constexpr std::size_t kMaxCheckpoints = 64;
+
+}  // namespace
+
+const std::vector<std::string>& Pipeline::stage_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const StageKind& k : stage_kinds()) n.push_back(k.name);
+    return n;
+  }();
+  return names;
+}
+
+Pipeline::Pipeline(std::shared_ptr<const Domain> domain, PipelineOptions options) {
+  state_.domain = std::move(domain);
+  state_.options = options;
+  for (const StageKind& k : stage_kinds()) info_.push_back({k.name, k.title});
+  enter_stage(0);
+  maybe_checkpoint();
+}
+
+void Pipeline::enter_stage(int index) {
+  const auto& kinds = stage_kinds();
+  for (stage_index_ = index; stage_index_ < int(kinds.size()); ++stage_index_) {
+    current_ = kinds[size_t(stage_index_)].make(state_);
+    StageInfo& inf = info_[size_t(stage_index_)];
+    inf.started = true;
+    inf.first_step = step_;
+    if (!current_->done()) return;
+    inf.finished = true;
+    last_finished_ = std::move(current_);
+  }
+  current_.reset();
+}
+
+bool Pipeline::step() {
+  if (!current_) return false;
+  current_->step(state_);
+  ++step_;
+  StageInfo& inf = info_[size_t(stage_index_)];
+  ++inf.steps;
+  if (state_.options.narrate) narration_ = current_->narration();
+  if (current_->done()) {
+    inf.finished = true;
+    last_finished_ = std::move(current_);
+    enter_stage(stage_index_ + 1);
+  }
+  maybe_checkpoint();
+  return true;
+}
+
+std::uint64_t Pipeline::run_to_end() {
+  std::uint64_t start = step_;
+  while (step()) {}
+  return step_ - start;
+}
+
+void Pipeline::run_to_stage(const std::string& name) {
+  while (current_ && current_->name() != name) step();
+}
+
+void Pipeline::run_to_stage_end(const std::string& name) {
+  run_to_stage(name);
+  while (current_ && current_->name() == name) step();
+}
+
+void Pipeline::maybe_checkpoint() {
+  if (step_ % checkpoint_interval_ != 0) return;
+  if (!checkpoints_.empty() && checkpoints_.back().step >= step_) return;
+  checkpoints_.push_back({step_, stage_index_, state_, current_ ? current_->clone() : nullptr,
+                          last_finished_ ? last_finished_->clone() : nullptr, info_, narration_});
+  if (checkpoints_.size() > kMaxCheckpoints) {
+    checkpoint_interval_ *= 2;
+    std::vector<Checkpoint> kept;
+    for (auto& c : checkpoints_)
+      if (c.step % checkpoint_interval_ == 0) kept.push_back(std::move(c));
+    checkpoints_ = std::move(kept);
+  }
+}
+
+void Pipeline::restore(const Checkpoint& c) {
+  step_ = c.step;
+  stage_index_ = c.stage_index;
+  state_ = c.state;
+  current_ = c.stage ? c.stage->clone() : nullptr;
+  last_finished_ = c.last_finished ? c.last_finished->clone() : nullptr;
+  info_ = c.info;
+  narration_ = c.narration;
+}
+
+void Pipeline::seek(std::uint64_t n) {
+  if (n < step_) {
+    const Checkpoint* best = &checkpoints_.front();
+    for (const Checkpoint& c : checkpoints_)
+      if (c.step <= n) best = &c;
+    restore(*best);
+  }
+  while (step_ < n && step()) {}
+}
+
+Scene Pipeline::draw() const {
+  SceneBuilder b;
+  const Stage* s = current_ ? current_.get() : last_finished_.get();
+  if (s) {
+    s->draw(state_, b);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s: step %llu", std::string(s->title()).c_str(),
+                  static_cast<unsigned long long>(step_));
+    b.title(buf);
+  }
+  return std::move(b).build();
+}
+
+// Hex of each double's bits: exact, locale-free, and stable across runs.
+static void put(std::string& out, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(bits));
+  out += buf;
+}
+
+std::string fingerprint(const PipelineState& s) {
+  std::string out;
+  for (size_t l = 0; l < s.samples.size(); ++l) {
+    out += "L" + std::to_string(l) + ":";
+    const LoopSamples& ls = s.samples[l];
+    for (size_t i = 0; i < ls.points.size(); ++i) {
+      put(out, ls.points[i].x), put(out, ls.points[i].y), put(out, ls.point_t[i]);
+      out += std::to_string(ls.point_curve[i]) + (ls.is_corner[i] ? "c" : "i");
+    }
+    for (int e : ls.edge_curve) out += std::to_string(e) + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hymesh

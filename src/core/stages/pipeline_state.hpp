@@ -1,0 +1,38 @@
+// What the stages produce and hand on, in one copyable value: the domain, the boundary samples,
+// and (as the later stages land) structured grids, front points, the triangulation and the hybrid
+// mesh. The Pipeline copies it for checkpoints, so it holds values, not pointers into itself
+// (the domain is shared read-only).
+#pragma once
+#include "domain/domain.hpp"
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+// Points placed on one loop, in loop order (closed: the edge back.. -> front is implied).
+// Edge k runs from points[k] to points[(k + 1) % n] along curve edge_curve[k].
+struct LoopSamples {
+  std::vector<Vec2> points;
+  std::vector<int> point_curve;   // curve the point was placed on
+  std::vector<double> point_t;    // its parameter on that curve
+  std::vector<bool> is_corner;    // a curve end point
+  std::vector<int> edge_curve;
+};
+
+struct PipelineOptions {
+  bool narrate = true;  // batch mode sets false: no narration strings are built
+};
+
+struct PipelineState {
+  std::shared_ptr<const Domain> domain;
+  PipelineOptions options;
+  std::vector<LoopSamples> samples;  // one per domain loop, same order
+};
+
+// Exact, byte-level fingerprint of everything produced so far (hex of the doubles), for the
+// determinism tests: two states with equal fingerprints hold bit-identical results.
+std::string fingerprint(const PipelineState& s);
+
+}  // namespace hymesh

@@ -1,0 +1,409 @@
+// The GL 3.3 core Scene renderer (see renderer.hpp). The CPU side maps world to pixels in double,
+// culls what lies outside the viewport (segments are clipped, so a line whose ends are far
+// off-screen keeps exact float pixel coordinates), and fills one buffer per layer; the GPU side
+// is two programs: "fill" (triangles with barycentric edges, glyph rectangles) and "sdf"
+// (instanced capsules, circles, markers, arrows).
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+namespace hymesh::render {
+
+extern const std::pair<std::string_view, std::string_view> kEmbeddedShaders[];
+extern const int kEmbeddedShaderCount;
+
+std::string_view embedded_shader(std::string_view file_name) {
+  for (int i = 0; i < kEmbeddedShaderCount; ++i)
+    if (kEmbeddedShaders[i].first == file_name) return kEmbeddedShaders[i].second;
+  throw std::runtime_error("shader '" + std::string(file_name) +
+                           "' is not embedded (is it in shaders/ and was cmake re-run?)");
+}
+
+namespace {
+
+constexpr int kRoleCount = static_cast<int>(Role::Count);
+
+// Flags of fill vertices (packed << 8).
+constexpr std::uint32_t kHideEdge1 = 2, kHideEdge2 = 4;
+constexpr std::uint32_t kSolidStroke = 8, kSolidBackground = 16;
+// Kinds of shape instances (packed << 8).
+constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
+// Items further than this outside the viewport are culled (covers line widths and markers).
+constexpr double kCullPad = 64.0;
+
+std::uint32_t pack(Role r, std::uint32_t high) {
+  return static_cast<std::uint32_t>(r) | (high << 8);
+}
+
+// Inserts "#define ROLE_COUNT" after the #version line, keeping the line numbers of the log.
+std::string with_defines(std::string_view source) {
+  const std::size_t version = source.find("#version");
+  if (version == std::string_view::npos) throw std::runtime_error("shader has no #version line");
+  const std::size_t eol = source.find('\n', version);
+  const std::size_t split = eol == std::string_view::npos ? source.size() : eol + 1;
+  const long line_after =
+      1 + std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(split), '\n');
+  std::string out(source.substr(0, split));
+  out += "#define ROLE_COUNT " + std::to_string(kRoleCount) + "\n";
+  out += "#line " + std::to_string(line_after) + "\n";
+  out += source.substr(split);
+  return out;
+}
+
+GLuint compile_shader(GLenum type, std::string_view file_name) {
+  const std::string source = with_defines(embedded_shader(file_name));
+  const GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    glDeleteShader(shader);
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+    throw std::runtime_error("shader " + std::string(file_name) + " failed to compile: " + log);
+  }
+  return shader;
+}
+
+GLuint link_program(std::string_view vert, std::string_view frag) {
+  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vert);
+  GLuint fs = 0;
+  try {
+    fs = compile_shader(GL_FRAGMENT_SHADER, frag);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    glDeleteProgram(program);
+    throw std::runtime_error("shader program " + std::string(vert) + " + " + std::string(frag) +
+                             " failed to link: " + log);
+  }
+  return program;
+}
+
+// World -> pixel in double, relative to the camera centre.
+struct PixelMap {
+  explicit PixelMap(const Camera& c)
+      : cx(c.center.x), cy(c.center.y), ppu(c.pixels_per_unit), half_w(0.5 * c.width),
+        half_h(0.5 * c.height), w(c.width), h(c.height) {}
+  Vec2 operator()(Vec2 p) const { return {(p.x - cx) * ppu + half_w, half_h - (p.y - cy) * ppu}; }
+  bool outside(const Vec2* px, int n, double pad) const {
+    bool left = true, right = true, top = true, bottom = true;
+    for (int i = 0; i < n; ++i) {
+      left = left && px[i].x < -pad;
+      right = right && px[i].x > w + pad;
+      top = top && px[i].y < -pad;
+      bottom = bottom && px[i].y > h + pad;
+    }
+    return left || right || top || bottom;
+  }
+  double cx, cy, ppu, half_w, half_h, w, h;
+};
+
+// Liang-Barsky clipping of a pixel-space segment to the padded viewport; false if nothing is left.
+bool clip_segment(Vec2& a, Vec2& b, const PixelMap& map, double pad) {
+  const double lo_x = -pad, hi_x = map.w + pad, lo_y = -pad, hi_y = map.h + pad;
+  const Vec2 d = b - a;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-d.x, d.x, -d.y, d.y};
+  const double q[4] = {a.x - lo_x, hi_x - a.x, a.y - lo_y, hi_y - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+    } else {
+      const double t = q[i] / p[i];
+      if (p[i] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (t0 > t1) return false;
+  const Vec2 start = a;
+  if (t0 > 0) a = start + t0 * d;
+  if (t1 < 1) b = start + t1 * d;
+  return true;
+}
+
+void push_fill_triangle(std::vector<Renderer::FillVertex>& out, Vec2 a, Vec2 b, Vec2 c,
+                        std::uint32_t packed) {
+  out.push_back({static_cast<float>(a.x), static_cast<float>(a.y), packed});
+  out.push_back({static_cast<float>(b.x), static_cast<float>(b.y), packed});
+  out.push_back({static_cast<float>(c.x), static_cast<float>(c.y), packed});
+}
+
+void push_rect(std::vector<Renderer::FillVertex>& out, float x0, float y0, float x1, float y1,
+               std::uint32_t packed) {
+  out.push_back({x0, y0, packed});
+  out.push_back({x1, y0, packed});
+  out.push_back({x1, y1, packed});
+  out.push_back({x0, y0, packed});
+  out.push_back({x1, y1, packed});
+  out.push_back({x0, y1, packed});
+}
+
+void push_shape(std::vector<Renderer::ShapeInstance>& out, Vec2 a, Vec2 b, double radius,
+                std::uint32_t packed) {
+  out.push_back({static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(b.x),
+                 static_cast<float>(b.y), static_cast<float>(radius), packed});
+}
+
+float text_height(const RoleStyle& s) { return s.point_px > 0 ? s.point_px : 14.0f; }
+
+// Glyph rectangles of one text whose top-left corner is at the pixel (x, y), over a one-pixel
+// halo of the background colour that keeps labels legible on top of a dense mesh.
+void push_text(std::vector<Renderer::FillVertex>& out, const TextLayout& layout, float x, float y,
+               Role role) {
+  const float halo = 1.0f;
+  for (const TextRect& r : layout.rects)
+    push_rect(out, x + r.x0 - halo, y + r.y0 - halo, x + r.x1 + halo, y + r.y1 + halo,
+              pack(role, kSolidBackground));
+  for (const TextRect& r : layout.rects)
+    push_rect(out, x + r.x0, y + r.y0, x + r.x1, y + r.y1, pack(role, kSolidStroke));
+}
+
+void setup_fill_vao(unsigned& vao, unsigned& vbo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  const auto stride = static_cast<GLsizei>(sizeof(Renderer::FillVertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Renderer::FillVertex, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<const void*>(offsetof(Renderer::FillVertex, packed)));
+  glBindVertexArray(0);
+}
+
+void setup_shape_vao(unsigned& vao, unsigned& vbo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  const auto stride = static_cast<GLsizei>(sizeof(Renderer::ShapeInstance));
+  using SI = Renderer::ShapeInstance;
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(SI, x0)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(SI, x1)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(SI, radius)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<const void*>(offsetof(SI, packed)));
+  for (GLuint i = 0; i < 4; ++i) glVertexAttribDivisor(i, 1);
+  glBindVertexArray(0);
+}
+
+}  // namespace
+
+Renderer::Renderer() {
+  fill_program_ = link_program("fill.vert", "fill.frag");
+  try {
+    sdf_program_ = link_program("sdf.vert", "sdf.frag");
+  } catch (...) {
+    glDeleteProgram(fill_program_);
+    throw;
+  }
+  for (FillLayer* l : {&triangles_, &quads_, &labels_}) setup_fill_vao(l->vao, l->vbo);
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) setup_shape_vao(l->vao, l->vbo);
+}
+
+Renderer::~Renderer() {
+  for (FillLayer* l : {&triangles_, &quads_, &labels_}) {
+    glDeleteBuffers(1, &l->vbo);
+    glDeleteVertexArrays(1, &l->vao);
+  }
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) {
+    glDeleteBuffers(1, &l->vbo);
+    glDeleteVertexArrays(1, &l->vao);
+  }
+  glDeleteProgram(fill_program_);
+  glDeleteProgram(sdf_program_);
+}
+
+void Renderer::set_uniforms(const Palette& palette, const Camera& camera) {
+  std::vector<float> fill(4 * kRoleCount), stroke(4 * kRoleCount), line(kRoleCount),
+      point(kRoleCount);
+  std::vector<GLint> marker(kRoleCount);
+  for (int i = 0; i < kRoleCount; ++i) {
+    const RoleStyle& s = palette.styles[static_cast<std::size_t>(i)];
+    const float f[4] = {s.fill.r, s.fill.g, s.fill.b, s.fill.a};
+    const float k[4] = {s.stroke.r, s.stroke.g, s.stroke.b, s.stroke.a};
+    std::copy(f, f + 4, fill.begin() + 4 * i);
+    std::copy(k, k + 4, stroke.begin() + 4 * i);
+    line[static_cast<std::size_t>(i)] = s.line_px;
+    point[static_cast<std::size_t>(i)] = s.point_px;
+    marker[static_cast<std::size_t>(i)] = static_cast<GLint>(s.marker);
+  }
+  const float viewport[2] = {static_cast<float>(camera.width), static_cast<float>(camera.height)};
+  for (GLuint program : {fill_program_, sdf_program_}) {
+    glUseProgram(program);
+    glUniform2fv(glGetUniformLocation(program, "u_viewport"), 1, viewport);
+    glUniform4fv(glGetUniformLocation(program, "u_fill"), kRoleCount, fill.data());
+    glUniform4fv(glGetUniformLocation(program, "u_stroke"), kRoleCount, stroke.data());
+    glUniform1fv(glGetUniformLocation(program, "u_line_px"), kRoleCount, line.data());
+    const GLint point_loc = glGetUniformLocation(program, "u_point_px");
+    if (point_loc >= 0) glUniform1fv(point_loc, kRoleCount, point.data());
+    const GLint marker_loc = glGetUniformLocation(program, "u_marker");
+    if (marker_loc >= 0) glUniform1iv(marker_loc, kRoleCount, marker.data());
+    const GLint bg_loc = glGetUniformLocation(program, "u_background");
+    const Rgba& bg = palette.background;
+    if (bg_loc >= 0) glUniform4f(bg_loc, bg.r, bg.g, bg.b, bg.a);
+  }
+}
+
+void Renderer::draw_fill(FillLayer& layer) {
+  if (layer.data.empty()) return;
+  glUseProgram(fill_program_);
+  glBindVertexArray(layer.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(layer.data.size() * sizeof(FillVertex)),
+               layer.data.data(), GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.data.size()));
+  ++stats_.draw_calls;
+}
+
+void Renderer::draw_shapes(ShapeLayer& layer) {
+  if (layer.data.empty()) return;
+  glUseProgram(sdf_program_);
+  glBindVertexArray(layer.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
+  glBufferData(GL_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(layer.data.size() * sizeof(ShapeInstance)),
+               layer.data.data(), GL_STREAM_DRAW);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(layer.data.size()));
+  stats_.instances += layer.data.size();
+  ++stats_.draw_calls;
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
+  stats_ = {};
+  const PixelMap map(camera);
+  for (FillLayer* l : {&triangles_, &quads_, &labels_}) l->data.clear();
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
+
+  triangles_.data.reserve(3 * scene.triangles.size());
+  for (const SceneTriangle& t : scene.triangles) {
+    const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
+    if (map.outside(px, 3, kCullPad)) continue;
+    push_fill_triangle(triangles_.data, px[0], px[1], px[2], pack(t.role, 0));
+  }
+  quads_.data.reserve(6 * scene.quads.size());
+  for (const SceneQuad& q : scene.quads) {
+    Vec2 px[4] = {map(q.v[0]), map(q.v[1]), map(q.v[2]), map(q.v[3])};
+    if (map.outside(px, 4, kCullPad)) continue;
+    // Split along the diagonal that separates the other two corners (right for non-convex quads
+    // too) and hide that diagonal: the edge opposite corner 1 of the first triangle and
+    // opposite corner 2 of the second.
+    const Vec2 d02 = px[2] - px[0];
+    const bool use02 = cross(d02, px[1] - px[0]) * cross(d02, px[3] - px[0]) < 0;
+    const int s = use02 ? 0 : 1;
+    const Vec2 a = px[s], b = px[s + 1], c = px[s + 2], d = px[(s + 3) % 4];
+    push_fill_triangle(quads_.data, a, b, c, pack(q.role, kHideEdge1));
+    push_fill_triangle(quads_.data, a, c, d, pack(q.role, kHideEdge2));
+  }
+  stats_.triangles = triangles_.data.size() / 3 + quads_.data.size() / 3;
+
+  const double viewport_diag = std::hypot(map.w, map.h);
+  for (const SceneCircle& c : scene.circles) {
+    const Vec2 center = map(c.center);
+    const double r = c.radius * map.ppu;
+    const double dx = std::max({-kCullPad - center.x, 0.0, center.x - map.w - kCullPad});
+    const double dy = std::max({-kCullPad - center.y, 0.0, center.y - map.h - kCullPad});
+    if (std::hypot(dx, dy) > r) continue;  // entirely outside
+    const bool no_fill = palette.style(c.role).fill.a <= 0;
+    const double farthest = std::hypot(std::max(center.x, map.w - center.x),
+                                       std::max(center.y, map.h - center.y));
+    if (no_fill && r > farthest + kCullPad && r > viewport_diag) continue;  // ring is off-screen
+    push_shape(circles_.data, center, center, r, pack(c.role, kCircle));
+  }
+  for (const SceneSegment& s : scene.segments) {
+    Vec2 a = map(s.a), b = map(s.b);
+    if (!clip_segment(a, b, map, kCullPad)) continue;
+    push_shape(segments_.data, a, b, 0, pack(s.role, kCapsule));
+  }
+  for (const SceneArrow& ar : scene.arrows) {
+    const Vec2 px[2] = {map(ar.from), map(ar.to)};
+    if (map.outside(px, 2, kCullPad)) continue;
+    push_shape(arrows_.data, px[0], px[1], 0, pack(ar.role, kArrow));
+  }
+  for (const ScenePoint& p : scene.points) {
+    const Vec2 px = map(p.p);
+    if (map.outside(&px, 1, kCullPad)) continue;
+    push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
+  }
+  // Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp.
+  for (const SceneLabel& l : scene.labels) {
+    const Vec2 px = map(l.p);
+    if (map.outside(&px, 1, kCullPad + 200)) continue;
+    const TextLayout layout = layout_text(l.text, text_height(palette.style(l.role)));
+    push_text(labels_.data, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
+              static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role);
+  }
+  if (options_.draw_title && !scene.title.empty()) {
+    const TextLayout layout = layout_text(scene.title, text_height(palette.style(Role::Label)));
+    push_text(labels_.data, layout, 10.0f, 10.0f, Role::Label);
+  }
+  stats_.glyph_rects = labels_.data.size() / 12;
+
+  glViewport(0, 0, camera.width, camera.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (options_.clear) {
+    const Rgba& bg = palette.background;
+    glClearColor(bg.r, bg.g, bg.b, bg.a);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  set_uniforms(palette, camera);
+  draw_fill(triangles_);
+  draw_fill(quads_);
+  draw_shapes(circles_);
+  draw_shapes(segments_);
+  draw_shapes(arrows_);
+  draw_shapes(points_);
+  draw_fill(labels_);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));
+    throw std::runtime_error(std::string("OpenGL error ") + code + " while drawing the scene");
+  }
+}
+
+}  // namespace hymesh::render

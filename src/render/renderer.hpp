@@ -1,0 +1,76 @@
+// The GL 3.3 core renderer: draws a Scene through a Camera with a Palette into the currently
+// bound framebuffer (camera.width x camera.height). It never creates a context: the headless
+// OSMesa context and the GLFW viewer both make theirs current and call draw().
+// World coordinates are transformed to pixels on the CPU in double (relative to the camera
+// centre) before they become floats, so deep zooms show no jitter. Every layer is one buffer and
+// one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
+// draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
+// shaded by signed distance (analytic anti-aliasing, real pixel widths); labels as stroke-font
+// rectangles on a background halo. No paper equation: presentation only.
+#pragma once
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hymesh::render {
+
+// The shader sources embedded by cmake/embed_shaders.cmake, looked up by file name
+// ("fill.vert"); throws std::runtime_error naming the missing file.
+std::string_view embedded_shader(std::string_view file_name);
+
+struct RenderOptions {
+  bool clear = true;       // fill the framebuffer with the palette background first
+  bool draw_title = true;  // the scene title as text at the top-left corner
+};
+
+// What the last draw() sent to GL (after culling to the viewport).
+struct DrawStats {
+  std::size_t triangles = 0;  // fill triangles, quads counted as two
+  std::size_t instances = 0;  // circles + segments + arrows + points
+  std::size_t glyph_rects = 0;
+  int draw_calls = 0;
+};
+
+class Renderer {
+ public:
+  // Needs a current GL 3.3 core context; compiles the shader programs (std::runtime_error with
+  // the shader name and the compiler log if one fails).
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void draw(const Scene& scene, const Camera& camera, const Palette& palette);
+  void set_options(const RenderOptions& options) { options_ = options; }
+  const RenderOptions& options() const { return options_; }
+  const DrawStats& last_stats() const { return stats_; }
+
+  struct FillVertex {
+    float x, y;             // pixels, y down
+    std::uint32_t packed;   // role | flags << 8
+  };
+  struct ShapeInstance {
+    float x0, y0, x1, y1;   // pixels, y down
+    float radius;           // circle radius in pixels
+    std::uint32_t packed;   // role | kind << 8
+  };
+
+ private:
+  struct FillLayer { unsigned vao = 0, vbo = 0; std::vector<FillVertex> data; };
+  struct ShapeLayer { unsigned vao = 0, vbo = 0; std::vector<ShapeInstance> data; };
+  void set_uniforms(const Palette& palette, const Camera& camera);
+  void draw_fill(FillLayer& layer);
+  void draw_shapes(ShapeLayer& layer);
+
+  unsigned fill_program_ = 0, sdf_program_ = 0;
+  FillLayer triangles_, quads_, labels_;
+  ShapeLayer circles_, segments_, arrows_, points_;
+  RenderOptions options_;
+  DrawStats stats_;
+};
+
+}  // namespace hymesh::render

@@ -1,0 +1,3 @@
+// The one Catch2 v2 main for every test executable (compiled once, linked by all).
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
