@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 void run(const char* name, const std::vector<Vec2>& pts) {
+  const std::clock_t cpu0 = std::clock();
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<int> order = brio_order(pts, 1);
   const double t_order = seconds_since(t0);
@@ -30,9 +32,11 @@ void run(const char* name, const std::vector<Vec2>& pts) {
   dt.insert_all(order);
   const double t_insert = seconds_since(t1);
   const double total = t_order + t_insert;
-  std::printf("%-22s n=%zu  order %.3f s  insert %.3f s  total %.3f s  %.0f points/s  triangles %d\n",
-              name, pts.size(), t_order, t_insert, total, static_cast<double>(pts.size()) / total,
-              dt.triangle_count());
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  std::printf("%-20s n=%zu  order %.3f s  insert %.3f s  total %.3f s wall (%.3f s cpu)  "
+              "%.0f points/s wall, %.0f points/s cpu  triangles %d\n",
+              name, pts.size(), t_order, t_insert, total, cpu, static_cast<double>(pts.size()) / total,
+              static_cast<double>(pts.size()) / cpu, dt.triangle_count());
 }
 
 }  // namespace

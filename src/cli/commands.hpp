@@ -43,5 +43,6 @@ int cmd_check(const std::vector<std::string>& args);
 int cmd_steps(const std::vector<std::string>& args);
 int cmd_render(const std::vector<std::string>& args);
 int cmd_figures(const std::vector<std::string>& args);
+int cmd_mesh(const std::vector<std::string>& args);
 
 }  // namespace hymesh

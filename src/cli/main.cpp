@@ -24,6 +24,7 @@ static const char* kUsage =
     "  check DOMAIN.json        validate a domain file and print a summary\n"
     "  steps DOMAIN.json        print one narration line per step of the pipeline\n"
     "  render DOMAIN.json -o OUT.png|OUT.svg   draw the pipeline state after some steps\n"
+    "  mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg   run the pipeline, write the mesh\n"
     "  figures [--out DIR]      regenerate the figures of screenshots/\n"
     "\n"
     "  hymesh <command> --help  options of a command\n"

@@ -187,6 +187,19 @@ void push_text(std::vector<Renderer::FillVertex>& out, const TextLayout& layout,
     push_rect(out, x + r.x0, y + r.y0, x + r.x1, y + r.y1, pack(role, kSolidStroke));
 }
 
+// Reallocates the bound buffer only when it must grow: a fresh 36 MB store every frame for a
+// million triangles costs more in page faults than the copy itself.
+template <class T>
+void upload(const std::vector<T>& data, std::size_t& capacity) {
+  const std::size_t bytes = data.size() * sizeof(T);
+  if (bytes > capacity) {
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data.data(), GL_DYNAMIC_DRAW);
+    capacity = bytes;
+  } else {
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data.data());
+  }
+}
+
 void setup_fill_vao(unsigned& vao, unsigned& vbo) {
   glGenVertexArrays(1, &vao);
   glGenBuffers(1, &vbo);
@@ -288,8 +301,7 @@ void Renderer::draw_fill(FillLayer& layer) {
   glUseProgram(fill_program_);
   glBindVertexArray(layer.vao);
   glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(layer.data.size() * sizeof(FillVertex)),
-               layer.data.data(), GL_STREAM_DRAW);
+  upload(layer.data, layer.capacity);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.data.size()));
   ++stats_.draw_calls;
 }
@@ -299,9 +311,7 @@ void Renderer::draw_shapes(ShapeLayer& layer) {
   glUseProgram(sdf_program_);
   glBindVertexArray(layer.vao);
   glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
-  glBufferData(GL_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(layer.data.size() * sizeof(ShapeInstance)),
-               layer.data.data(), GL_STREAM_DRAW);
+  upload(layer.data, layer.capacity);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(layer.data.size()));
   stats_.instances += layer.data.size();
   ++stats_.draw_calls;

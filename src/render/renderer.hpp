@@ -60,8 +60,8 @@ class Renderer {
   };
 
  private:
-  struct FillLayer { unsigned vao = 0, vbo = 0; std::vector<FillVertex> data; };
-  struct ShapeLayer { unsigned vao = 0, vbo = 0; std::vector<ShapeInstance> data; };
+  struct FillLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FillVertex> data; };
+  struct ShapeLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<ShapeInstance> data; };
   void set_uniforms(const Palette& palette, const Camera& camera);
   void draw_fill(FillLayer& layer);
   void draw_shapes(ShapeLayer& layer);

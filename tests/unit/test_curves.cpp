@@ -307,11 +307,19 @@ TEST_CASE("reversed curves run backwards", "[geometry][curves]") {
       interpolate_closed_bspline(wobbly_points(9, 0.3), 3),
       interpolate_closed_bspline(wobbly_points(9, 0.3), 2),
   };
-  for (const Curve& c : curves) {
+  for (size_t ci = 0; ci < curves.size(); ++ci) {
+    CAPTURE(ci);
+    const Curve& c = curves[ci];
     const Curve r = reversed(c);
     REQUIRE(r.index() == c.index());
-    REQUIRE(start_point(r) == end_point(c));
-    REQUIRE(end_point(r) == start_point(c));
+    const bool periodic = std::holds_alternative<BSpline>(c) && std::get<BSpline>(c).periodic;
+    if (periodic) {  // the seam point is computed from the other side of the knot vector
+      REQUIRE(dist(start_point(r), end_point(c)) < 1e-12);
+      REQUIRE(dist(end_point(r), start_point(c)) < 1e-12);
+    } else {
+      REQUIRE(start_point(r) == end_point(c));
+      REQUIRE(end_point(r) == start_point(c));
+    }
     for (int i = 0; i <= 50; ++i) {
       const double t = i / 50.0;
       REQUIRE(dist(evaluate(r, t), evaluate(c, 1 - t)) < 1e-12);
@@ -333,22 +341,30 @@ TEST_CASE("closest point agrees with brute force", "[geometry][curves]") {
       interpolate_closed_bspline(wobbly_points(15, 0.2), 3),
   };
   Lcg rng{42};
-  for (const Curve& c : curves) {
+  for (size_t ci = 0; ci < curves.size(); ++ci) {
+    CAPTURE(ci);
+    const Curve& c = curves[ci];
     const BBox box = bounding_box(c).inflated(1.0);
     const int samples = 20000;
     std::vector<Vec2> dense(samples + 1);
     for (int i = 0; i <= samples; ++i) dense[static_cast<size_t>(i)] = evaluate(c, static_cast<double>(i) / samples);
     for (int k = 0; k < 60; ++k) {
       const Vec2 p{rng.range(box.lo.x, box.hi.x), rng.range(box.lo.y, box.hi.y)};
-      double brute = INFINITY;
-      for (Vec2 q : dense) brute = std::min(brute, dist(p, q));
+      // Brute force: the best of the dense samples, then a fine scan of its two neighbours.
+      size_t best = 0;
+      for (size_t i = 0; i < dense.size(); ++i)
+        if (dist(p, dense[i]) < dist(p, dense[best])) best = i;
+      const double lo = static_cast<double>(best == 0 ? 0 : best - 1) / samples;
+      const double hi = static_cast<double>(std::min<size_t>(best + 1, samples)) / samples;
+      double brute = dist(p, dense[best]);
+      for (int i = 0; i <= 4000; ++i) brute = std::min(brute, dist(p, evaluate(c, lo + (hi - lo) * i / 4000)));
       const ClosestPoint cp = closest_point(c, p);
       REQUIRE(cp.t >= 0.0);
       REQUIRE(cp.t <= 1.0);
       REQUIRE(dist(cp.point, evaluate(c, cp.t)) < 1e-14);
       REQUIRE(cp.distance == Approx(dist(p, cp.point)).epsilon(1e-15));
       REQUIRE(cp.distance <= brute + 1e-12);
-      REQUIRE(cp.distance >= brute - 1e-5);
+      REQUIRE(cp.distance >= brute - 1e-9);
     }
   }
   // A point on the curve is its own closest point.

@@ -294,6 +294,19 @@ TEST_CASE("constrained edge recovery across a dense random cloud", "[delaunay]")
   REQUIRE(dt.check_topology().empty());
   CHECK(dt.is_locally_delaunay(true));
   CHECK_FALSE(dt.is_locally_delaunay(false));
+
+  // Insertion into the constrained Delaunay triangulation keeps it one (cavities stop at the
+  // constraint), including points near the constrained segment.
+  TestRng rng{23};
+  for (int i = 0; i < 1500; ++i) {
+    const double t = rng.uniform();
+    const Vec2 on_line = pts[6000] + t * (pts[6001] - pts[6000]);
+    const Vec2 p = i % 3 == 0 ? on_line + Vec2{1e-9 * (rng.uniform() - 0.5), 0} : Vec2{rng.uniform(), rng.uniform()};
+    REQUIRE(dt.insert(dt.add_point(p)).status == InsertStatus::Inserted);
+  }
+  INFO(dt.check_topology());
+  REQUIRE(dt.check_topology().empty());
+  CHECK(dt.is_locally_delaunay(true));
 }
 
 TEST_CASE("a vertex on the segment is reported, then both halves recover", "[delaunay]") {
@@ -366,19 +379,35 @@ TEST_CASE("remove_outside leaves exactly a square with a square hole", "[delauna
   CHECK_THROWS(dt.insert(0));
 }
 
-TEST_CASE("hole seeds remove the region they are in", "[delaunay]") {
+TEST_CASE("loop orientation decides what is outside; seeds remove more", "[delaunay]") {
   std::vector<Vec2> pts{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.4, 0.4}, {0.6, 0.4}, {0.5, 0.6}};
   for (const Vec2& p : random_points(200, 4, 0.02, 0.98)) pts.push_back(p);
-  Triangulation dt = triangulate(pts);
-  for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 4}})
-    REQUIRE(dt.recover_edge(a, b).status == RecoverStatus::Recovered);
-  // The small triangle 4-5-6 is counter-clockwise, so only a seed marks it as a hole.
-  Triangulation without_seed = dt;
-  without_seed.remove_outside();
-  CHECK(std::abs(triangles_area(without_seed) - 1.0) <= 1e-12);
-  dt.remove_outside({Vec2{0.5, 0.47}});
-  CHECK(std::abs(triangles_area(dt) - (1.0 - 0.5 * 0.2 * 0.2)) <= 1e-12);
-  CHECK(dt.check_topology().empty());
+  const Triangulation base = triangulate(pts);
+  const double small = 0.5 * 0.2 * 0.2;
+  auto with_loops = [&](bool inner_clockwise) {
+    Triangulation dt = base;
+    for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {2, 3}, {3, 0}})
+      REQUIRE(dt.recover_edge(a, b).status == RecoverStatus::Recovered);
+    for (auto [a, b] : {std::pair{4, 5}, {5, 6}, {6, 4}}) {
+      const RecoverResult r = inner_clockwise ? dt.recover_edge(b, a) : dt.recover_edge(a, b);
+      REQUIRE(r.status == RecoverStatus::Recovered);
+    }
+    return dt;
+  };
+  Triangulation hole = with_loops(true);  // clockwise inner loop: a hole
+  hole.remove_outside();
+  CHECK(std::abs(triangles_area(hole) - (1.0 - small)) <= 1e-12);
+  CHECK(hole.check_topology().empty());
+  Triangulation island = with_loops(false);  // counter-clockwise: the annulus is outside it
+  island.remove_outside();
+  CHECK(std::abs(triangles_area(island) - small) <= 1e-12);
+  CHECK(island.check_topology().empty());
+  Triangulation seeded = with_loops(true);
+  seeded.remove_outside({Vec2{0.1, 0.9}});  // a seed in the annulus removes it too
+  CHECK(seeded.triangle_count() == 0);
+  Triangulation seeded_island = with_loops(false);
+  seeded_island.remove_outside({Vec2{0.5, 0.47}});
+  CHECK(seeded_island.triangle_count() == 0);
 }
 
 TEST_CASE("same input gives identical triangles; copies continue identically", "[delaunay]") {

@@ -114,10 +114,12 @@ BigInt to_big(double x) {
   REQUIRE(shift >= 0);
   std::vector<uint32_t> mag(static_cast<size_t>(shift / 32) + 3, 0);
   const int word = shift / 32, bit = shift % 32;
-  const unsigned __int128 shifted = static_cast<unsigned __int128>(mantissa) << bit;
-  mag[static_cast<size_t>(word)] = static_cast<uint32_t>(shifted);
-  mag[static_cast<size_t>(word) + 1] = static_cast<uint32_t>(shifted >> 32);
-  mag[static_cast<size_t>(word) + 2] = static_cast<uint32_t>(shifted >> 64);
+  const uint64_t limbs[2] = {mantissa & 0xffffffffu, mantissa >> 32};
+  for (size_t k = 0; k < 2; ++k) {
+    const uint64_t part = limbs[k] << bit;  // < 2^63: a 32-bit limb shifted by < 32 bits
+    mag[static_cast<size_t>(word) + k] |= static_cast<uint32_t>(part);
+    mag[static_cast<size_t>(word) + k + 1] |= static_cast<uint32_t>(part >> 32);
+  }
   BigInt::trim(mag);
   r.mag = mag;
   r.sign = x > 0 ? 1 : -1;
@@ -178,16 +180,22 @@ void check_orient_identities(Vec2 a, Vec2 b, Vec2 c) {
 }  // namespace
 
 TEST_CASE("reference big integers agree with machine integers", "[geometry][predicates]") {
-  // Guards the reference itself: small cases against __int128.
+  // Guards the reference itself: cases that fit in 64-bit integers, including exact ties.
   SplitMix rng{7};
-  for (int i = 0; i < 200; ++i) {
-    const int64_t x = static_cast<int64_t>(rng.next() >> 12) - (int64_t{1} << 51);
-    const int64_t y = static_cast<int64_t>(rng.next() >> 12) - (int64_t{1} << 51);
-    const __int128 prod = static_cast<__int128>(x) * y - static_cast<__int128>(y) * 3;
+  for (int i = 0; i < 2000; ++i) {
+    const int64_t x = static_cast<int64_t>(rng.next() >> 34) - (int64_t{1} << 29);
+    const int64_t y = static_cast<int64_t>(rng.next() >> 34) - (int64_t{1} << 29);
+    const int64_t z = i % 3 == 0 ? x : static_cast<int64_t>(rng.next() >> 34) - (int64_t{1} << 29);
+    const int64_t diff = x * y - y * z;
     const BigInt big = to_big(static_cast<double>(x)) * to_big(static_cast<double>(y)) -
-                       to_big(static_cast<double>(y)) * to_big(3.0);
-    REQUIRE(big.sign == (prod > 0) - (prod < 0));
+                       to_big(static_cast<double>(y)) * to_big(static_cast<double>(z));
+    REQUIRE(big.sign == (diff > 0) - (diff < 0));
+    const BigInt sum = to_big(static_cast<double>(x)) + to_big(static_cast<double>(z));
+    REQUIRE(sum.sign == (x + z > 0) - (x + z < 0));
   }
+  // Fractions: 0.75 * 2^-3 - 3 * 2^-5 == 0.
+  REQUIRE((to_big(0.75) * to_big(0x1p-3) - to_big(3.0) * to_big(0x1p-5)).sign == 0);
+  REQUIRE((to_big(0.75) * to_big(0x1p-3) - to_big(3.0) * to_big(0x1p-6)).sign == 1);
 }
 
 TEST_CASE("orient2d basic signs and exact zeros", "[geometry][predicates]") {

@@ -175,7 +175,8 @@ TEST_CASE("Concentric circles: nodes on r = 1 + j/k at the inner angles", "[stru
     CHECK(find_folded_cells(grid).empty());
     const auto q = grid_quality(grid);
     CHECK(q.scaled_jacobian.min > 0.99);
-    CHECK(q.skewness.max < 0.01);
+    // Ring cells are isosceles trapezoids: angles 90 +- 180/n degrees.
+    CHECK(q.skewness.max == Approx(2.0 / n).epsilon(1e-6));
     CHECK(q.growth_ratio.min == Approx(1.0).margin(1e-9));
     CHECK(q.growth_ratio.max == Approx(1.0).margin(1e-9));
     CHECK(q.scaled_jacobian.count == n * k);
@@ -312,6 +313,13 @@ TEST_CASE("Correspondence: rotation to the nearest point and reversal", "[struct
     CHECK(same_bits(c.outer[static_cast<size_t>(k)],
                     outer[static_cast<size_t>((c.start_index - k + n) % n)]));
 
+  // Used as they come, the opposite loops fold the ring; matched, they do not.
+  LayerSpec spec;
+  spec.layers = 3;
+  const auto v = layer_params(spec, 1.0);
+  CHECK(!find_folded_cells(build_grid(RingMap(inner, outer), v)).empty());
+  CHECK(find_folded_cells(build_grid(RingMap(inner, c.outer), v)).empty());
+
   const auto same_way = match_outer_to_inner(inner, circle(2.0, n, true, 0.4));
   CHECK(!same_way.reversed);
   CHECK(same_way.start_index == 19);  // angle 0.4 + 19 * 2pi/20 is closest to 0
@@ -336,19 +344,22 @@ TEST_CASE("Offset loop around a sharp trailing edge stays simple", "[structured]
         CHECK(off.ok());
         CHECK((signed_area(off.points) < 0) == cw);
         CHECK(std::abs(signed_area(off.points)) > std::abs(signed_area(inner)));
-        for (const Vec2& p : off.points) {
-          const double e = nearest_distance(inner, p);
+        for (size_t i = 0; i < inner.size(); ++i) {
+          CHECK(dist(off.points[i], inner[i]) == Approx(d).epsilon(1e-12));
+          const double e = nearest_distance(inner, off.points[i]);
           CHECK(e > 0.5 * d);
-          CHECK(e < 1.05 * d);
+          CHECK(e <= d * (1 + 1e-12));
         }
         CHECK(off.points[0].x > 1.0);  // the trailing-edge point moves downstream
       }
     }
     // The offset serves as the outer loop of a ring without folds.
     const auto off = offset_loop(inner, 0.1, 5);
-    const auto c = match_outer_to_inner(inner, off.points);
+    // Point for point, the offset corresponds to the inner loop: start explicitly at 0 (round a
+    // trailing edge the smoothed cap puts several offset points at about the same distance
+    // from P_0, so "nearest" is not the rule to use here).
+    const auto c = match_outer_to_inner(inner, off.points, 0);
     CHECK(!c.reversed);
-    CHECK(c.start_index == 0);
     LayerSpec spec;
     spec.kind = LayerKind::Geometric;
     spec.layers = 8;
@@ -356,6 +367,7 @@ TEST_CASE("Offset loop around a sharp trailing edge stays simple", "[structured]
     const RingMap map(inner, c.outer);
     const auto grid = build_grid(map, column_layer_params(map, spec));
     CHECK(find_folded_cells(grid).empty());
+    CHECK(grid_quality(grid).scaled_jacobian.min > 0.0);
   }
 }
 

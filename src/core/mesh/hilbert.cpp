@@ -50,11 +50,7 @@ struct SplitMix64 {
   uint64_t below(uint64_t bound) { return next() % bound; }
 };
 
-}  // namespace
-
-void hilbert_sort(const std::vector<Vec2>& points, std::vector<int>& indices) {
-  BBox box;
-  for (const Vec2& p : points) box.add(p);
+void sort_in_box(const std::vector<Vec2>& points, const BBox& box, std::vector<int>& indices) {
   const Vec2 extent = box.size();
   std::vector<std::pair<uint64_t, int>> keyed;
   keyed.reserve(indices.size());
@@ -66,6 +62,18 @@ void hilbert_sort(const std::vector<Vec2>& points, std::vector<int>& indices) {
   }
   std::sort(keyed.begin(), keyed.end());
   for (size_t k = 0; k < keyed.size(); ++k) indices[k] = keyed[k].second;
+}
+
+BBox bounding_box(const std::vector<Vec2>& points) {
+  BBox box;
+  for (const Vec2& p : points) box.add(p);
+  return box;
+}
+
+}  // namespace
+
+void hilbert_sort(const std::vector<Vec2>& points, std::vector<int>& indices) {
+  sort_in_box(points, bounding_box(points), indices);
 }
 
 std::vector<int> hilbert_order(const std::vector<Vec2>& points) {
@@ -94,11 +102,12 @@ std::vector<int> brio_order(const std::vector<Vec2>& points, uint64_t seed) {
   starts.push_back(0);
   std::reverse(starts.begin(), starts.end());
   starts.push_back(n);
+  const BBox box = bounding_box(points);
   std::vector<int> round;
   for (size_t r = 0; r + 1 < starts.size(); ++r) {
     round.assign(order.begin() + static_cast<std::ptrdiff_t>(starts[r]),
                  order.begin() + static_cast<std::ptrdiff_t>(starts[r + 1]));
-    hilbert_sort(points, round);
+    sort_in_box(points, box, round);
     std::copy(round.begin(), round.end(), order.begin() + static_cast<std::ptrdiff_t>(starts[r]));
   }
   return order;

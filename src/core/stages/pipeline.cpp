@@ -4,6 +4,7 @@
 // while seeking anywhere costs at most one interval of replayed steps.
 #include "stages/pipeline.hpp"
 #include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
 #include <cstdio>
 #include <cstring>
 
@@ -21,6 +22,8 @@ const std::vector<StageKind>& stage_kinds() {
   static const std::vector<StageKind> kinds = {
       {"sample", "Sample boundary",
        [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<SampleBoundaryStage>(s); }},
+      {"structured", "Structured zones H(u,v)",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<StructuredZonesStage>(s); }},
   };
   return kinds;
 }
@@ -66,7 +69,12 @@ bool Pipeline::step() {
   ++step_;
   StageInfo& inf = info_[size_t(stage_index_)];
   ++inf.steps;
-  if (state_.options.narrate) narration_ = current_->narration();
+  if (state_.options.narrate || !state_.error.empty()) narration_ = current_->narration();
+  if (!state_.error.empty()) {  // the stage cannot go on: stop here, keep its drawing
+    last_finished_ = std::move(current_);
+    maybe_checkpoint();
+    return true;
+  }
   if (current_->done()) {
     inf.finished = true;
     last_finished_ = std::move(current_);
@@ -150,15 +158,31 @@ static void put(std::string& out, double v) {
 std::string fingerprint(const PipelineState& s) {
   std::string out;
   for (size_t l = 0; l < s.samples.size(); ++l) {
-    out += "L" + std::to_string(l) + ":";
+    out += 'L';
+    out += std::to_string(l);
+    out += ':';
     const LoopSamples& ls = s.samples[l];
     for (size_t i = 0; i < ls.points.size(); ++i) {
       put(out, ls.points[i].x), put(out, ls.points[i].y), put(out, ls.point_t[i]);
-      out += std::to_string(ls.point_curve[i]) + (ls.is_corner[i] ? "c" : "i");
+      out += std::to_string(ls.point_curve[i]);
+      out += ls.is_corner[i] ? 'c' : 'i';
     }
-    for (int e : ls.edge_curve) out += std::to_string(e) + ",";
+    for (int e : ls.edge_curve) {
+      out += std::to_string(e);
+      out += ',';
+    }
     out += "\n";
   }
+  for (const RingZone& r : s.rings) {
+    out += 'R';
+    out += std::to_string(r.zone);
+    out += ':';
+    out += std::to_string(r.mapped);
+    out += ':';
+    for (Vec2 p : r.grid.nodes) put(out, p.x), put(out, p.y);
+    out += "\n";
+  }
+  out += s.error;
   return out;
 }
 

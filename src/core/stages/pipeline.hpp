@@ -30,6 +30,8 @@ class Pipeline {
   static const std::vector<std::string>& stage_names();
 
   bool finished() const { return current_ == nullptr; }
+  // A stage stopped with an error (state().error says why); finished() is then true as well.
+  bool failed() const { return !state_.error.empty(); }
   std::uint64_t step_count() const { return step_; }
   bool step();                       // one step; false when already finished
   std::uint64_t run_to_end();        // returns steps taken

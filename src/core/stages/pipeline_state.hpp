@@ -4,6 +4,7 @@
 // (the domain is shared read-only).
 #pragma once
 #include "domain/domain.hpp"
+#include "stages/structured_map.hpp"
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,10 +26,28 @@ struct PipelineOptions {
   bool narrate = true;  // batch mode sets false: no narration strings are built
 };
 
+// One structured ring (paper §3.1) as it is being built: the map, the layer parameters per
+// column, and the grid whose nodes are filled one step at a time.
+struct RingZone {
+  int zone = -1;                  // index into Domain::zones
+  RingMap map;
+  Correspondence correspondence;  // how the outer loop was matched to the inner one
+  std::vector<std::vector<double>> v;  // v[i][j]: layer parameters of column i
+  StructuredGrid grid;            // nodes (i, j) at j * ni + i; valid for the first `mapped`
+  std::size_t mapped = 0;         // nodes mapped so far (row by row)
+  bool checked = false;           // fold and overlap checks done
+  bool outer_is_domain_boundary = false;  // pure structured mode: the outer row is the outer loop
+  std::vector<FoldedCell> folded;
+  GridQuality quality;
+};
+
 struct PipelineState {
   std::shared_ptr<const Domain> domain;
   PipelineOptions options;
   std::vector<LoopSamples> samples;  // one per domain loop, same order
+  std::vector<RingZone> rings;       // one per Domain::zones entry, once started
+  std::vector<std::string> warnings; // found while running (e.g. a ring's outer loop reversed)
+  std::string error;                 // set by a stage that cannot go on; the pipeline stops there
 };
 
 // Exact, byte-level fingerprint of everything produced so far (hex of the doubles), for the

@@ -534,11 +534,20 @@ OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoo
     }
     out.points[i] = inner[i] + (distance / len) * nrm;
   }
+  // Each pass: a Laplacian (Jacobi) step on the offset curve, then every point is put back at
+  // `distance` from its inner point along the smoothed direction. Plain Laplacian passes pull a
+  // lone trailing-edge point, which spans a gap much wider than its fine-spaced neighbours, deep
+  // towards the profile (to about a quarter of the distance after 5 passes on a cosine-spaced
+  // NACA0012); restoring the distance turns the passes into smoothing of the direction field,
+  // which fans the directions round the sharp edge into a rounded cap at full distance.
   std::vector<Vec2> next(n);
   for (int pass = 0; pass < smoothing_passes; ++pass) {
     for (size_t i = 0; i < n; ++i) {
       const Vec2 mean = 0.5 * (out.points[(i + n - 1) % n] + out.points[(i + 1) % n]);
-      next[i] = out.points[i] + 0.5 * (mean - out.points[i]);
+      const Vec2 moved = out.points[i] + 0.5 * (mean - out.points[i]);
+      const Vec2 dir = moved - inner[i];
+      const double len = norm(dir);
+      next[i] = len > 0.0 ? inner[i] + (distance / len) * dir : out.points[i];
     }
     out.points.swap(next);
   }

@@ -88,7 +88,9 @@ struct Correspondence {
 // Makes u = 0 face u = 0: checks the orientations (signed areas); when they differ, the outer
 // list is reversed (keeping the start point first) and `reversed` is set so the caller can warn.
 // Q_0 is the given outer_start (an index into `outer` as given) or else the outer point nearest
-// to P_0 (the trailing edge of an airfoil; ties go to the lowest index).
+// to P_0 (the trailing edge of an airfoil; ties go to the lowest index). For a loop made by
+// offset_loop pass outer_start = 0: it corresponds point for point, and the rounded cap round
+// a sharp trailing edge holds several points at nearly the same distance from P_0.
 Correspondence match_outer_to_inner(const std::vector<Vec2>& inner, const std::vector<Vec2>& outer,
                                     std::optional<int> outer_start = std::nullopt);
 
@@ -198,10 +200,11 @@ struct OffsetLoop {
 // Each inner point moved by `distance` along its averaged unit normal (the mean of the unit
 // normals of its two edges), outwards: away from the region the inner loop encloses, whichever
 // way round it runs, since the ring lies outside the inner profile. Then `smoothing_passes`
-// Laplacian passes (Jacobi, p += 0.5 (mean of neighbours - p)) round off the corner a sharp
-// trailing edge leaves; they shrink the loop slightly (by about the local curvature times the
-// square of the spacing per pass). The result is checked for self-intersection and for crossing
-// the inner loop, and both are reported, not repaired.
+// Laplacian passes (Jacobi, q += 0.5 (mean of neighbours - q)), each followed by putting q_i
+// back at `distance` from P_i along its smoothed direction: this rounds off the corner a sharp
+// trailing edge leaves without pulling the loop in (every |Q_i - P_i| stays `distance`). The
+// result is checked for self-intersection and for crossing the inner loop; both are reported,
+// not repaired.
 OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoothing_passes);
 
 }  // namespace hymesh

@@ -1,0 +1,77 @@
+// `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
+// (.msh, .vtu or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
+#include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
+#include "io/mesh_writers.hpp"
+#include "stages/assemble.hpp"
+#include "stages/pipeline.hpp"
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+namespace hymesh {
+
+int cmd_mesh(const std::vector<std::string>& argv) {
+  Args args(argv, {"-o", "--stats"}, {"--help"}, {"--set"});
+  if (args.flag("--help")) {
+    std::puts("usage: hymesh mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg [--stats FILE|-] [--set PATH=VALUE ...]\n"
+              "Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical\n"
+              "group per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.\n"
+              "--stats writes JSON: nodes, quads, triangles, min_scaled_jacobian, max_aspect_ratio,\n"
+              "conforming, and per stage its steps and seconds.\n"
+              "Note: the unstructured zone (triangles) is not implemented yet: the mesh holds the\n"
+              "structured rings only, and hymesh says so.");
+    return 0;
+  }
+  std::string file = args.one_positional("DOMAIN.json");
+  auto out = args.value("-o");
+  if (!out) throw UsageError("missing -o OUT.msh|OUT.vtu|OUT.svg");
+  std::string ext = std::filesystem::path(*out).extension().string();
+  if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + *out + "'");
+  auto d = load_domain(file, args.values("--set"));
+
+  Pipeline p(d, PipelineOptions{false});
+  nlohmann::json stages = nlohmann::json::array();
+  const bool show_progress = ::isatty(2);
+  for (const std::string& name : Pipeline::stage_names()) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::uint64_t s0 = p.step_count();
+    p.run_to_stage_end(name);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stages.push_back({{"name", name}, {"steps", p.step_count() - s0}, {"seconds", secs}});
+    if (show_progress) std::fprintf(stderr, "hymesh: %-12s %10llu steps %8.3f s\n", name.c_str(),
+                                    static_cast<unsigned long long>(p.step_count() - s0), secs);
+    if (p.failed()) break;
+  }
+  for (const std::string& w : p.state().warnings) std::fprintf(stderr, "hymesh: warning: %s\n", w.c_str());
+  if (p.failed()) throw InputError(p.state().error);
+  if (d->zones.empty())
+    throw InputError(file + ": zones: the domain has no structured zone, and the unstructured zone (triangles) "
+                     "is not implemented yet: nothing to mesh");
+  std::fprintf(stderr, "hymesh: note: the unstructured zone (triangles) is not implemented yet; the mesh holds "
+                       "the structured rings only\n");
+  HybridMesh m = assemble_mesh(p.state());
+  MeshStats s = mesh_stats(m);
+  if (!s.conforming) throw std::runtime_error("internal error: the assembled mesh is not valid: " + s.problem);
+  write_mesh_file(m, *out);
+  if (auto st = args.value("--stats")) {
+    nlohmann::json j = {{"nodes", s.nodes},
+                        {"quads", s.quads},
+                        {"triangles", s.triangles},
+                        {"min_scaled_jacobian", s.min_scaled_jacobian},
+                        {"max_aspect_ratio", s.max_aspect_ratio},
+                        {"max_skewness", s.max_skewness},
+                        {"conforming", s.conforming},
+                        {"area", mesh_area(m)},
+                        {"stages", stages}};
+    std::string text = j.dump(2) + "\n";
+    if (*st == "-") std::fputs(text.c_str(), stdout);
+    else write_file_atomically(*st, text);
+  }
+  return 0;
+}
+
+}  // namespace hymesh

@@ -1,0 +1,221 @@
+// Structured zones stage (see structured_zones.hpp; paper §3.1, eqs. 1-17 as corrected in
+// NOTES.md: u_i = t_i / m, not t_i / N1).
+#include "stages/structured_zones.hpp"
+#include "geometry/predicates.hpp"
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hymesh {
+
+StructuredZonesStage::StructuredZonesStage(const PipelineState& state) {
+  zone_count_ = state.domain->zones.size();
+  done_ = zone_count_ == 0;
+}
+
+double StructuredZonesStage::progress() const {
+  return zone_count_ == 0 ? 1.0 : double(zone_) / double(zone_count_);
+}
+
+void StructuredZonesStage::step(PipelineState& state) {
+  if (state.rings.size() <= zone_) return set_up_zone(state);
+  RingZone& ring = state.rings[zone_];
+  if (ring.mapped < ring.grid.nodes.size()) return map_node(state);
+  check_zone(state);
+}
+
+static LayerSpec layer_spec(const ZoneSpec& z) {
+  LayerSpec spec;
+  spec.layers = z.layers;
+  spec.kind = z.distribution == "geometric" ? LayerKind::Geometric
+              : z.distribution == "tanh"    ? LayerKind::Tanh
+                                            : LayerKind::Uniform;
+  if (z.first_height > 0) spec.first_height = z.first_height;
+  spec.ratio = z.growth_ratio;
+  spec.tanh_beta = z.tanh_beta;
+  return spec;
+}
+
+void StructuredZonesStage::set_up_zone(PipelineState& state) {
+  const Domain& d = *state.domain;
+  const ZoneSpec& z = d.zones[zone_];
+  auto fail = [&](const std::string& why) {
+    state.error = d.source_file + ": " + z.json_path + ": " + why;
+    narration_ = state.error;
+  };
+  RingZone ring;
+  ring.zone = int(zone_);
+  const Loop& inner_loop = d.loops[size_t(z.inner_loop)];
+  if (inner_loop.kind != LoopKind::Hole) return fail("the inner loop '" + inner_loop.name + "' of a ring must be a hole");
+  const std::vector<Vec2>& inner = state.samples[size_t(z.inner_loop)].points;
+  std::vector<Vec2> outer;
+  std::optional<int> start;
+  if (z.outer_loop >= 0) {
+    const Loop& outer_loop = d.loops[size_t(z.outer_loop)];
+    if (outer_loop.kind == LoopKind::Hole) return fail("the outer loop '" + outer_loop.name + "' of a ring must not be a hole");
+    outer = state.samples[size_t(z.outer_loop)].points;
+    ring.outer_is_domain_boundary = outer_loop.kind == LoopKind::Outer;
+    if (z.outer_start >= 0) {
+      if (size_t(z.outer_start) >= outer.size())
+        return fail("outer_start " + std::to_string(z.outer_start) + " is past the " + std::to_string(outer.size()) +
+                    " points of loop '" + outer_loop.name + "'");
+      start = z.outer_start;
+    }
+  } else {
+    OffsetLoop off = offset_loop(inner, z.offset_distance, 8);
+    if (!off.ok()) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "the loop offset by %g from '%s' %s (segments %d and %d): use a smaller offset",
+                    z.offset_distance, inner_loop.name.c_str(),
+                    off.self_intersection ? "intersects itself" : "crosses the inner loop",
+                    off.self_intersection ? off.self_intersection->segment_a : off.inner_crossing->segment_a,
+                    off.self_intersection ? off.self_intersection->segment_b : off.inner_crossing->segment_b);
+      return fail(buf);
+    }
+    outer = off.points;
+    start = 0;
+  }
+  ring.correspondence = match_outer_to_inner(inner, outer, start);
+  // The domain's outer loop runs counter-clockwise and a hole clockwise by convention: reversing
+  // it then is expected, not worth a warning.
+  if (ring.correspondence.reversed && !ring.outer_is_domain_boundary)
+    state.warnings.push_back(d.source_file + ": " + z.json_path + ": the outer loop ran the other way round from '" +
+                             inner_loop.name + "'; it was reversed so that both run alike");
+  OuterReading reading = z.outer_reading == "control-points" ? OuterReading::ControlPoints : OuterReading::Interpolate;
+  try {
+    ring.map = RingMap(inner, ring.correspondence.outer, reading);
+    ring.v = column_layer_params(ring.map, layer_spec(z));
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what());
+  }
+  ring.grid.ni = ring.map.columns();
+  ring.grid.nk = z.layers;
+  ring.grid.periodic = true;
+  ring.grid.inner_orientation = ring.map.inner_orientation();
+  ring.grid.nodes.assign(size_t(ring.grid.ni) * size_t(z.layers + 1), Vec2{0, 0});
+  if (state.options.narrate) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "zone %zu set up: r'(u) through the %d points of '%s' (m = %.6g), s'(u) %s the %zu points of the "
+                  "outer loop (M = %.6g), Q_0 = outer point %d (%.3g from P_0)%s; %d %s layers",
+                  zone_, ring.grid.ni, inner_loop.name.c_str(), ring.map.inner_length(),
+                  reading == OuterReading::Interpolate ? "interpolating" : "with control points", outer.size(),
+                  ring.map.outer_length(), ring.correspondence.start_index, ring.correspondence.start_distance,
+                  ring.correspondence.reversed ? ", outer loop reversed" : "", z.layers, z.distribution.c_str());
+    narration_ = buf;
+  }
+  state.rings.push_back(std::move(ring));
+}
+
+void StructuredZonesStage::map_node(PipelineState& state) {
+  RingZone& ring = state.rings[zone_];
+  const int ni = ring.grid.ni;
+  const int i = int(ring.mapped % size_t(ni)), j = int(ring.mapped / size_t(ni));
+  double u = ring.map.inner_params()[size_t(i)], v = ring.v[size_t(i)][size_t(j)];
+  // Row 0 is the inner loop's points themselves (H(u_i, 0) = r'(u_i) = P_i, eq. 5): copied, not
+  // recomputed, so the nodes shared with stage 1 are bit-identical.
+  Vec2 p = j == 0 ? ring.map.inner()[size_t(i)] : ring.map.node(i, v);
+  ring.grid.nodes[ring.mapped++] = p;
+  if (state.options.narrate) {
+    Vec2 r = ring.map.r(u), s = ring.map.s(u);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "zone %zu node (i=%d, j=%d): u=%.6f v=%.6f, r'(u)=(%.6g, %.6g), s'(u)=(%.6g, %.6g) -> P_ij=(%.6g, %.6g)",
+                  zone_, i, j, u, v, r.x, r.y, s.x, s.y, p.x, p.y);
+    narration_ = buf;
+  }
+}
+
+void StructuredZonesStage::check_zone(PipelineState& state) {
+  const Domain& d = *state.domain;
+  const ZoneSpec& z = d.zones[zone_];
+  RingZone& ring = state.rings[zone_];
+  ring.checked = true;
+  ring.folded = find_folded_cells(ring.grid);
+  ring.quality = grid_quality(ring.grid);
+  auto fail = [&](const std::string& why) {
+    state.error = d.source_file + ": " + z.json_path + ": " + why;
+    narration_ = state.error;
+  };
+  if (!ring.folded.empty()) {
+    std::string cells;
+    for (size_t c = 0; c < ring.folded.size() && c < 5; ++c)
+      cells += (c ? ", " : "") + std::string("(") + std::to_string(ring.folded[c].i) + ", " + std::to_string(ring.folded[c].j) + ")";
+    if (ring.folded.size() > 5) cells += ", ...";
+    return fail("the structured zone folds: " + std::to_string(ring.folded.size()) + " cell" +
+                (ring.folded.size() == 1 ? "" : "s") + " (i, j) with a non-positive corner Jacobian: " + cells +
+                " (render it to see why: fewer layers, a nearer outer loop, or outer_start)");
+  }
+  // The outer row must not cross another loop or another ring's outer row.
+  std::vector<Vec2> outer_row(ring.grid.nodes.end() - ring.grid.ni, ring.grid.nodes.end());
+  if (!ring.outer_is_domain_boundary) {
+    for (size_t l = 0; l < d.loops.size(); ++l) {
+      if (int(l) == z.inner_loop || int(l) == z.outer_loop) continue;
+      if (auto c = find_loop_crossing(outer_row, state.samples[l].points))
+        return fail("the ring around '" + d.loops[size_t(z.inner_loop)].name + "' crosses loop '" + d.loops[l].name +
+                    "' (" + d.loops[l].json_path + ")");
+    }
+    for (size_t o = 0; o < zone_; ++o) {
+      const RingZone& other = state.rings[o];
+      std::vector<Vec2> other_row(other.grid.nodes.end() - other.grid.ni, other.grid.nodes.end());
+      if (find_loop_crossing(outer_row, other_row))
+        return fail("the ring overlaps the ring of " + d.zones[o].json_path + " (around '" +
+                    d.loops[size_t(d.zones[o].inner_loop)].name + "')");
+    }
+  }
+  if (state.options.narrate) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "zone %zu checked: %d quads, none folded; scaled Jacobian %.3f..%.3f, edge ratio up to %.3g, "
+                  "skewness up to %.3f, layer growth %.3f..%.3f",
+                  zone_, ring.grid.cell_count(), ring.quality.scaled_jacobian.min, ring.quality.scaled_jacobian.max,
+                  ring.quality.edge_ratio.max, ring.quality.skewness.max, ring.quality.growth_ratio.min,
+                  ring.quality.growth_ratio.max);
+    narration_ = buf;
+  }
+  if (++zone_ >= zone_count_) done_ = true;
+}
+
+void draw_rings(const PipelineState& state, SceneBuilder& out) {
+  for (const RingZone& ring : state.rings) {
+    const StructuredGrid& g = ring.grid;
+    const size_t ni = size_t(g.ni);
+    for (int j = 0; j < g.nk; ++j)
+      for (int i = 0; i < g.cells_per_row(); ++i) {
+        // A cell is drawn once its four nodes are mapped (row j+1 up to column i+1).
+        size_t last = size_t(j + 1) * ni + (i + 1 == g.ni ? 0 : size_t(i + 1));
+        if (i + 1 == g.ni ? ring.mapped < size_t(j + 2) * ni : ring.mapped <= last) continue;
+        auto c = g.cell(i, j);
+        if (g.inner_orientation < 0) out.quad(c[0], c[1], c[2], c[3], Role::Quad);
+        else out.quad(c[0], c[3], c[2], c[1], Role::Quad);
+      }
+    for (const FoldedCell& f : ring.folded) {
+      auto c = g.cell(f.i, f.j);
+      out.polyline({c[0], c[1], c[2], c[3]}, Role::Highlight, true);
+    }
+  }
+}
+
+void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  for (const Loop& l : state.domain->loops)
+    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
+  draw_rings(state, out);
+  if (zone_ < state.rings.size()) {
+    const RingZone& ring = state.rings[zone_];
+    // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
+    std::vector<Vec2> s_curve;
+    for (int k = 0; k <= 400; ++k) s_curve.push_back(ring.map.s(k / 400.0));
+    out.polyline(s_curve, Role::ControlPolygon);
+    for (size_t n = 0; n < ring.mapped; ++n) out.point(ring.grid.nodes[n], Role::Sample);
+    if (ring.mapped > 0 && ring.mapped < ring.grid.nodes.size()) {
+      size_t i = (ring.mapped - 1) % size_t(ring.grid.ni);
+      double u = ring.map.inner_params()[i];
+      out.segment(ring.map.r(u), ring.map.s(u), Role::ActiveEdge);
+      out.point(ring.grid.nodes[ring.mapped - 1], Role::NewPoint);
+    }
+  }
+  for (const LoopSamples& s : state.samples)
+    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
+}
+
+}  // namespace hymesh

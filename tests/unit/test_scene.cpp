@@ -1,0 +1,186 @@
+// Unit tests of the Scene value, its text form, the palettes, the camera (including the deep-zoom
+// precision that the float renderer relies on), the stroke-font layout and the SVG writer.
+#include "io/svg.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <clocale>
+#include <set>
+#include <string>
+
+using namespace hymesh;
+
+TEST_CASE("every role has a distinct name", "[scene]") {
+  std::set<std::string> names;
+  for (int i = 0; i < static_cast<int>(Role::Count); ++i)
+    names.insert(role_name(static_cast<Role>(i)));
+  CHECK(names.size() == static_cast<size_t>(Role::Count));
+  CHECK(names.count("unknown") == 0);
+}
+
+TEST_CASE("bounds cover every layer, circles by their radius", "[scene]") {
+  SceneBuilder b;
+  CHECK(b.peek().empty());
+  CHECK(b.peek().bounds().empty());
+  b.point({1, 2}, Role::Sample);
+  CHECK_FALSE(b.peek().empty());
+  b.circle({0, 0}, 3, Role::Circumcircle);
+  b.label({10, -1}, "far");
+  const BBox box = b.peek().bounds();
+  CHECK(box.lo.x == -3);
+  CHECK(box.lo.y == -3);
+  CHECK(box.hi.x == 10);
+  CHECK(box.hi.y == 3);
+}
+
+TEST_CASE("polyline makes open and closed chains of segments", "[scene]") {
+  SceneBuilder b;
+  b.polyline({{0, 0}, {1, 0}, {1, 1}}, Role::Boundary);
+  CHECK(b.peek().segments.size() == 2);
+  b.polyline({{0, 0}, {1, 0}, {1, 1}}, Role::FrontEdge, true);
+  const Scene s = std::move(b).build();
+  REQUIRE(s.segments.size() == 5);
+  CHECK(s.segments[4].a == Vec2{1, 1});
+  CHECK(s.segments[4].b == Vec2{0, 0});
+  CHECK(s.segments[4].role == Role::FrontEdge);
+}
+
+TEST_CASE("to_text is stable, 9 significant digits, in layer order", "[scene]") {
+  SceneBuilder b;
+  b.title("step 3");
+  b.label({0.5, -0.0}, "say \"hi\"\n");
+  b.point({1.0 / 3.0, 1e-12}, Role::Candidate);
+  b.segment({0, 0}, {1, 2}, Role::ActiveEdge);
+  b.triangle({0, 0}, {1, 0}, {0, 1}, Role::Triangle);
+  b.circle({2, 2}, 0.25, Role::Circumcircle);
+  b.arrow({0, 0}, {123456789.123, -5}, Role::ActiveEdge);
+  b.quad({0, 0}, {1, 0}, {1, 1}, {0, 1}, Role::Quad);
+  const std::string expected =
+      "title \"step 3\"\n"
+      "triangle triangle 0 0 1 0 0 1\n"
+      "quad quad 0 0 1 0 1 1 0 1\n"
+      "circle circumcircle 2 2 0.25\n"
+      "segment active_edge 0 0 1 2\n"
+      "arrow active_edge 0 0 123456789 -5\n"
+      "point candidate 0.333333333 1e-12\n"
+      "label label 0.5 0 \"say \\\"hi\\\"\\n\"\n";
+  CHECK(to_text(b.peek()) == expected);
+  // A decimal-comma locale must not change the bytes.
+  if (std::setlocale(LC_ALL, "de_DE.UTF-8") || std::setlocale(LC_ALL, "fr_FR.UTF-8"))
+    CHECK(to_text(b.peek()) == expected);
+  std::setlocale(LC_ALL, "C");
+}
+
+TEST_CASE("palettes give every role a visible style", "[scene]") {
+  for (const Palette& p : {light_palette(), dark_palette()}) {
+    INFO(p.name);
+    for (int i = 0; i < static_cast<int>(Role::Count); ++i) {
+      const RoleStyle& s = p.styles[static_cast<size_t>(i)];
+      INFO(role_name(static_cast<Role>(i)));
+      const bool strokes = s.stroke.a > 0 && (s.line_px > 0 || i == static_cast<int>(Role::Label));
+      const bool fills = s.fill.a > 0;
+      CHECK((strokes || fills));
+    }
+    // Candidate, accepted and rejected differ in shape, not only in colour.
+    CHECK(p.style(Role::Candidate).marker != p.style(Role::Accepted).marker);
+    CHECK(p.style(Role::Rejected).marker != p.style(Role::Accepted).marker);
+    CHECK(p.style(Role::Rejected).marker != p.style(Role::Candidate).marker);
+    CHECK(p.style(Role::ActiveEdge).line_px > p.style(Role::FrontEdge).line_px);
+    CHECK(p.style(Role::Cavity).fill.a < 1);
+  }
+  CHECK(light_palette().background.r == 1);
+  CHECK(dark_palette().background.r < 0.2f);
+  CHECK(palette_by_name("dark").name == "dark");
+  CHECK_THROWS_AS(palette_by_name("sepia"), std::invalid_argument);
+}
+
+TEST_CASE("camera fit, pixel mapping, zoom and pan", "[camera]") {
+  BBox box;
+  box.add({0, 0});
+  box.add({2, 1});
+  const Camera cam = Camera::fit(box, 400, 400, 0.05);
+  CHECK(cam.pixels_per_unit == Approx(180.0));  // width limits: 360 px for 2 units
+  CHECK(cam.to_pixel({1, 0.5}).x == Approx(200));
+  CHECK(cam.to_pixel({1, 0.5}).y == Approx(200));
+  CHECK(cam.to_pixel({0, 1}).y < cam.to_pixel({0, 0}).y);  // y up in the world, down in pixels
+  const Vec2 w = cam.to_world(cam.to_pixel({0.3, 0.7}));
+  CHECK(w.x == Approx(0.3));
+  CHECK(w.y == Approx(0.7));
+
+  Camera z = cam;
+  const Vec2 anchor = z.to_world({50, 330});
+  z.zoom_about({50, 330}, 7.5);
+  CHECK(z.pixels_per_unit == Approx(1350));
+  CHECK(z.to_pixel(anchor).x == Approx(50));
+  CHECK(z.to_pixel(anchor).y == Approx(330));
+
+  Camera p = cam;
+  const Vec2 before = p.to_pixel({1, 1});
+  p.pan_pixels({10, -4});
+  CHECK(p.to_pixel({1, 1}).x == Approx(before.x + 10));
+  CHECK(p.to_pixel({1, 1}).y == Approx(before.y - 4));
+
+  const BBox vis = cam.visible_world();
+  CHECK(vis.lo.x == Approx(1 - 200 / 180.0));
+  CHECK(vis.hi.y == Approx(0.5 + 200 / 180.0));
+  // Degenerate boxes still give a usable camera.
+  BBox line;
+  line.add({0, 0});
+  line.add({4, 0});
+  CHECK(Camera::fit(line, 100, 100, 0).pixels_per_unit == Approx(25));
+  CHECK(Camera::fit(BBox{}, 100, 100).pixels_per_unit > 0);
+}
+
+TEST_CASE("deep zoom keeps sub-pixel precision", "[camera]") {
+  BBox box;
+  box.add({1 - 5e-5, -5e-5});
+  box.add({1 + 5e-5, 5e-5});
+  const Camera cam = Camera::fit(box, 1000, 1000, 0);
+  CHECK(cam.pixels_per_unit == Approx(1e7));
+  // 1e-9 world units is 0.01 px here: resolved exactly, while a float near 1 would round it away.
+  const Vec2 a = cam.to_pixel({1 + 1e-9, 0});
+  const Vec2 b = cam.to_pixel({1, 0});
+  CHECK(a.x - b.x == Approx(0.01).epsilon(1e-4));
+  CHECK(static_cast<float>(1 + 1e-9) == 1.0f);
+}
+
+TEST_CASE("text layout scales the stroke font and replaces non-ASCII", "[scene]") {
+  const TextLayout one = layout_text("1", 14);
+  const TextLayout two = layout_text("11", 14);
+  REQUIRE_FALSE(one.rects.empty());
+  CHECK(two.rects.size() == 2 * one.rects.size());
+  CHECK(two.width > one.width);
+  CHECK(one.height >= 12);  // 7-unit glyphs at scale 2
+  CHECK(layout_text("1", 7).height < one.height);
+  CHECK(layout_text("\xc3\xa9", 14).rects.size() == 2 * layout_text("?", 14).rects.size());
+  CHECK(layout_text(" ", 14).rects.empty());
+}
+
+TEST_CASE("SVG output uses the camera and the palette, deterministically", "[svg]") {
+  SceneBuilder b;
+  b.title("a < b");
+  b.triangle({0, 0}, {1, 0}, {0, 1}, Role::Triangle);
+  b.segment({0, 0}, {1, 1}, Role::Boundary);
+  b.point({0.5, 0.5}, Role::Rejected);
+  b.circle({0.5, 0.5}, 0.25, Role::Circumcircle);
+  b.arrow({0, 0}, {0.5, 0}, Role::ActiveEdge);
+  b.label({0.2, 0.2}, "7");
+  BBox box;
+  box.add({0, 0});
+  box.add({1, 1});
+  const Camera cam = Camera::fit(box, 200, 100, 0);
+  const Palette pal = light_palette();
+  const std::string svg = scene_to_svg(b.peek(), cam, pal);
+  CHECK(svg == scene_to_svg(b.peek(), cam, pal));
+  CHECK(svg.find("viewBox=\"0 0 200 100\"") != std::string::npos);
+  CHECK(svg.find("<title>a &lt; b</title>") != std::string::npos);
+  // The triangle (0,0),(1,0),(0,1) at 100 px per unit centred in 200x100.
+  CHECK(svg.find("points=\"50,100 150,100 50,0\"") != std::string::npos);
+  CHECK(svg.find("<circle cx=\"100\" cy=\"50\" r=\"25\"/>") != std::string::npos);
+  CHECK(svg.find("class=\"boundary\" fill=\"none\" stroke=\"#191919\" stroke-width=\"2.5\"") !=
+        std::string::npos);
+  CHECK(svg.find("<title>7</title>") != std::string::npos);
+  CHECK(svg.rfind("</svg>\n") == svg.size() - 7);
+}
