@@ -106,5 +106,8 @@ TEST_CASE("--set overrides a scalar by its JSON path", "[domain]") {
   CHECK(doc["zones"][0]["layers"] == 12);
   CHECK(doc["density"]["h"] == 0.05);
   CHECK_THROWS_WITH(apply_override(doc, "zones[3].layers=1", "d.json"), Catch::Contains("zones[3]: no such element"));
+  apply_override(doc, "zones[0].outer_start=4", "d.json");  // a key the file leaves at its default
+  CHECK(doc["zones"][0]["outer_start"] == 4);
+  CHECK_THROWS_WITH(apply_override(doc, "zonez.x=1", "d.json"), Catch::Contains("zonez: no such key"));
   CHECK_THROWS_WITH(apply_override(doc, "density=1", "d.json"), Catch::Contains("replaces scalars only"));
 }

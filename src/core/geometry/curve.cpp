@@ -222,34 +222,58 @@ void consider(const Curve& c, Vec2 p, double t, ClosestPoint& best, bool& have) 
   }
 }
 
+// Distance from p to a box (0 inside).
+double distance_to_box(const BBox& box, Vec2 p) {
+  const double dx = std::max({box.lo.x - p.x, 0.0, p.x - box.hi.x});
+  const double dy = std::max({box.lo.y - p.y, 0.0, p.y - box.hi.y});
+  return std::hypot(dx, dy);
+}
+
+// Spans are visited nearest first by the box of their p + 1 control points (which holds the
+// span, convex hull property); once that lower bound exceeds the best distance found, stop.
+// Within a span: uniform samples, each sampled local minimum refined inside its bracket.
 ClosestPoint closest_point_sampled(const BSpline& s, const Curve& c, Vec2 p) {
-  const int samples_per_span = 2 * s.degree + 4;
-  std::vector<double> ts;
   const std::vector<double> breaks = span_breaks(s, 0.0, 1.0);
-  for (size_t i = 0; i + 1 < breaks.size(); ++i)
-    for (int j = 0; j < samples_per_span; ++j)
-      ts.push_back(breaks[i] + (breaks[i + 1] - breaks[i]) * j / samples_per_span);
-  ts.push_back(1.0);
-  std::vector<double> d2(ts.size());
-  for (size_t i = 0; i < ts.size(); ++i) d2[i] = squared_distance(evaluate(c, ts[i]), p);
+  struct SpanOrder {
+    double lower_bound;
+    size_t index;
+  };
+  std::vector<SpanOrder> order;
+  for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const int k = find_span(s, 0.5 * (breaks[i] + breaks[i + 1]));
+    BBox hull;
+    for (int j = k - s.degree; j <= k; ++j) hull.add(s.ctrl[static_cast<size_t>(j)]);
+    order.push_back({distance_to_box(hull, p), i});
+  }
+  std::sort(order.begin(), order.end(), [](const SpanOrder& x, const SpanOrder& y) {
+    return x.lower_bound < y.lower_bound || (x.lower_bound == y.lower_bound && x.index < y.index);
+  });
 
   ClosestPoint best;
   bool have = false;
   consider(c, p, 0.0, best, have);
   consider(c, p, 1.0, best, have);
-  const size_t last = ts.size() - 1;
-  for (size_t i = 0; i <= last; ++i) {
-    const bool left_ok = i == 0 || d2[i] <= d2[i - 1];
-    const bool right_ok = i == last || d2[i] <= d2[i + 1];
-    if (!left_ok || !right_ok) continue;
-    const double lo = ts[i == 0 ? 0 : i - 1], hi = ts[i == last ? last : i + 1];
-    const double g_lo = dot2(evaluate(c, lo) - p, derivative(c, lo));
-    const double g_hi = dot2(evaluate(c, hi) - p, derivative(c, hi));
-    double t;
-    if (g_lo < 0.0 && g_hi > 0.0) t = refine_root(c, p, lo, hi, g_lo, g_hi);
-    else t = golden_minimum(c, p, lo, hi);
-    consider(c, p, ts[i], best, have);
-    consider(c, p, t, best, have);
+  const int samples = 2 * s.degree + 4;
+  double ts[4 * kMaxBSplineDegree + 5], d2[4 * kMaxBSplineDegree + 5];
+  for (const SpanOrder& span : order) {
+    if (span.lower_bound > best.distance) break;
+    const double a = breaks[span.index], b = breaks[span.index + 1];
+    for (int j = 0; j <= samples; ++j) {
+      ts[j] = j == samples ? b : a + (b - a) * j / samples;
+      d2[j] = squared_distance(evaluate(c, ts[j]), p);
+    }
+    for (int j = 0; j <= samples; ++j) {
+      const bool left_ok = j == 0 || d2[j] <= d2[j - 1];
+      const bool right_ok = j == samples || d2[j] <= d2[j + 1];
+      if (!left_ok || !right_ok) continue;
+      const double lo = ts[j == 0 ? 0 : j - 1], hi = ts[j == samples ? samples : j + 1];
+      const double g_lo = dot2(evaluate(c, lo) - p, derivative(c, lo));
+      const double g_hi = dot2(evaluate(c, hi) - p, derivative(c, hi));
+      const double t = g_lo < 0.0 && g_hi > 0.0 ? refine_root(c, p, lo, hi, g_lo, g_hi)
+                                                : golden_minimum(c, p, lo, hi);
+      consider(c, p, ts[j], best, have);
+      consider(c, p, t, best, have);
+    }
   }
   return best;
 }

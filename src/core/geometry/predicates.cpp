@@ -135,8 +135,8 @@ int two_products_difference(double a, double b, double c, double d, double* h) {
 
 // e * (x^2 + y^2) for an expansion e of at most 12 components; h holds 96 doubles.
 int scale_by_lift(int elen, const double* e, double x, double y, double* h) {
-  std::array<double, 24> ex{}, ey{};
-  std::array<double, 48> exx{}, eyy{};
+  std::array<double, 24> ex, ey;
+  std::array<double, 48> exx, eyy;
   const int nx = scale_expansion(elen, e, x, ex.data());
   const int nxx = scale_expansion(nx, ex.data(), x, exx.data());
   const int ny = scale_expansion(elen, e, y, ey.data());
@@ -151,17 +151,17 @@ double orient2d_exact(Vec2 a, Vec2 b, Vec2 c) {
   two_diff(a.y, c.y, acy, acy_tail);
   two_diff(b.y, c.y, bcy, bcy_tail);
   if (acx_tail == 0.0 && bcx_tail == 0.0 && acy_tail == 0.0 && bcy_tail == 0.0) {
-    std::array<double, 4> det{};
+    std::array<double, 4> det;
     const int n = two_products_difference(acx, bcy, acy, bcx, det.data());
     return det[n - 1];
   }
   // ax*by - ay*bx + bx*cy - by*cx + cx*ay - cy*ax, every product exact.
-  std::array<double, 4> t1{}, t2{}, t3{};
+  std::array<double, 4> t1, t2, t3;
   const int n1 = two_products_difference(a.x, b.y, a.y, b.x, t1.data());
   const int n2 = two_products_difference(b.x, c.y, b.y, c.x, t2.data());
   const int n3 = two_products_difference(c.x, a.y, c.y, a.x, t3.data());
-  std::array<double, 8> t12{};
-  std::array<double, 12> det{};
+  std::array<double, 8> t12;
+  std::array<double, 12> det;
   const int n12 = expansion_sum(n1, t1.data(), n2, t2.data(), t12.data());
   const int n = expansion_sum(n12, t12.data(), n3, t3.data(), det.data());
   return det[n - 1];
@@ -169,16 +169,16 @@ double orient2d_exact(Vec2 a, Vec2 b, Vec2 c) {
 
 double incircle_exact_translated(double adx, double ady, double bdx, double bdy, double cdx,
                                  double cdy) {
-  std::array<double, 4> bc{}, ca{}, ab{};
+  std::array<double, 4> bc, ca, ab;
   const int nbc = two_products_difference(bdx, cdy, cdx, bdy, bc.data());
   const int nca = two_products_difference(cdx, ady, adx, cdy, ca.data());
   const int nab = two_products_difference(adx, bdy, bdx, ady, ab.data());
-  std::array<double, 32> adet{}, bdet{}, cdet{};
+  std::array<double, 32> adet, bdet, cdet;
   const int na = scale_by_lift(nbc, bc.data(), adx, ady, adet.data());
   const int nb = scale_by_lift(nca, ca.data(), bdx, bdy, bdet.data());
   const int nc = scale_by_lift(nab, ab.data(), cdx, cdy, cdet.data());
-  std::array<double, 64> abdet{};
-  std::array<double, 96> det{};
+  std::array<double, 64> abdet;
+  std::array<double, 96> det;
   const int nab_det = expansion_sum(na, adet.data(), nb, bdet.data(), abdet.data());
   const int n = expansion_sum(nab_det, abdet.data(), nc, cdet.data(), det.data());
   return det[n - 1];
@@ -188,24 +188,24 @@ double incircle_exact_translated(double adx, double ady, double bdx, double bdy,
 // alift*|bcd| - blift*|cda| + clift*|dab| - dlift*|abc|, each 3x3 orientation determinant
 // being a sum of three 2x2 cross terms of the untranslated coordinates.
 double incircle_exact_general(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  std::array<double, 4> ab{}, bc{}, cd{}, da{}, ac{}, bd{};
+  std::array<double, 4> ab, bc, cd, da, ac, bd;
   const int nab = two_products_difference(a.x, b.y, b.x, a.y, ab.data());
   const int nbc = two_products_difference(b.x, c.y, c.x, b.y, bc.data());
   const int ncd = two_products_difference(c.x, d.y, d.x, c.y, cd.data());
   const int nda = two_products_difference(d.x, a.y, a.x, d.y, da.data());
   const int nac = two_products_difference(a.x, c.y, c.x, a.y, ac.data());
   const int nbd = two_products_difference(b.x, d.y, d.x, b.y, bd.data());
-  std::array<double, 4> ca{}, db{};
+  std::array<double, 4> ca, db;
   for (int i = 0; i < nac; ++i) ca[i] = -ac[i];
   for (int i = 0; i < nbd; ++i) db[i] = -bd[i];
 
   auto sum3 = [](int n1, const double* e1, int n2, const double* e2, int n3, const double* e3,
                  double* out) {
-    std::array<double, 8> tmp{};
+    std::array<double, 8> tmp;
     const int nt = expansion_sum(n1, e1, n2, e2, tmp.data());
     return expansion_sum(nt, tmp.data(), n3, e3, out);
   };
-  std::array<double, 12> bcd{}, cda{}, dab{}, abc{};
+  std::array<double, 12> bcd, cda, dab, abc;
   const int nbcd = sum3(nbc, bc.data(), ncd, cd.data(), nbd, db.data(), bcd.data());
   const int ncda = sum3(ncd, cd.data(), nda, da.data(), nac, ac.data(), cda.data());
   const int ndab = sum3(nda, da.data(), nab, ab.data(), nbd, bd.data(), dab.data());
@@ -213,13 +213,13 @@ double incircle_exact_general(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   for (int i = 0; i < ncda; ++i) cda[i] = -cda[i];
   for (int i = 0; i < nabc; ++i) abc[i] = -abc[i];
 
-  std::array<double, 96> adet{}, bdet{}, cdet{}, ddet{};
+  std::array<double, 96> adet, bdet, cdet, ddet;
   const int na = scale_by_lift(nbcd, bcd.data(), a.x, a.y, adet.data());
   const int nb = scale_by_lift(ncda, cda.data(), b.x, b.y, bdet.data());
   const int nc = scale_by_lift(ndab, dab.data(), c.x, c.y, cdet.data());
   const int nd = scale_by_lift(nabc, abc.data(), d.x, d.y, ddet.data());
-  std::array<double, 192> abdet{}, cddet{};
-  std::array<double, 384> det{};
+  std::array<double, 192> abdet, cddet;
+  std::array<double, 384> det;
   const int nab_det = expansion_sum(na, adet.data(), nb, bdet.data(), abdet.data());
   const int ncd_det = expansion_sum(nc, cdet.data(), nd, ddet.data(), cddet.data());
   const int n = expansion_sum(nab_det, abdet.data(), ncd_det, cddet.data(), det.data());

@@ -394,7 +394,9 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
     }
     size_t end = path.find_first_of(".[", i);
     std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
-    if (!node->is_object() || !node->contains(key))
+    bool last = end == std::string::npos;
+    // The last key may be new (a default the file leaves out, e.g. zones[0].layers).
+    if (!node->is_object() || (!node->contains(key) && !last))
       throw InputError(file_name + ": " + path.substr(0, end) + ": no such key (from --set)");
     node = &(*node)[key];
     i = end == std::string::npos ? path.size() : end;

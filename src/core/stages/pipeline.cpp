@@ -57,8 +57,8 @@ void Pipeline::enter_stage(int index) {
     inf.started = true;
     inf.first_step = step_;
     if (!current_->done()) return;
-    inf.finished = true;
-    last_finished_ = std::move(current_);
+    inf.finished = true;  // nothing to do (e.g. no structured zone): the last drawing stays
+    if (!last_finished_) last_finished_ = std::move(current_);
   }
   current_.reset();
 }
@@ -133,11 +133,14 @@ void Pipeline::seek(std::uint64_t n) {
   while (step_ < n && step()) {}
 }
 
-Scene Pipeline::draw() const {
+Scene Pipeline::draw(const DrawOptions& options) const {
   SceneBuilder b;
   const Stage* s = current_ ? current_.get() : last_finished_.get();
   if (s) {
     s->draw(state_, b);
+    if (options.labels)
+      for (const LoopSamples& loop : state_.samples)
+        for (size_t i = 0; i < loop.points.size(); ++i) b.label(loop.points[i], std::to_string(i));
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: step %llu", std::string(s->title()).c_str(),
                   static_cast<unsigned long long>(step_));

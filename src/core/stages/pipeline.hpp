@@ -46,7 +46,12 @@ class Pipeline {
   const std::vector<StageInfo>& stages() const { return info_; }
   const std::string& narration() const { return narration_; }  // of the last step
   // The Scene of the current state: the current stage's drawing, or the last stage's at the end.
-  Scene draw() const;
+  // With labels, every boundary point is labelled with its index in its loop.
+  struct DrawOptions {
+    bool labels = false;
+  };
+  Scene draw(const DrawOptions& options) const;
+  Scene draw() const { return draw(DrawOptions{}); }
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
 

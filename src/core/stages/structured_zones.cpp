@@ -200,13 +200,18 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
   for (const Loop& l : state.domain->loops)
     for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
   draw_rings(state, out);
+  for (const LoopSamples& s : state.samples)
+    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
   if (zone_ < state.rings.size()) {
     const RingZone& ring = state.rings[zone_];
     // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
     std::vector<Vec2> s_curve;
     for (int k = 0; k <= 400; ++k) s_curve.push_back(ring.map.s(k / 400.0));
     out.polyline(s_curve, Role::ControlPolygon);
-    for (size_t n = 0; n < ring.mapped; ++n) out.point(ring.grid.nodes[n], Role::Sample);
+    // Nodes of the row being mapped (earlier rows show as finished quads).
+    const size_t ni = size_t(ring.grid.ni);
+    size_t row_start = ring.mapped == 0 ? 0 : (ring.mapped - 1) / ni * ni;
+    for (size_t n = row_start; n < ring.mapped; ++n) out.point(ring.grid.nodes[n], Role::Sample);
     if (ring.mapped > 0 && ring.mapped < ring.grid.nodes.size()) {
       size_t i = (ring.mapped - 1) % size_t(ring.grid.ni);
       double u = ring.map.inner_params()[i];
@@ -214,8 +219,6 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
       out.point(ring.grid.nodes[ring.mapped - 1], Role::NewPoint);
     }
   }
-  for (const LoopSamples& s : state.samples)
-    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
 }
 
 }  // namespace hymesh

@@ -1,0 +1,68 @@
+// Layer groups and the Scene filter of the viewer (see layers.hpp). No paper equation.
+#include "viewer/layers.hpp"
+
+#include <algorithm>
+
+namespace hymesh::viewer {
+
+const std::vector<LayerGroup>& layer_groups() {
+  static const std::vector<LayerGroup> groups = {
+      {"boundary", "Boundary curves", {Role::Boundary, Role::ControlPolygon, Role::Corner}},
+      {"samples", "Boundary samples", {Role::Sample, Role::NewPoint}},
+      {"grid", "Structured grid lines", {Role::StructuredGrid}},
+      {"quads", "Quadrilaterals", {Role::Quad}},
+      {"front", "Advancing front", {Role::FrontEdge, Role::ActiveEdge}},
+      {"candidates", "Candidates, proximity", {Role::Candidate, Role::Accepted, Role::Rejected, Role::ProximityCircle}},
+      {"circumcircles", "Circumcircles, cavity", {Role::Circumcircle, Role::Cavity, Role::Located}},
+      {"triangles", "Triangles", {Role::Triangle, Role::NewTriangle}},
+      {"labels", "Node numbers, labels", {Role::Label}},
+  };
+  return groups;
+}
+
+int find_layer(const std::string& name) {
+  const auto& g = layer_groups();
+  for (size_t i = 0; i < g.size(); ++i)
+    if (name == g[i].name) return int(i);
+  return -1;
+}
+
+std::string layer_name_list() {
+  std::string out;
+  for (const auto& g : layer_groups()) out += (out.empty() ? "" : ", ") + std::string(g.name);
+  return out;
+}
+
+LayerSet::LayerSet() : on_(layer_groups().size(), true) {
+  set(find_layer("labels"), false);  // numbers clutter a fine mesh; opt in
+}
+
+bool LayerSet::role_visible(Role r) const {
+  const auto& g = layer_groups();
+  for (size_t i = 0; i < g.size(); ++i)
+    if (std::find(g[i].roles.begin(), g[i].roles.end(), r) != g[i].roles.end()) return on_[i];
+  return true;  // Highlight and any role added later stay visible
+}
+
+bool LayerSet::labels_on() const { return on(find_layer("labels")); }
+
+namespace {
+template <class T>
+void keep_visible(std::vector<T>& items, const LayerSet& layers) {
+  std::erase_if(items, [&](const T& item) { return !layers.role_visible(item.role); });
+}
+}  // namespace
+
+Scene filter_scene(const Scene& scene, const LayerSet& layers) {
+  Scene out = scene;
+  keep_visible(out.triangles, layers);
+  keep_visible(out.quads, layers);
+  keep_visible(out.circles, layers);
+  keep_visible(out.segments, layers);
+  keep_visible(out.arrows, layers);
+  keep_visible(out.points, layers);
+  keep_visible(out.labels, layers);
+  return out;
+}
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,157 @@
+// Parsing the viewer's test scripts (see script.hpp). Stage and layer names are checked against
+// Pipeline::stage_names() and the layer groups here, so a typo fails before any frame is drawn.
+// No paper equation.
+#include "viewer/script.hpp"
+#include "viewer/layers.hpp"
+#include "stages/pipeline.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace hymesh::viewer {
+
+namespace {
+
+struct NamedKey { const char* name; int key; };
+const NamedKey kKeys[] = {
+    {"Right", GLFW_KEY_RIGHT}, {"Left", GLFW_KEY_LEFT}, {"Space", GLFW_KEY_SPACE},
+    {"Home", GLFW_KEY_HOME},   {"End", GLFW_KEY_END},   {"PageDown", GLFW_KEY_PAGE_DOWN},
+    {"F", GLFW_KEY_F},         {"R", GLFW_KEY_R},       {"P", GLFW_KEY_P},
+    {"Plus", GLFW_KEY_EQUAL},  {"Minus", GLFW_KEY_MINUS}, {"Escape", GLFW_KEY_ESCAPE},
+};
+
+bool parse_number(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+bool parse_count(const std::string& s, double& out) {
+  return parse_number(s, out) && out >= 0 && out == std::floor(out) && out <= 1e15;
+}
+
+}  // namespace
+
+std::string key_name_list() {
+  std::string out;
+  for (const NamedKey& k : kKeys) out += (out.empty() ? "" : ", ") + std::string(k.name);
+  return out + " (with Shift+ or Ctrl+)";
+}
+
+KeyChord parse_key_chord(const std::string& name) {
+  KeyChord chord;
+  std::string rest = name;
+  for (;;) {
+    if (rest.rfind("Shift+", 0) == 0) chord.shift = true, rest = rest.substr(6);
+    else if (rest.rfind("Ctrl+", 0) == 0) chord.ctrl = true, rest = rest.substr(5);
+    else break;
+  }
+  for (const NamedKey& k : kKeys)
+    if (rest == k.name) {
+      chord.key = k.key;
+      return chord;
+    }
+  throw ScriptError("unknown key '" + name + "' (keys: " + key_name_list() + ")");
+}
+
+std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file_name) {
+  std::vector<ScriptCommand> out;
+  std::istringstream in(text);
+  std::string raw;
+  int line_no = 0;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    if (auto hash = raw.find('#'); hash != std::string::npos) raw.erase(hash);
+    std::istringstream words(raw);
+    std::vector<std::string> w;
+    for (std::string s; words >> s;) w.push_back(s);
+    if (w.empty()) continue;
+    auto fail = [&](const std::string& why) -> ScriptError {
+      return ScriptError(file_name + ":" + std::to_string(line_no) + ": " + why);
+    };
+    auto want_args = [&](size_t lo, size_t hi, const char* usage) {
+      if (w.size() - 1 < lo || w.size() - 1 > hi) throw fail(std::string("usage: ") + usage);
+    };
+    ScriptCommand c;
+    c.line = line_no;
+    const std::string& op = w[0];
+    if (op == "step" || op == "back" || op == "seek" || op == "play" || op == "frames") {
+      bool optional = op == "step" || op == "back";
+      want_args(optional ? 0 : 1, 1, (op + " N").c_str());
+      c.op = op == "step" ? ScriptOp::Step : op == "back" ? ScriptOp::Back : op == "seek" ? ScriptOp::Seek
+           : op == "play" ? ScriptOp::Play : ScriptOp::Frames;
+      c.a = 1;
+      if (w.size() == 2 && !parse_count(w[1], c.a)) throw fail(op + ": expected a count >= 0, got '" + w[1] + "'");
+    } else if (op == "speed") {
+      want_args(1, 1, "speed STEPS_PER_SECOND|max");
+      c.op = ScriptOp::Speed;
+      if (w[1] == "max") c.text = "max";
+      else if (!parse_number(w[1], c.a) || c.a <= 0) throw fail("speed: expected a positive number or max, got '" + w[1] + "'");
+    } else if (op == "stage") {
+      want_args(1, 1, "stage NAME");
+      c.op = ScriptOp::Stage;
+      c.text = w[1];
+      bool known = false;
+      std::string list;
+      for (const auto& n : Pipeline::stage_names()) known |= n == c.text, list += (list.empty() ? "" : ", ") + n;
+      if (!known) throw fail("unknown stage '" + c.text + "' (stages: " + list + ")");
+    } else if (op == "layer") {
+      want_args(2, 2, "layer NAME on|off");
+      c.op = ScriptOp::Layer;
+      c.text = w[1];
+      if (find_layer(c.text) < 0) throw fail("unknown layer '" + c.text + "' (layers: " + layer_name_list() + ")");
+      if (w[2] != "on" && w[2] != "off") throw fail("layer: expected on or off, got '" + w[2] + "'");
+      c.on = w[2] == "on";
+    } else if (op == "zoom") {
+      want_args(1, 1, "zoom FACTOR");
+      c.op = ScriptOp::Zoom;
+      if (!parse_number(w[1], c.a) || c.a <= 0) throw fail("zoom: expected a positive factor, got '" + w[1] + "'");
+    } else if (op == "pan" || op == "click") {
+      want_args(2, 2, (op + (op == "pan" ? " DX DY" : " X Y")).c_str());
+      c.op = op == "pan" ? ScriptOp::Pan : ScriptOp::Click;
+      if (!parse_number(w[1], c.a) || !parse_number(w[2], c.b)) throw fail(op + ": expected two numbers");
+    } else if (op == "key") {
+      want_args(1, 1, "key NAME");
+      c.op = ScriptOp::Key;
+      c.text = w[1];
+      try {
+        parse_key_chord(c.text);
+      } catch (const ScriptError& e) {
+        throw fail(e.what());
+      }
+    } else if (op == "open" || op == "export") {
+      want_args(1, 1, (op + " PATH").c_str());
+      c.op = op == "open" ? ScriptOp::Open : ScriptOp::Export;
+      c.text = w[1];
+      if (op == "export" && !(c.text.ends_with(".png") || c.text.ends_with(".svg")))
+        throw fail("export: the file must end in .png or .svg, got '" + c.text + "'");
+    } else if (op == "reload") {
+      want_args(0, 0, "reload");
+      c.op = ScriptOp::Reload;
+    } else if (op == "palette") {
+      want_args(1, 1, "palette dark|light");
+      c.op = ScriptOp::Palette;
+      c.text = w[1];
+      if (c.text != "dark" && c.text != "light") throw fail("palette: expected dark or light, got '" + c.text + "'");
+    } else {
+      throw fail("unknown command '" + op + "'");
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<ScriptCommand> read_script_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScriptError(path + ": cannot read the script");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_script(text.str(), path);
+}
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The meshes hymesh writes are read by real clients: gmsh loads the .msh, meshio (Debian's, for
+# /usr/bin/python3) reads the .msh and the .vtu, and all agree with `hymesh mesh --stats`.
+# A failing run writes no output file. Usage: mesh_clients.sh HYMESH SOURCE_DIR
+set -eu
+hymesh=$1; src=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+for dom in naca0012-structured naca0012-8-layers; do
+  "$hymesh" mesh "$src/lessons/domains/$dom.json" -o "$tmp/$dom.msh" --stats "$tmp/$dom.json" 2>/dev/null
+  "$hymesh" mesh "$src/lessons/domains/$dom.json" -o "$tmp/$dom.vtu" 2>/dev/null
+  gmsh "$tmp/$dom.msh" -0 -o "$tmp/$dom-gmsh.msh" >"$tmp/gmsh.log" 2>&1 || { cat "$tmp/gmsh.log"; exit 1; }
+  grep -qi "error" "$tmp/gmsh.log" && { cat "$tmp/gmsh.log"; exit 1; }
+  /usr/bin/python3 - "$tmp" "$dom" <<'PY'
+import json, sys, meshio
+tmp, dom = sys.argv[1], sys.argv[2]
+stats = json.load(open(f"{tmp}/{dom}.json"))
+for ext in ("msh", "vtu"):
+    m = meshio.read(f"{tmp}/{dom}.{ext}")
+    cells = {}
+    for block in m.cells:
+        cells[block.type] = cells.get(block.type, 0) + len(block.data)
+    assert len(m.points) == stats["nodes"], (ext, len(m.points), stats["nodes"])
+    assert cells.get("quad", 0) == stats["quads"], (ext, cells, stats["quads"])
+    assert cells.get("triangle", 0) == stats["triangles"], (ext, cells)
+    assert stats["conforming"] is True and stats["min_scaled_jacobian"] > 0
+# gmsh's own re-export has the same elements
+g = meshio.read(f"{tmp}/{dom}-gmsh.msh")
+assert sum(len(b.data) for b in g.cells if b.type == "quad") == stats["quads"]
+names = set(m.field_data) if (m := meshio.read(f"{tmp}/{dom}.msh")) else set()
+assert "airfoil" in names, names
+print(dom, "ok:", stats["nodes"], "nodes,", stats["quads"], "quads")
+PY
+done
+# A run that fails (a folding ring) leaves no file behind.
+set +e
+"$hymesh" mesh "$src/lessons/domains/naca0012-structured.json" --set zones[0].outer_start=21 -o "$tmp/fold.msh" 2>"$tmp/err"; rc=$?
+set -e
+[[ $rc -eq 2 ]] || { echo "FAIL folding ring rc=$rc"; cat "$tmp/err"; exit 1; }
+grep -q "folds" "$tmp/err" || { echo "FAIL message"; cat "$tmp/err"; exit 1; }
+[[ ! -e "$tmp/fold.msh" ]] || { echo "FAIL partial output left"; exit 1; }
+ls "$tmp" | grep -q tmp && { echo "FAIL temporary file left"; exit 1; }
+echo "mesh clients ok"

@@ -1,0 +1,50 @@
+// Snapshots of pipeline states of the shipped domains (text and pixels, see snapshot_check.hpp):
+// the sampled boundary of each domain, a zoom on a leading edge with labels, a structured ring
+// being mapped, and a finished ring. A change of what a stage draws fails these.
+#include "io/domain_json.hpp"
+#include "snapshot_check.hpp"
+#include "stages/pipeline.hpp"
+#include <catch2/catch.hpp>
+
+using namespace hymesh;
+
+static std::shared_ptr<const Domain> shipped(const std::string& name) {
+  return std::make_shared<Domain>(read_domain_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/domains/" + name + ".json"));
+}
+
+static BBox box(double x0, double y0, double x1, double y1) {
+  BBox b;
+  b.add({x0, y0});
+  b.add({x1, y1});
+  return b;
+}
+
+TEST_CASE("sampled boundary of every shipped domain", "[snapshot][domain]") {
+  for (const char* name : {"square-hole", "annulus", "naca0012", "binaca0012", "e211"}) {
+    INFO(name);
+    Pipeline p(shipped(name), PipelineOptions{false});
+    p.run_to_stage_end("sample");
+    snapshot::check_snapshot(std::string("sample-") + name, p.draw(), 640, 480, light_palette());
+  }
+}
+
+TEST_CASE("leading edge of NACA0012 with labels, and the profile half sampled", "[snapshot][domain]") {
+  Pipeline p(shipped("naca0012"), PipelineOptions{false});
+  p.run_to_stage_end("sample");
+  Pipeline::DrawOptions labels;
+  labels.labels = true;
+  snapshot::check_snapshot("naca0012-leading-edge-labels", p.draw(labels), 640, 480, light_palette(),
+                           box(-0.01, -0.02, 0.03, 0.02));
+  p.seek(110);
+  snapshot::check_snapshot("naca0012-sampling-midway", p.draw(), 640, 480, dark_palette(), box(-0.1, -0.4, 1.1, 0.4));
+}
+
+TEST_CASE("structured ring being mapped and finished", "[snapshot][structured]") {
+  Pipeline p(shipped("naca0012-8-layers"), PipelineOptions{false});
+  p.run_to_stage("structured");
+  std::uint64_t start = p.step_count();
+  p.seek(start + 700);
+  snapshot::check_snapshot("ring-mapping", p.draw(), 640, 480, light_palette(), box(-0.15, -0.3, 1.2, 0.3));
+  p.run_to_stage_end("structured");
+  snapshot::check_snapshot("ring-trailing-edge", p.draw(), 640, 480, light_palette(), box(0.9, -0.08, 1.1, 0.08));
+}
