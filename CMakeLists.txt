@@ -71,6 +71,11 @@ if(HYMESH_VIEWER_SOURCES)
   target_include_directories(hymesh-view PRIVATE /usr/include/imgui /usr/include/imgui/backends)
   target_link_libraries(hymesh-view PRIVATE hymesh_render PkgConfig::GLFW PkgConfig::IMGUI GL stb)
   target_compile_options(hymesh-view PRIVATE ${HYMESH_WARNINGS})
+  target_compile_definitions(hymesh-view PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The OpenGL3 backend calls GL directly (prototypes from a force-included header), not its own loader.
+  set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES
+    COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/src/viewer/imgui_gl_loader.hpp"
+    COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 endif()
 
 # ---- tests ----

@@ -1,7 +1,7 @@
 // Benchmark of the Delaunay kernel of paper §3.2: Bowyer–Watson insertion in batch mode, BRIO
 // order, for 1M uniform random points and for the 1M points of a 1000 x 1000 lattice (the worst
 // case for the exact predicates: nearly every incircle test is degenerate). Prints points/second.
-// Usage: delaunay_bench [point count, default 1000000]
+// Usage: delaunay_bench [point count, default 1000000] [check]  (check: also validate the result)
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -22,7 +22,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void run(const char* name, const std::vector<Vec2>& pts) {
+void run(const char* name, const std::vector<Vec2>& pts, bool check) {
   const std::clock_t cpu0 = std::clock();
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<int> order = brio_order(pts, 1);
@@ -37,12 +37,18 @@ void run(const char* name, const std::vector<Vec2>& pts) {
               "%.0f points/s wall, %.0f points/s cpu  triangles %d\n",
               name, pts.size(), t_order, t_insert, total, cpu, static_cast<double>(pts.size()) / total,
               static_cast<double>(pts.size()) / cpu, dt.triangle_count());
+  if (check) {
+    const std::string topology = dt.check_topology();
+    std::printf("  topology: %s  locally Delaunay: %s\n", topology.empty() ? "ok" : topology.c_str(),
+                dt.is_locally_delaunay() ? "yes" : "NO");
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000000;
+  const bool check = argc > 2 && std::string(argv[2]) == "check";
   std::vector<Vec2> uniform;
   uniform.reserve(n);
   uint64_t s = 12345;
@@ -56,13 +62,13 @@ int main(int argc, char** argv) {
     const double x = next();
     uniform.push_back({x, next()});
   }
-  run("uniform random", uniform);
+  run("uniform random", uniform, check);
 
   const auto side = static_cast<size_t>(std::llround(std::sqrt(static_cast<double>(n))));
   std::vector<Vec2> lattice;
   lattice.reserve(side * side);
   for (size_t i = 0; i < side; ++i)
     for (size_t j = 0; j < side; ++j) lattice.push_back({static_cast<double>(i), static_cast<double>(j)});
-  run((std::to_string(side) + "x" + std::to_string(side) + " lattice").c_str(), lattice);
+  run((std::to_string(side) + "x" + std::to_string(side) + " lattice").c_str(), lattice, check);
   return 0;
 }

@@ -21,9 +21,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
               "Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical\n"
               "group per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.\n"
               "--stats writes JSON: nodes, quads, triangles, min_scaled_jacobian, max_aspect_ratio,\n"
-              "conforming, and per stage its steps and seconds.\n"
-              "Note: the unstructured zone (triangles) is not implemented yet: the mesh holds the\n"
-              "structured rings only, and hymesh says so.");
+              "conforming, and per stage its steps and seconds.");
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -48,11 +46,6 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   }
   for (const std::string& w : p.state().warnings) std::fprintf(stderr, "hymesh: warning: %s\n", w.c_str());
   if (p.failed()) throw InputError(p.state().error);
-  if (d->zones.empty())
-    throw InputError(file + ": zones: the domain has no structured zone, and the unstructured zone (triangles) "
-                     "is not implemented yet: nothing to mesh");
-  std::fprintf(stderr, "hymesh: note: the unstructured zone (triangles) is not implemented yet; the mesh holds "
-                       "the structured rings only\n");
   HybridMesh m = assemble_mesh(p.state());
   MeshStats s = mesh_stats(m);
   if (!s.conforming) throw std::runtime_error("internal error: the assembled mesh is not valid: " + s.problem);
@@ -64,6 +57,8 @@ int cmd_mesh(const std::vector<std::string>& argv) {
                         {"min_scaled_jacobian", s.min_scaled_jacobian},
                         {"max_aspect_ratio", s.max_aspect_ratio},
                         {"max_skewness", s.max_skewness},
+                        {"min_angle_deg", s.triangles ? s.min_angle_deg : 0.0},
+                        {"mean_radius_ratio", s.mean_radius_ratio},
                         {"conforming", s.conforming},
                         {"area", mesh_area(m)},
                         {"stages", stages}};

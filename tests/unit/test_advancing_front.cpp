@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <random>
 
 using namespace hymesh;
@@ -91,6 +92,24 @@ void check_placement(const AdvancingFront& front, const FrontZone& zone, const D
   CHECK(bad_spacing == 0);
 }
 
+// The largest distance, relative to h there, from a probe inside the zone (a 120 x 120 raster
+// over the box) to its nearest point: a gap left by a front that stopped too early shows here.
+double largest_gap(const AdvancingFront& front, const FrontZone& zone, const DensityFunction& h) {
+  BBox box;
+  for (const auto& loop : zone.loops)
+    for (Vec2 p : loop) box.add(p);
+  double worst = 0;
+  for (int j = 0; j < 120; ++j)
+    for (int i = 0; i < 120; ++i) {
+      Vec2 q = box.lo + box.size() * Vec2{(i + 0.5) / 120, (j + 0.5) / 120};
+      if (!even_odd(zone.loops, q)) continue;
+      double d = 1e300;
+      for (Vec2 p : front.points()) d = std::min(d, dist(p, q));
+      worst = std::max(worst, d / h(q));
+    }
+  return worst;
+}
+
 FrontZone unit_square(const DensityFunction& h) {
   return FrontZone{{sample_polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, h)}};
 }
@@ -109,6 +128,7 @@ TEST_CASE("unit square, constant h: inside, spaced, clear of the boundary, plaus
   CHECK(front.front_size() == 0);
   CHECK(front.progress() == 1.0);
   check_placement(front, zone, h);
+  CHECK(largest_gap(front, zone, h) < 1.0);
   // Boundary points first, bitwise the input.
   REQUIRE(front.boundary_point_count() == 40);
   CHECK(std::memcmp(front.points().data(), zone.loops[0].data(), 40 * sizeof(Vec2)) == 0);
@@ -119,9 +139,9 @@ TEST_CASE("unit square, constant h: inside, spaced, clear of the boundary, plaus
   CHECK(total >= 0.3 * ideal);
   CHECK(total <= 1.5 * ideal);
   CHECK(front.generated_count() > 0);
-  // Each step removes one edge and adds two or none.
-  CHECK(front.edges_processed() == 40 + 2 * front.generated_count());
-  CHECK(front.edges_retired() == 40 + front.generated_count());
+  // Every step accepts a point, closes the edge with an existing point, or retires it.
+  CHECK(front.edges_processed() == front.generated_count() + front.edges_closed() + front.edges_retired());
+  CHECK(front.edges_closed() > 0);
 }
 
 TEST_CASE("the first step places the apex of the equilateral triangle on the shortest edge", "[front]") {
@@ -159,26 +179,42 @@ TEST_CASE("the first step places the apex of the equilateral triangle on the sho
 
 TEST_CASE("rejections carry their reason", "[front]") {
   DensityFunction h = constant_h(0.1);
-  SECTION("outside: a strip thinner than the apex height") {
-    FrontZone zone{{{{0, 0}, {0.1, 0}, {0.1, 0.05}, {0, 0.05}}}};
+  SECTION("outside, then closed by the front neighbour: a square smaller than h") {
+    // All four sides have length 0.05 exactly: the tie goes to the bottom side (id 0). The size
+    // is bounded to 1.5 * 0.05, the apex (0.025, 0.065) is outside. The top corners 2 and 3 are
+    // both within alpha*h of it and front neighbours of the edge's ends; the tie goes to point 2:
+    // the triangle (0, 1, 2) closes the edge, (2, 1) meets (1, 2) and both leave, (0, 2) joins.
+    FrontZone zone{{{{0, 0}, {0.05, 0}, {0.05, 0.05}, {0, 0.05}}}};
     AdvancingFront front(zone, h);
-    front.step(h);  // the bottom edge (0,0)-(0.1,0) is first (tie with the top one, smaller id)
+    front.step(h);
     const FrontStepRecord& rec = front.last_step();
     CHECK(rec.edge.id == 0);
-    REQUIRE(rec.candidates.size() == 3);
+    CHECK(rec.size == Approx(0.075));
+    REQUIRE(rec.candidates.size() == 1);
     CHECK(rec.candidates[0].outcome == CandidateOutcome::Outside);
+    CHECK(rec.candidates[0].position.y == Approx(std::sqrt(3.0) / 2 * 0.075));
     CHECK_FALSE(rec.accepted);
-    CHECK(front.edges_retired() == 1);
+    CHECK(rec.closing_point == 2);
+    CHECK(rec.cancelled_edges == 1);
+    CHECK(front.edges_closed() == 1);
+    std::vector<FrontEdge> edges = front.front_edges();
+    REQUIRE(edges.size() == 3);
+    CHECK((edges[2].a == 0 && edges[2].b == 2 && edges[2].id == 4));
+    front.run(h);
+    CHECK(front.generated_count() == 0);
   }
   SECTION("too close to the boundary: a strip slightly wider than the apex height") {
     FrontZone zone{{{{0, 0}, {0.1, 0}, {0.1, 0.12}, {0, 0.12}}}};
     AdvancingFront front(zone, h);
     front.step(h);
     const FrontStepRecord& rec = front.last_step();
-    REQUIRE(rec.candidates.size() == 3);
+    CHECK(rec.edge.id == 0);
+    REQUIRE(rec.candidates.size() >= 1);
     CHECK(rec.candidates[0].outcome == CandidateOutcome::TooCloseToBoundary);
     CHECK(rec.candidates[0].blocker == 2);  // the top side (0.1,0.12)-(0,0.12)
     CHECK(rec.candidates[0].blocker_distance == Approx(0.12 - std::sqrt(3.0) / 2 * 0.1));
+    // Both top corners are 0.06 from the apex; the tie goes to the smaller index.
+    CHECK(rec.closing_point == 2);
   }
   SECTION("too close to a point: the nearest point is named") {
     FrontZone zone = unit_square(h);
@@ -213,6 +249,7 @@ TEST_CASE("square with a circular hole: no point in the hole", "[front]") {
   CHECK_FALSE(front.limit_reached());
   CHECK(front.generated_count() > 100);
   check_placement(front, zone, h);
+  CHECK(largest_gap(front, zone, h) < 1.0);
   const double inscribed = r * std::cos(M_PI / 32);
   std::size_t in_hole = 0;
   for (std::size_t i = front.boundary_point_count(); i < front.points().size(); ++i)
@@ -232,6 +269,7 @@ TEST_CASE("graded density: more points where h is small", "[front]") {
   front.run(h);
   REQUIRE(front.done());
   check_placement(front, zone, h);
+  CHECK(largest_gap(front, zone, h) < 1.0);
   std::size_t near_corner = 0, far_corner = 0;
   for (std::size_t i = front.boundary_point_count(); i < front.points().size(); ++i) {
     Vec2 p = front.points()[i];
@@ -260,6 +298,7 @@ TEST_CASE("concave L-shaped zone: no point outside", "[front]") {
   front.run(h);
   REQUIRE(front.done());
   check_placement(front, zone, h);
+  CHECK(largest_gap(front, zone, h) < 1.0);
   std::size_t in_notch = 0;
   for (std::size_t i = front.boundary_point_count(); i < front.points().size(); ++i) {
     Vec2 p = front.points()[i];
@@ -269,6 +308,45 @@ TEST_CASE("concave L-shaped zone: no point outside", "[front]") {
   CHECK(front.generated_count() > 200);
   CHECK(front.outcome_counts()[std::size_t(CandidateOutcome::Outside)] +
             front.outcome_counts()[std::size_t(CandidateOutcome::TooCloseToBoundary)] > 0);
+}
+
+TEST_CASE("every rejection reason agrees with an independent check", "[front]") {
+  DensityFunction h = constant_h(0.06);
+  FrontZone zone{{sample_polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, h)}};
+  zone.loops.push_back(circle_cw({0.5, 0.5}, 0.2, 20));
+  AdvancingFront front(zone, h);
+  std::array<std::size_t, kCandidateOutcomeCount> seen{};
+  std::size_t wrong = 0;
+  while (!front.done()) {
+    std::vector<Vec2> before = front.points();
+    front.step(h);
+    for (const FrontCandidate& c : front.last_step().candidates) {
+      ++seen[std::size_t(c.outcome)];
+      bool in = even_odd(zone.loops, c.position);
+      double to_boundary = distance_to_boundary(zone.loops, c.position);
+      double to_point = 1e300;
+      for (Vec2 q : before) to_point = std::min(to_point, dist(q, c.position));
+      const double rb = front.params().beta * c.h, rp = front.params().alpha * c.h;
+      switch (c.outcome) {
+        case CandidateOutcome::Outside: wrong += in && to_boundary > 1e-9; break;
+        case CandidateOutcome::TooCloseToBoundary:
+          wrong += !in || !(to_boundary < rb) || c.blocker_distance != Approx(to_boundary);
+          break;
+        case CandidateOutcome::TooCloseToPoint:
+          wrong += !in || to_boundary < rb || !(to_point < rp) || c.blocker_distance != Approx(to_point);
+          break;
+        case CandidateOutcome::Accepted: wrong += !in || to_boundary < rb || to_point < rp; break;
+        case CandidateOutcome::PointLimit: ++wrong; break;
+      }
+    }
+  }
+  CHECK(wrong == 0);
+  for (auto o : {CandidateOutcome::Accepted, CandidateOutcome::Outside, CandidateOutcome::TooCloseToBoundary,
+                 CandidateOutcome::TooCloseToPoint}) {
+    INFO(candidate_outcome_name(o));
+    CHECK(seen[std::size_t(o)] > 0);
+    CHECK(seen[std::size_t(o)] == front.outcome_counts()[std::size_t(o)]);
+  }
 }
 
 TEST_CASE("determinism: runs, single steps and copies give the same points bitwise", "[front]") {
@@ -286,9 +364,9 @@ TEST_CASE("determinism: runs, single steps and copies give the same points bitwi
   AdvancingFront checkpoint = stepped;
   while (!stepped.done()) {
     stepped.step(h);
-    if (++steps == 500) checkpoint = stepped;
+    if (++steps == 100) checkpoint = stepped;
   }
-  REQUIRE(steps > 500);
+  REQUIRE(steps > 100);
   checkpoint.run(h);
   auto same = [](const AdvancingFront& x, const AdvancingFront& y) {
     return x.points().size() == y.points().size() &&
@@ -391,18 +469,24 @@ TEST_CASE("spatial grid queries agree with brute force", "[front][grid]") {
   CHECK_FALSE(grid.inside({1.5, 0.5}));
 }
 
-TEST_CASE("benchmark: unit square, h = 0.0015, batch run", "[front][.bench]") {
+TEST_CASE("benchmark: unit square, h = 0.0015, batch run", "[.bench]") {
   for (double h0 : {0.0015, 0.001}) {
     DensityFunction h = constant_h(h0);
     FrontZone zone = unit_square(h);
+    // CPU time of this process (the machine is shared), and wall time for the record.
+    std::clock_t c0 = std::clock();
     auto t0 = std::chrono::steady_clock::now();
     AdvancingFront front(zone, h);
     front.run(h);
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     WARN("h = " << h0 << ": " << front.points().size() << " points (" << front.generated_count()
-                << " generated, " << front.edges_processed() << " edges) in " << seconds << " s, "
-                << front.points().size() / seconds / 1e6 << " M points/s");
+                << " generated; " << front.edges_processed() << " edges: " << front.edges_closed()
+                << " closed, " << front.edges_retired() << " retired) in " << cpu << " s CPU, "
+                << wall << " s wall");
     CHECK_FALSE(front.limit_reached());
-    CHECK(seconds < 3.0);
+    double ideal = 2.0 / (std::sqrt(3.0) * h0 * h0);
+    CHECK(double(front.points().size()) >= 0.3 * ideal);
+    CHECK(cpu < 3.0);
   }
 }

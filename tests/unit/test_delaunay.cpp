@@ -425,3 +425,22 @@ TEST_CASE("same input gives identical triangles; copies continue identically", "
   CHECK(first.raw_triangles() == checkpoint.raw_triangles());
   CHECK(first.triangles() == a.triangles());
 }
+
+TEST_CASE("random picks from a small grid: duplicates, collinear and cocircular at once", "[delaunay]") {
+  for (uint64_t seed : {31u, 32u, 33u}) {
+    TestRng rng{seed};
+    std::vector<Vec2> pts;
+    for (int i = 0; i < 1500; ++i)
+      pts.push_back({static_cast<double>(rng.next() % 25), static_cast<double>(rng.next() % 9)});
+    Triangulation dt(pts);
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) dt.insert(i);  // input order, no BRIO
+    check_valid_delaunay(dt, pts);
+  }
+  // Points that stay collinear never form a triangle and are all deferred.
+  std::vector<Vec2> line;
+  for (int i = 0; i < 20; ++i) line.push_back({1.0 * i, 3.0 * i});
+  Triangulation flat(line);
+  for (int i = 0; i < 20; ++i) CHECK(flat.insert(i).status == InsertStatus::Deferred);
+  CHECK(flat.triangle_count() == 0);
+  CHECK(flat.check_topology().empty());
+}

@@ -99,7 +99,7 @@ TEST_CASE("density: constant, affine in distance, clamped, minimum of terms", "[
   CHECK(f({100, 0}) == Approx(0.05));
 }
 
-TEST_CASE("--set overrides a scalar by its JSON path", "[domain]") {
+TEST_CASE("overrides given with --set replace a scalar by its JSON path", "[domain]") {
   json doc = json::parse(R"({"density": {"h": 0.1}, "zones": [{"layers": 2}]})");
   apply_override(doc, "zones[0].layers=12", "d.json");
   apply_override(doc, "density.h=0.05", "d.json");

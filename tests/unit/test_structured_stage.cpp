@@ -66,7 +66,10 @@ TEST_CASE("a first layer height is honoured within 1 percent", "[structured]") {
   for (int i = 0; i < g.ni; i += 7) CHECK(dist(g.node(i, 0), g.node(i, 1)) == Approx(h1).epsilon(0.01));
   HybridMesh m = assemble_mesh(p.state());
   CHECK(check_mesh(m) == "");
-  CHECK(m.loop_names.back() == "airfoil-ring");
+  // The ring's outer row is the interface to the triangles: shared nodes, no boundary there.
+  CHECK(m.triangles.size() > 0);
+  CHECK(m.loop_names.size() == d->loops.size());
+  CHECK(mesh_area(m) == Approx(boundary_area(m)).epsilon(1e-9));
 }
 
 TEST_CASE("concentric circles: nodes on circles between the two loops", "[structured]") {

@@ -45,6 +45,20 @@ class SpatialGrid {
   const std::vector<Vec2>& points() const { return points_; }
   // The point nearest to p with distance < r (ties: smallest index).
   GridHit nearest_point_within(Vec2 p, double r) const;
+  // Calls f(index, distance) for every point with distance < r (in cell order).
+  template <class F>
+  void for_each_point_within(Vec2 p, double r, F&& f) const {
+    if (!(r > 0) || points_.empty()) return;
+    int ix0 = column_of(p.x - r), ix1 = column_of(p.x + r);
+    int iy0 = row_of(p.y - r), iy1 = row_of(p.y + r);
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix)
+        for (std::int32_t i = head_[cell_index(ix, iy)]; i >= 0; i = next_[std::size_t(i)]) {
+          Vec2 d = points_[std::size_t(i)] - p;
+          double d2 = dot2(d, d);
+          if (d2 < r * r) f(std::uint32_t(i), std::sqrt(d2));
+        }
+  }
 
   // ---- boundary segments (set once; replaces earlier ones) ----
   void set_boundary(std::vector<GridSegment> segments);

@@ -62,7 +62,8 @@ struct InsertResult {
   InsertStatus status = InsertStatus::Inserted;
   int duplicate_of = -1;
   bool outside_hull = false;
-  std::array<int, 3> located{-1, -1, -1};  // vertices of the triangle containing the point
+  // Vertices of the triangle containing the point (v[2] == kGhostVertex: outside the hull).
+  std::array<int, 3> located{-1, -1, -1};
   std::vector<std::array<int, 3>> cavity;  // triangles destroyed (circumcircle contains the point)
   std::vector<Circle> cavity_circles;      // their circumcircles (floating point, for drawing)
   std::vector<std::array<int, 3>> created; // triangles connecting the cavity boundary to the point

@@ -1,6 +1,7 @@
 // Advancing-front interior point generation (paper §3.2, after Lo 1985): the numbered steps are
 // in advancing_front.hpp; this file follows them in order.
 #include "stages/advancing_front.hpp"
+#include "geometry/predicates.hpp"
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -101,19 +102,56 @@ AdvancingFront::AdvancingFront(const FrontZone& zone, const DensityFunction& h, 
 
 void AdvancingFront::push_edge(std::uint32_t a, std::uint32_t b) {
   const std::vector<Vec2>& p = grid_.points();
-  heap_.push_back({dist(p[a], p[b]), FrontEdge{a, b, next_edge_id_++}});
+  std::uint32_t id = next_edge_id_++;
+  if (out_target_.size() < p.size()) out_target_.resize(p.size(), -1), out_id_.resize(p.size(), 0);
+  if (out_target_[a] >= 0) throw std::logic_error("advancing front: a point would start two front edges");
+  out_target_[a] = std::int32_t(b);
+  out_id_[a] = id;
+  ++live_edges_;
+  heap_.push_back({dist(p[a], p[b]), FrontEdge{a, b, id}});
   std::push_heap(heap_.begin(), heap_.end(), LowerPriority{});
+}
+
+void AdvancingFront::remove_edge(std::uint32_t a) {
+  out_target_[a] = -1;  // its queue entry is now stale
+  --live_edges_;
+}
+
+bool AdvancingFront::add_or_cancel(std::uint32_t a, std::uint32_t b) {
+  if (in_front(b, a)) {
+    remove_edge(b);
+    return true;
+  }
+  push_edge(a, b);
+  return false;
+}
+
+// Step 5: an existing point near the ideal point that closes the triangle (a, b, q) and shares
+// a front edge with a or b, so that closing shrinks the front.
+std::int64_t AdvancingFront::find_closing_point(const FrontEdge& e, Vec2 ideal, double radius) const {
+  const std::vector<Vec2>& pts = points();
+  std::int64_t best = -1;
+  double best_distance = 0;
+  grid_.for_each_point_within(ideal, radius, [&](std::uint32_t q, double d) {
+    if (q == e.a || q == e.b) return;
+    // At least one new edge must meet its reverse; then (q, b) is pushed only after (q, a) left.
+    if (!in_front(q, e.a) && !in_front(e.b, q)) return;
+    if (orient_sign(pts[e.a], pts[e.b], pts[q]) <= 0) return;
+    if (best < 0 || d < best_distance || (d == best_distance && q < best)) best = q, best_distance = d;
+  });
+  return best;
 }
 
 double AdvancingFront::progress() const {
   if (done()) return 1.0;
-  return double(processed_) / double(processed_ + heap_.size());
+  return double(processed_) / double(processed_ + live_edges_);
 }
 
 std::vector<FrontEdge> AdvancingFront::front_edges() const {
   std::vector<FrontEdge> edges;
   edges.reserve(heap_.size());
-  for (const QueuedEdge& q : heap_) edges.push_back(q.edge);
+  for (const QueuedEdge& q : heap_)
+    if (is_live(q.edge)) edges.push_back(q.edge);
   std::sort(edges.begin(), edges.end(), [](const FrontEdge& x, const FrontEdge& y) { return x.id < y.id; });
   return edges;
 }
@@ -143,10 +181,17 @@ FrontCandidate AdvancingFront::judge(Vec2 p, double hp) const {
 
 void AdvancingFront::step(const DensityFunction& h) {
   if (done()) return;
-  // Step 2: the highest-priority edge and its ideal point.
-  std::pop_heap(heap_.begin(), heap_.end(), LowerPriority{});
-  QueuedEdge active = heap_.back();
-  heap_.pop_back();
+  // Step 2: the highest-priority edge still in the front, and its ideal point.
+  QueuedEdge active{};
+  for (;;) {
+    std::pop_heap(heap_.begin(), heap_.end(), LowerPriority{});
+    active = heap_.back();
+    heap_.pop_back();
+    if (is_live(active.edge)) {
+      remove_edge(active.edge.a);
+      break;
+    }
+  }
   ++processed_;
 
   FrontStepRecord& rec = last_;
@@ -155,6 +200,8 @@ void AdvancingFront::step(const DensityFunction& h) {
   rec.edge_length = active.length;
   rec.candidates.clear();
   rec.accepted = false;
+  rec.closing_point = -1;
+  rec.cancelled_edges = 0;
   const Vec2 a = points()[active.edge.a], b = points()[active.edge.b];
   const double length = active.length;
   rec.midpoint = 0.5 * (a + b);
@@ -185,11 +232,24 @@ void AdvancingFront::step(const DensityFunction& h) {
         // Stop with the error flag; the edge stays in the front.
         limit_reached_ = true;
         --processed_;
+        out_target_[active.edge.a] = std::int32_t(active.edge.b);
+        ++live_edges_;
         heap_.push_back(active);
         std::push_heap(heap_.begin(), heap_.end(), LowerPriority{});
         return;
       }
-      if (c.outcome != CandidateOutcome::Accepted) continue;
+      if (c.outcome != CandidateOutcome::Accepted) {
+        if (factor != 1.0) continue;
+        // Step 5: close the edge with an existing front neighbour near the ideal point.
+        std::int64_t q = find_closing_point(active.edge, p, params_.alpha * hp);
+        if (q < 0) continue;
+        rec.closing_point = q;
+        auto qi = std::uint32_t(q);
+        rec.cancelled_edges = std::uint32_t(add_or_cancel(active.edge.a, qi)) +
+                              std::uint32_t(add_or_cancel(qi, active.edge.b));
+        ++closed_;
+        return;
+      }
       // Step 4: the point joins the set; (a, b) becomes (a, p) and (p, b).
       std::uint32_t index = grid_.add_point(p);
       rec.accepted = true;
@@ -199,7 +259,7 @@ void AdvancingFront::step(const DensityFunction& h) {
       return;
     }
   }
-  ++retired_;  // Step 4, otherwise: the edge is closed by the points already there.
+  ++retired_;  // Step 6: the edge is closed by the points already there.
 }
 
 void AdvancingFront::run(const DensityFunction& h) {

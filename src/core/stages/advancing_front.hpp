@@ -16,12 +16,20 @@
 //     or closer than alpha*h(p) to an existing point (boundary points included). The spatial grid
 //     answers the three questions without scanning. Every rejection is recorded with its reason.
 //  4. The first accepted candidate joins the point set and the grid, and the edge (a, b) is
-//     replaced in the front by (a, p) and (p, b). When every candidate is rejected the edge is
-//     retired: the points already there close it.
-//  5. Repeat 2-4 until the front is empty. This terminates: accepted points are pairwise at least
-//     alpha*min(h) apart in a bounded zone, so only finitely many are accepted, and each step
-//     removes one edge and adds at most two (processed edges = initial edges + 2 * accepted).
-//     A hard limit max_points (all points, boundary included) stops the run with limit_reached().
+//     replaced in the front by (a, p) and (p, b).
+//  5. When the ideal point (height 1) is rejected, an existing point q within alpha*h of it that
+//     is a front neighbour of a or b (front edge (q, a) or (b, q)) and lies left of (a, b) closes
+//     the triangle (a, b, q) instead: (a, b) becomes (a, q) and (q, b), and a new edge meets its
+//     reverse in the front and both leave it. This is what turns the zig-zag left by a row of
+//     apexes into the next row of the front (without it the front would stop after one row).
+//     Of several such q the one nearest to the ideal point is taken.
+//  6. When every candidate is rejected and no q closes the edge, the edge is retired: the points
+//     already there close it.
+//  7. Repeat 2-6 until the front is empty. This terminates: accepted points are pairwise at least
+//     alpha*min(h) apart in a bounded zone, so only finitely many are accepted; an accepting step
+//     grows the front by one edge, a closing step shrinks it by at least one, a retiring step by
+//     one. A hard limit max_points (all points, boundary included) stops the run with
+//     limit_reached().
 //
 // The state is a copyable value (indices, no pointers), so a pipeline can checkpoint it; the
 // density function is passed to every step.
@@ -83,6 +91,8 @@ struct FrontStepRecord {
   std::vector<FrontCandidate> candidates;  // in the order tried
   bool accepted = false;
   std::uint32_t new_point = 0;  // index of the accepted point
+  std::int64_t closing_point = -1;  // step 5: the existing point q that closed the edge, or -1
+  std::uint32_t cancelled_edges = 0;  // step 5: front edges that met their reverse (0..2)
   // The proximity circle of the last candidate tried: centre and alpha*h.
   Vec2 circle_centre{0, 0};
   double circle_radius = 0;
@@ -94,12 +104,12 @@ class AdvancingFront {
   // std::invalid_argument for a loop with fewer than 3 points or a non-finite coordinate.
   AdvancingFront(const FrontZone& zone, const DensityFunction& h, const FrontParams& params = {});
 
-  // Processes one front edge (steps 2-4). No effect when done().
+  // Processes one front edge (steps 2-6). No effect when done().
   void step(const DensityFunction& h);
   // Steps until done().
   void run(const DensityFunction& h);
 
-  bool done() const { return limit_reached_ || heap_.empty(); }
+  bool done() const { return limit_reached_ || live_edges_ == 0; }
   bool limit_reached() const { return limit_reached_; }
   double progress() const;  // processed / (processed + front size)
 
@@ -111,7 +121,8 @@ class AdvancingFront {
   std::size_t generated_count() const { return points().size() - boundary_points_; }
   std::size_t edges_processed() const { return processed_; }
   std::size_t edges_retired() const { return retired_; }
-  std::size_t front_size() const { return heap_.size(); }
+  std::size_t edges_closed() const { return closed_; }  // by an existing point (step 5)
+  std::size_t front_size() const { return live_edges_; }
   // The current front, ordered by edge id.
   std::vector<FrontEdge> front_edges() const;
   // Candidates tried so far, by outcome (index = CandidateOutcome).
@@ -132,16 +143,28 @@ class AdvancingFront {
       return x.length != y.length ? x.length > y.length : x.edge.id > y.edge.id;
     }
   };
+  // Every point starts at most one front edge: the initial loops give each point one, an
+  // accepted point gets one, and replacing or closing an edge never gives a point a second one.
+  // So the front is stored per point: out_target_[a] = b for the front edge (a, b), -1 if none.
+  bool in_front(std::uint32_t a, std::uint32_t b) const { return out_target_[a] == std::int32_t(b); }
+  bool is_live(const FrontEdge& e) const { return out_target_[e.a] == std::int32_t(e.b) && out_id_[e.a] == e.id; }
+  void remove_edge(std::uint32_t a);
   void push_edge(std::uint32_t a, std::uint32_t b);
+  // Adds (a, b) to the front, or removes (b, a) when that is in the front; returns true if removed.
+  bool add_or_cancel(std::uint32_t a, std::uint32_t b);
   FrontCandidate judge(Vec2 p, double hp) const;
+  std::int64_t find_closing_point(const FrontEdge& e, Vec2 ideal, double radius) const;
 
   FrontParams params_;
   SpatialGrid grid_;
-  std::vector<QueuedEdge> heap_;
+  std::vector<QueuedEdge> heap_;  // may hold edges that already left the front (see is_live)
+  std::vector<std::int32_t> out_target_;  // per point
+  std::vector<std::uint32_t> out_id_;     // per point: id of its front edge
+  std::size_t live_edges_ = 0;
   std::vector<std::uint32_t> loop_offsets_;
   std::size_t boundary_points_ = 0;
   std::uint32_t next_edge_id_ = 0;
-  std::size_t processed_ = 0, retired_ = 0;
+  std::size_t processed_ = 0, retired_ = 0, closed_ = 0;
   bool limit_reached_ = false;
   std::array<std::size_t, kCandidateOutcomeCount> outcome_counts_{};
   FrontStepRecord last_;

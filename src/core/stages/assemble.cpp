@@ -39,6 +39,46 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       m.boundary_edges.push_back(out);
     }
   }
+  // The unstructured zone: its ring points are the rings' nodes (shared), the rest new nodes.
+  const UnstructuredZone& u = state.unstructured;
+  if (u.exists && u.outside_removed) {
+    std::vector<int> ring_base(state.rings.size(), 0);
+    for (size_t r = 0, base = 0; r < state.rings.size(); ++r) {
+      ring_base[r] = int(base);
+      base += state.rings[r].grid.nodes.size();
+    }
+    std::vector<int> node_of(u.points.size());
+    for (size_t k = 0; k < u.points.size(); ++k) {
+      if (k < u.boundary_points && u.ring_node[k].first >= 0) {
+        node_of[k] = ring_base[size_t(u.ring_node[k].first)] + u.ring_node[k].second;
+      } else {
+        node_of[k] = int(m.nodes.size());
+        m.nodes.push_back(u.points[k]);
+      }
+    }
+    const int zone_index = int(m.zone_names.size());
+    m.zone_names.push_back("unstructured");
+    for (const auto& t : u.triangles) {
+      m.triangles.push_back({node_of[size_t(t[0])], node_of[size_t(t[1])], node_of[size_t(t[2])]});
+      m.triangle_zone.push_back(zone_index);
+    }
+    // The rings' outer rows are interfaces now, not boundaries; the zone's other loops are.
+    std::vector<BoundaryEdge> kept;
+    for (const BoundaryEdge& e : m.boundary_edges)
+      if (e.loop < int(d.loops.size())) kept.push_back(e);
+    m.boundary_edges = std::move(kept);
+    m.loop_names.resize(d.loops.size());
+    size_t base = 0;
+    for (size_t l = 0; l < u.zone.loops.size(); ++l) {
+      const size_t n = u.zone.loops[l].size();
+      if (u.loop_tag[l] >= 0) {
+        const LoopSamples& samples = state.samples[size_t(u.loop_tag[l])];
+        for (size_t k = 0; k < n; ++k)
+          m.boundary_edges.push_back({node_of[base + k], node_of[base + (k + 1) % n], u.loop_tag[l], samples.edge_curve[k]});
+      }
+      base += n;
+    }
+  }
   return m;
 }
 

@@ -5,7 +5,10 @@
 #include "stages/pipeline.hpp"
 #include "stages/sample_boundary.hpp"
 #include "stages/structured_zones.hpp"
+#include "stages/unstructured.hpp"
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <cstring>
 
 namespace hymesh {
@@ -24,6 +27,14 @@ const std::vector<StageKind>& stage_kinds() {
        [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<SampleBoundaryStage>(s); }},
       {"structured", "Structured zones H(u,v)",
        [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<StructuredZonesStage>(s); }},
+      {"front", "Advancing-front points",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<FrontStage>(s); }},
+      {"delaunay", "Delaunay insertion",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<DelaunayStage>(s); }},
+      {"recover", "Boundary recovery and hole removal",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<RecoveryStage>(s); }},
+      {"smooth", "Laplacian smoothing",
+       [](const PipelineState& s) -> std::unique_ptr<Stage> { return std::make_unique<SmoothStage>(s); }},
   };
   return kinds;
 }
@@ -90,13 +101,23 @@ std::uint64_t Pipeline::run_to_end() {
   return step_ - start;
 }
 
+static int stage_position(const std::string& name) {
+  const auto& names = Pipeline::stage_names();
+  auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::invalid_argument("unknown stage '" + name + "'");
+  return int(it - names.begin());
+}
+
+// Stages with nothing to do are skipped, so "until that stage" means "until the current stage
+// is that one or a later one".
 void Pipeline::run_to_stage(const std::string& name) {
-  while (current_ && current_->name() != name) step();
+  int target = stage_position(name);
+  while (current_ && stage_index_ < target) step();
 }
 
 void Pipeline::run_to_stage_end(const std::string& name) {
-  run_to_stage(name);
-  while (current_ && current_->name() == name) step();
+  int target = stage_position(name);
+  while (current_ && stage_index_ <= target) step();
 }
 
 void Pipeline::maybe_checkpoint() {
@@ -135,7 +156,10 @@ void Pipeline::seek(std::uint64_t n) {
 
 Scene Pipeline::draw(const DrawOptions& options) const {
   SceneBuilder b;
-  const Stage* s = current_ ? current_.get() : last_finished_.get();
+  // A stage that has not taken a step yet has nothing of its own to show: the last stage that
+  // did is drawn instead (its title then says which state this is).
+  const bool current_acted = current_ && info_[size_t(stage_index_)].steps > 0;
+  const Stage* s = current_acted || !last_finished_ ? current_.get() : last_finished_.get();
   if (s) {
     s->draw(state_, b);
     if (options.labels)
@@ -185,6 +209,28 @@ std::string fingerprint(const PipelineState& s) {
     for (Vec2 p : r.grid.nodes) put(out, p.x), put(out, p.y);
     out += "\n";
   }
+  const UnstructuredZone& u = s.unstructured;
+  if (u.front) {
+    out += 'F';
+    for (Vec2 p : u.front->points()) put(out, p.x), put(out, p.y);
+    out += '\n';
+  }
+  out += 'T';
+  out += std::to_string(u.inserted);
+  out += ':';
+  for (const Tri& t : u.triangulation.raw_triangles())
+    for (int v : t.v) {
+      out += std::to_string(v);
+      out += ',';
+    }
+  out += "\nS";
+  for (Vec2 p : u.points) put(out, p.x), put(out, p.y);
+  for (const auto& t : u.triangles)
+    for (int v : t) {
+      out += std::to_string(v);
+      out += ',';
+    }
+  out += '\n';
   out += s.error;
   return out;
 }

@@ -4,7 +4,10 @@
 // (the domain is shared read-only).
 #pragma once
 #include "domain/domain.hpp"
+#include "mesh/delaunay.hpp"
+#include "stages/advancing_front.hpp"
 #include "stages/structured_map.hpp"
+#include <optional>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -24,6 +27,35 @@ struct LoopSamples {
 
 struct PipelineOptions {
   bool narrate = true;  // batch mode sets false: no narration strings are built
+  int smoothing_sweeps = 5;  // Laplacian smoothing sweeps over the unstructured zone
+  std::uint64_t seed = 1;    // of the randomised (BRIO) insertion order
+};
+
+// The unstructured zone (paper §3.2): the domain minus the rings. Its boundary points come first
+// in every point list, loop by loop; point k of the zone is node zone_node_source[k] of the mesh
+// when it is a ring node (shared, not copied), -1 otherwise.
+struct UnstructuredZone {
+  bool exists = false;
+  FrontZone zone;                        // loops with the zone on their left
+  std::vector<int> loop_tag;             // per zone loop: the domain loop, or -1 - ring for a ring's outer row
+  std::vector<std::pair<int, int>> ring_node;  // per boundary point: (ring, node in its grid) or (-1, -1)
+  std::size_t boundary_points = 0;
+  std::optional<AdvancingFront> front;
+  // Delaunay insertion
+  Triangulation triangulation;
+  std::vector<int> insert_order;
+  std::size_t inserted = 0;
+  InsertResult last_insert;
+  // Boundary recovery and hole removal
+  std::vector<std::array<int, 2>> segments;  // oriented, the zone on their left
+  std::size_t segments_done = 0;
+  std::optional<EdgeRecovery> recovery;
+  bool delaunay_restored = false, outside_removed = false;
+  int recovery_flips = 0;
+  // Result, then smoothing
+  std::vector<std::array<int, 3>> triangles;  // counter-clockwise, into points
+  std::vector<Vec2> points;                  // smoothed positions (boundary ones never move)
+  int sweeps_done = 0;
 };
 
 // One structured ring (paper §3.1) as it is being built: the map, the layer parameters per
@@ -46,6 +78,7 @@ struct PipelineState {
   PipelineOptions options;
   std::vector<LoopSamples> samples;  // one per domain loop, same order
   std::vector<RingZone> rings;       // one per Domain::zones entry, once started
+  UnstructuredZone unstructured;
   std::vector<std::string> warnings; // found while running (e.g. a ring's outer loop reversed)
   std::string error;                 // set by a stage that cannot go on; the pipeline stops there
 };

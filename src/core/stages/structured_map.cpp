@@ -109,11 +109,12 @@ RingMap::RingMap(std::vector<Vec2> inner, std::vector<Vec2> outer, OuterReading 
     spline_ = interpolate_closed_bspline(outer_, p);
     spline_shift_ = 0.0;
   } else {
-    spline_ = periodic_control_point_spline(outer_, p, tau_);
+    BSpline spline = periodic_control_point_spline(outer_, p, tau_);
     // u = 0 must face P_0 (NOTES on eq. 17), so s'(0) is put at the Greville abscissa of Q_0,
     // the parameter where Q_0 pulls the curve hardest.
     double g = 0;
-    for (int l = 1; l <= p; ++l) g += spline_.knots[static_cast<size_t>(l)];
+    for (int l = 1; l <= p; ++l) g += spline.knots[static_cast<size_t>(l)];
+    spline_ = std::move(spline);
     spline_shift_ = g / p;
   }
 }
@@ -135,7 +136,7 @@ Vec2 RingMap::s(double u) const {
   // Eq. 10: s'(u) = s(u M) with s's parameter already normalised by M (eqs. 8, 11).
   double x = wrap_unit(u);
   if (spline_shift_ != 0.0) x = wrap_unit(x + spline_shift_);
-  return evaluate(Curve{spline_}, x);
+  return evaluate(spline_, x);
 }
 
 Vec2 RingMap::H(double u, double v) const {

@@ -52,7 +52,7 @@ class RingMap {
   double outer_length() const { return M_; }  // M, eq. 11 (closed control/point polygon)
   int inner_orientation() const { return inner_orientation_; }  // +1 CCW, -1 CW
   int outer_orientation() const { return outer_orientation_; }
-  const BSpline& outer_curve() const { return spline_; }
+  const BSpline& outer_curve() const { return std::get<BSpline>(spline_); }
 
   // r'(u), eqs. 3-5: the closed polyline through the P_i, u wrapped periodically into [0, 1].
   Vec2 r(double u) const;
@@ -73,7 +73,7 @@ class RingMap {
   std::vector<double> u_, tau_;
   double m_ = 0, M_ = 0;
   int inner_orientation_ = 1, outer_orientation_ = 1;
-  BSpline spline_;
+  Curve spline_;  // always a BSpline; held as a Curve so evaluate() needs no copy
   double spline_shift_ = 0;  // s'(u) = spline((u + shift) mod 1); non-zero for ControlPoints
 };
 

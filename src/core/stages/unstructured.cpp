@@ -1,0 +1,359 @@
+// The unstructured-zone stages (see unstructured.hpp; paper §3.2). Point generation follows the
+// advancing front of advancing_front.hpp; triangulation is Bowyer-Watson insertion with exact
+// predicates (mesh/delaunay.hpp), the standard alternative to the Lo (1989) Delaunay advancing
+// front the paper uses: both give the Delaunay triangulation of the points on a convex region.
+#include "stages/unstructured.hpp"
+#include "geometry/predicates.hpp"
+#include "mesh/hilbert.hpp"
+#include "stages/structured_zones.hpp"
+#include <algorithm>
+#include <cstdio>
+
+namespace hymesh {
+
+namespace {
+
+void draw_boundary(const PipelineState& state, SceneBuilder& out) {
+  for (const Loop& l : state.domain->loops)
+    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
+}
+
+// Which loops bound the unstructured zone, with the zone on their left, and where their points
+// come from. Rings reaching the domain's outer loop leave no unstructured zone.
+void build_zone(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  const Domain& d = *state.domain;
+  for (const RingZone& r : state.rings)
+    if (r.outer_is_domain_boundary) return;  // pure structured mode
+  u.exists = true;
+  std::vector<bool> has_ring(d.loops.size(), false), is_ring_outer(d.loops.size(), false);
+  for (const RingZone& r : state.rings) {
+    has_ring[size_t(d.zones[size_t(r.zone)].inner_loop)] = true;
+    if (d.zones[size_t(r.zone)].outer_loop >= 0) is_ring_outer[size_t(d.zones[size_t(r.zone)].outer_loop)] = true;
+  }
+  for (size_t l = 0; l < d.loops.size(); ++l) {
+    if (has_ring[l] || is_ring_outer[l]) continue;
+    if (d.loops[l].kind == LoopKind::Interior) {
+      state.warnings.push_back(d.source_file + ": " + d.loops[l].json_path + ": interior loop '" + d.loops[l].name +
+                               "' is the outer loop of no ring; it is left out of the mesh");
+      continue;
+    }
+    u.zone.loops.push_back(state.samples[l].points);
+    u.loop_tag.push_back(int(l));
+    for (size_t k = 0; k < state.samples[l].points.size(); ++k) u.ring_node.emplace_back(-1, -1);
+  }
+  for (size_t r = 0; r < state.rings.size(); ++r) {
+    const StructuredGrid& g = state.rings[r].grid;
+    // Row k runs like the inner loop (clockwise round a hole): the zone outside is on its left.
+    std::vector<Vec2> row;
+    for (int i = 0; i < g.ni; ++i) {
+      row.push_back(g.node(i, g.nk));
+      u.ring_node.emplace_back(int(r), g.index(i, g.nk));
+    }
+    u.zone.loops.push_back(std::move(row));
+    u.loop_tag.push_back(-1 - int(r));
+  }
+  for (const auto& loop : u.zone.loops) u.boundary_points += loop.size();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- front
+FrontStage::FrontStage(const PipelineState& state) {
+  for (const RingZone& r : state.rings) done_ |= r.outer_is_domain_boundary;
+}
+
+void FrontStage::step(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  if (!set_up_) {
+    set_up_ = true;
+    build_zone(state);
+    if (!u.exists) { done_ = true; return; }
+    u.front.emplace(u.zone, state.domain->density);
+    if (state.options.narrate) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "front set up: %zu loops, %zu boundary points, %zu front edges (shortest first)",
+                    u.zone.loops.size(), u.boundary_points, u.front->front_size());
+      narration_ = buf;
+    }
+    done_ = u.front->done();
+    return;
+  }
+  AdvancingFront& f = *u.front;
+  f.step(state.domain->density);
+  progress_ = f.progress();
+  if (f.limit_reached()) {
+    state.error = state.domain->source_file + ": density: the advancing front reached its limit of " +
+                  std::to_string(f.params().max_points) + " points";
+    narration_ = state.error;
+  }
+  done_ = f.done();
+  if (!state.options.narrate) return;
+  const FrontStepRecord& r = f.last_step();
+  char buf[400];
+  int n = std::snprintf(buf, sizeof buf, "edge %u (%u-%u, length %.4g): ideal side s=%.4g; ", r.edge.id, r.edge.a,
+                        r.edge.b, r.edge_length, r.size);
+  for (const FrontCandidate& c : r.candidates) {
+    if (n >= int(sizeof buf) - 80) break;
+    n += std::snprintf(buf + n, sizeof buf - size_t(n), "(%.4g, %.4g) x%.1f %s", c.position.x, c.position.y, c.height_factor, candidate_outcome_name(c.outcome));
+    if (c.blocker >= 0) n += std::snprintf(buf + n, sizeof buf - size_t(n), " %lld", static_cast<long long>(c.blocker));
+    n += std::snprintf(buf + n, sizeof buf - size_t(n), "; ");
+  }
+  if (r.accepted)
+    std::snprintf(buf + n, sizeof buf - size_t(n), "point %u added", r.new_point);
+  else if (r.closing_point >= 0)
+    std::snprintf(buf + n, sizeof buf - size_t(n), "closed with existing point %lld (%d front edges cancelled)",
+                  static_cast<long long>(r.closing_point), int(r.cancelled_edges));
+  else
+    std::snprintf(buf + n, sizeof buf - size_t(n), "edge retired");
+  narration_ = buf;
+}
+
+void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  draw_boundary(state, out);
+  draw_rings(state, out);
+  const UnstructuredZone& u = state.unstructured;
+  if (!u.front) {  // not set up yet: the sampled boundary is what there is
+    for (const LoopSamples& s : state.samples)
+      for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
+    return;
+  }
+  const AdvancingFront& f = *u.front;
+  const auto& pts = f.points();
+  for (const FrontEdge& e : f.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
+  for (size_t i = 0; i < pts.size(); ++i) out.point(pts[i], i < f.boundary_point_count() ? Role::Sample : Role::Accepted);
+  const FrontStepRecord& r = f.last_step();
+  if (r.valid && !done_) {
+    out.segment(pts[r.edge.a], pts[r.edge.b], Role::ActiveEdge);
+    for (const FrontCandidate& c : r.candidates)
+      out.point(c.position, c.outcome == CandidateOutcome::Accepted ? Role::NewPoint : Role::Rejected);
+    if (r.circle_radius > 0) out.circle(r.circle_centre, r.circle_radius, Role::ProximityCircle);
+    out.arrow(r.midpoint, r.candidates.empty() ? r.midpoint : r.candidates.back().position, Role::Candidate);
+  }
+}
+
+// ---------------------------------------------------------------- delaunay
+DelaunayStage::DelaunayStage(const PipelineState& state) { done_ = !state.unstructured.exists; }
+
+void DelaunayStage::step(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  if (!set_up_) {
+    set_up_ = true;
+    u.triangulation = Triangulation(u.front->points());
+    u.triangulation.set_batch(!state.options.narrate);
+    u.insert_order = brio_order(u.front->points(), state.options.seed);
+    if (state.options.narrate) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "Delaunay set up: %zu points (%zu on the boundary) in BRIO order (Hilbert-sorted rounds)",
+                    u.insert_order.size(), u.boundary_points);
+      narration_ = buf;
+    }
+    done_ = u.insert_order.empty();
+    return;
+  }
+  int k = u.insert_order[u.inserted++];
+  u.last_insert = u.triangulation.insert(k);
+  progress_ = double(u.inserted) / double(u.insert_order.size());
+  done_ = u.inserted == u.insert_order.size();
+  if (!state.options.narrate) return;
+  const InsertResult& r = u.last_insert;
+  Vec2 p = u.triangulation.points()[size_t(k)];
+  char buf[300];
+  if (r.status == InsertStatus::Duplicate)
+    std::snprintf(buf, sizeof buf, "point %d (%.6g, %.6g) coincides with point %d: skipped", k, p.x, p.y, r.duplicate_of);
+  else if (r.status == InsertStatus::Deferred)
+    std::snprintf(buf, sizeof buf, "point %d (%.6g, %.6g): all points so far collinear, deferred", k, p.x, p.y);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "point %d (%.6g, %.6g): in triangle (%d, %d, %d); %zu circumcircle%s contain it%s -> cavity removed, "
+                  "%zu new triangles",
+                  k, p.x, p.y, r.located[0], r.located[1], r.located[2], r.cavity.size(), r.cavity.size() == 1 ? "" : "s",
+                  r.outside_hull ? " (and it lies outside the hull)" : "", r.created.size());
+  narration_ = buf;
+}
+
+static void draw_triangulation(const Triangulation& t, SceneBuilder& out, Role role) {
+  const auto& pts = t.points();
+  for (const Tri& tri : t.raw_triangles())
+    if (!tri.is_ghost()) out.triangle(pts[size_t(tri.v[0])], pts[size_t(tri.v[1])], pts[size_t(tri.v[2])], role);
+}
+
+void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  const UnstructuredZone& u = state.unstructured;
+  draw_rings(state, out);
+  if (u.exists) {
+    const auto& pts = u.triangulation.points();
+    draw_triangulation(u.triangulation, out, Role::Triangle);
+    const InsertResult& r = u.last_insert;
+    if (set_up_ && u.inserted > 0 && !done_) {
+      for (const auto& c : r.cavity) out.triangle(pts[size_t(c[0])], pts[size_t(c[1])], pts[size_t(c[2])], Role::Cavity);
+      for (const auto& c : r.created) out.triangle(pts[size_t(c[0])], pts[size_t(c[1])], pts[size_t(c[2])], Role::NewTriangle);
+      for (const Circle& c : r.cavity_circles) out.circle(c.center, c.radius, Role::Circumcircle);
+      out.point(pts[size_t(u.insert_order[u.inserted - 1])], Role::NewPoint);
+    }
+    for (size_t i = u.inserted; i < u.insert_order.size(); ++i) out.point(pts[size_t(u.insert_order[i])], Role::Candidate);
+  }
+  draw_boundary(state, out);
+}
+
+// ---------------------------------------------------------------- recover
+RecoveryStage::RecoveryStage(const PipelineState& state) {
+  done_ = !state.unstructured.exists;
+}
+
+void RecoveryStage::step(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  Triangulation& t = u.triangulation;
+  char buf[300];
+  if (u.segments.empty()) {
+    int base = 0;
+    for (const auto& loop : u.zone.loops) {
+      int n = int(loop.size());
+      for (int k = 0; k < n; ++k) u.segments.push_back({base + k, base + (k + 1) % n});
+      base += n;
+    }
+  }
+  if (u.segments_done < u.segments.size()) {
+    auto [a, b] = u.segments[u.segments_done];
+    if (!u.recovery) {
+      u.recovery = t.begin_recovery(a, b);
+      if (state.options.narrate) {
+        std::snprintf(buf, sizeof buf, "segment %zu (%d-%d): %s", u.segments_done, a, b,
+                      u.recovery->done() ? "already an edge, marked as a constraint"
+                                         : (std::to_string(u.recovery->crossing().size()) + " edges cross it: flipping").c_str());
+        narration_ = buf;
+      }
+    } else {
+      last_flip_ = FlipEvent{};
+      t.step_recovery(*u.recovery, &last_flip_);
+      ++u.recovery_flips;
+      if (state.options.narrate) {
+        std::snprintf(buf, sizeof buf, "segment %zu (%d-%d): flipped edge %d-%d to %d-%d", u.segments_done, a, b,
+                      last_flip_.removed[0], last_flip_.removed[1], last_flip_.added[0], last_flip_.added[1]);
+        narration_ = buf;
+      }
+    }
+    if (u.recovery->done()) {
+      const RecoverResult& r = u.recovery->result();
+      if (r.status != RecoverStatus::Recovered) {
+        // Cannot happen for our zones (front points keep clear of boundary segments); reported, not hidden.
+        std::snprintf(buf, sizeof buf, "boundary segment %d-%d of the unstructured zone could not be recovered (%s %d)", a, b,
+                      r.status == RecoverStatus::VertexOnSegment ? "a point lies on it:" : "status", r.vertex);
+        state.error = state.domain->source_file + ": " + buf;
+        narration_ = state.error;
+        return;
+      }
+      u.recovery.reset();
+      ++u.segments_done;
+    }
+    progress_ = 0.9 * double(u.segments_done) / double(u.segments.size());
+    return;
+  }
+  if (!u.delaunay_restored) {
+    u.delaunay_restored = true;
+    int flips = t.restore_delaunay_except_constraints();
+    if (state.options.narrate) {
+      std::snprintf(buf, sizeof buf, "every boundary segment is an edge (%d flips); %d Lawson flips restore the constrained Delaunay property",
+                    u.recovery_flips, flips);
+      narration_ = buf;
+    }
+    progress_ = 0.95;
+    return;
+  }
+  int removed = t.remove_outside();
+  u.outside_removed = true;
+  u.points = t.points();
+  u.triangles.clear();
+  for (const Tri& tri : t.triangles()) u.triangles.push_back(tri.v);
+  if (state.options.narrate) {
+    std::snprintf(buf, sizeof buf, "%d triangles outside the zone (beyond the outer loop, in holes and rings) removed; %zu remain",
+                  removed, u.triangles.size());
+    narration_ = buf;
+  }
+  progress_ = 1;
+  done_ = true;
+}
+
+void RecoveryStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  const UnstructuredZone& u = state.unstructured;
+  draw_rings(state, out);
+  if (u.exists) {
+    draw_triangulation(u.triangulation, out, Role::Triangle);
+    const auto& pts = u.triangulation.points();
+    if (u.recovery) {
+      auto [a, b] = u.segments[u.segments_done];
+      out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
+      for (const auto& e : u.recovery->crossing()) out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
+    }
+    if (last_flip_.added[0] >= 0 && !done_)
+      out.segment(pts[size_t(last_flip_.added[0])], pts[size_t(last_flip_.added[1])], Role::NewTriangle);
+  }
+  draw_boundary(state, out);
+}
+
+// ---------------------------------------------------------------- smooth
+SmoothStage::SmoothStage(const PipelineState& state) {
+  done_ = !state.unstructured.exists || state.options.smoothing_sweeps <= 0;
+}
+
+void SmoothStage::step(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  const size_t n = u.points.size();
+  if (neighbours_.empty()) {
+    neighbours_.assign(n, {});
+    incident_.assign(n, {});
+    for (size_t t = 0; t < u.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        int a = u.triangles[t][size_t(k)], b = u.triangles[t][size_t((k + 1) % 3)];
+        neighbours_[size_t(a)].push_back(b);
+        neighbours_[size_t(b)].push_back(a);
+        incident_[size_t(a)].push_back(int(t));
+      }
+    for (auto& v : neighbours_) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    }
+  }
+  // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
+  // neighbours unless that would turn one of its triangles over (then it stays).
+  size_t moved = 0, refused = 0;
+  double max_move = 0;
+  for (size_t i = u.boundary_points; i < n; ++i) {
+    if (neighbours_[i].empty()) continue;
+    Vec2 mean{0, 0};
+    for (int j : neighbours_[i]) mean += u.points[size_t(j)];
+    mean /= double(neighbours_[i].size());
+    Vec2 old = u.points[i];
+    u.points[i] = mean;
+    bool ok = true;
+    for (int t : incident_[i]) {
+      const auto& v = u.triangles[size_t(t)];
+      if (orient2d(u.points[size_t(v[0])], u.points[size_t(v[1])], u.points[size_t(v[2])]) <= 0) { ok = false; break; }
+    }
+    if (!ok) { u.points[i] = old; ++refused; continue; }
+    ++moved;
+    max_move = std::max(max_move, dist(old, mean));
+  }
+  ++u.sweeps_done;
+  progress_ = double(u.sweeps_done) / double(state.options.smoothing_sweeps);
+  done_ = u.sweeps_done >= state.options.smoothing_sweeps;
+  if (state.options.narrate) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "sweep %d of %d: %zu interior nodes moved to the mean of their neighbours (largest move %.3g), %zu kept to avoid inverting a triangle",
+                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused);
+    narration_ = buf;
+  }
+}
+
+void draw_unstructured(const PipelineState& state, SceneBuilder& out) {
+  const UnstructuredZone& u = state.unstructured;
+  for (const auto& t : u.triangles) out.triangle(u.points[size_t(t[0])], u.points[size_t(t[1])], u.points[size_t(t[2])], Role::Triangle);
+}
+
+void SmoothStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  draw_rings(state, out);
+  draw_unstructured(state, out);
+  draw_boundary(state, out);
+}
+
+}  // namespace hymesh

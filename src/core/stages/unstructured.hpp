@@ -1,0 +1,95 @@
+// Stages 3-6 of the pipeline (paper §3.2): the unstructured zone, i.e. the domain minus the
+// structured rings, filled with triangles.
+//  3. "front"     advancing-front point generation with the density h (one step: one front edge);
+//  4. "delaunay"  Bowyer-Watson insertion of all the zone's points (one step: one point);
+//  5. "recover"   boundary recovery by flips (one step: one flip or one segment found present),
+//                 then Lawson flips back to constrained Delaunay and removal of the triangles
+//                 outside the zone, inside holes and rings (one step each);
+//  6. "smooth"    Laplacian smoothing of the zone's interior nodes (one step: one sweep).
+// The zone's boundary is the domain's outer loop, every hole without a ring, and the outer row of
+// every ring, whose nodes are shared with the ring. In pure structured mode (a ring reaching the
+// domain's outer loop) there is no unstructured zone and these stages take no step.
+#pragma once
+#include "stages/stage.hpp"
+
+namespace hymesh {
+
+class FrontStage final : public Stage {
+ public:
+  explicit FrontStage(const PipelineState& state);
+  std::string_view name() const override { return "front"; }
+  std::string_view title() const override { return "Advancing-front points"; }
+  void step(PipelineState& state) override;
+  bool done() const override { return done_; }
+  double progress() const override { return progress_; }
+  const std::string& narration() const override { return narration_; }
+  void draw(const PipelineState& state, SceneBuilder& out) const override;
+  std::unique_ptr<Stage> clone() const override { return std::make_unique<FrontStage>(*this); }
+
+ private:
+  bool done_ = false, set_up_ = false;
+  double progress_ = 0;
+  std::string narration_;
+};
+
+class DelaunayStage final : public Stage {
+ public:
+  explicit DelaunayStage(const PipelineState& state);
+  std::string_view name() const override { return "delaunay"; }
+  std::string_view title() const override { return "Delaunay insertion"; }
+  void step(PipelineState& state) override;
+  bool done() const override { return done_; }
+  double progress() const override { return progress_; }
+  const std::string& narration() const override { return narration_; }
+  void draw(const PipelineState& state, SceneBuilder& out) const override;
+  std::unique_ptr<Stage> clone() const override { return std::make_unique<DelaunayStage>(*this); }
+
+ private:
+  bool done_ = false, set_up_ = false;
+  double progress_ = 0;
+  std::string narration_;
+};
+
+class RecoveryStage final : public Stage {
+ public:
+  explicit RecoveryStage(const PipelineState& state);
+  std::string_view name() const override { return "recover"; }
+  std::string_view title() const override { return "Boundary recovery and hole removal"; }
+  void step(PipelineState& state) override;
+  bool done() const override { return done_; }
+  double progress() const override { return progress_; }
+  const std::string& narration() const override { return narration_; }
+  void draw(const PipelineState& state, SceneBuilder& out) const override;
+  std::unique_ptr<Stage> clone() const override { return std::make_unique<RecoveryStage>(*this); }
+
+ private:
+  bool done_ = false;
+  double progress_ = 0;
+  FlipEvent last_flip_;
+  std::string narration_;
+};
+
+class SmoothStage final : public Stage {
+ public:
+  explicit SmoothStage(const PipelineState& state);
+  std::string_view name() const override { return "smooth"; }
+  std::string_view title() const override { return "Laplacian smoothing"; }
+  void step(PipelineState& state) override;
+  bool done() const override { return done_; }
+  double progress() const override { return progress_; }
+  const std::string& narration() const override { return narration_; }
+  void draw(const PipelineState& state, SceneBuilder& out) const override;
+  std::unique_ptr<Stage> clone() const override { return std::make_unique<SmoothStage>(*this); }
+
+ private:
+  bool done_ = false;
+  double progress_ = 0;
+  std::vector<std::vector<int>> neighbours_;  // per point, built on the first sweep
+  std::vector<std::vector<int>> incident_;    // triangles per point
+  std::string narration_;
+};
+
+// The zone's triangles as they stand (for drawing by later stages and the assembly).
+void draw_unstructured(const PipelineState& state, SceneBuilder& out);
+
+}  // namespace hymesh
