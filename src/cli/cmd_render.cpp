@@ -1,5 +1,4 @@
-// `hymesh render` (the state of the pipeline after N steps, as PNG through OSMesa or as SVG) and
-// `hymesh figures` (regenerates screenshots/ from the shipped domains).
+// `hymesh render`: the state of the pipeline after N steps, as PNG through OSMesa or as SVG.
 #include "cli/commands.hpp"
 #include "headless/headless.hpp"
 #include "stages/pipeline.hpp"
@@ -98,42 +97,6 @@ int cmd_render(const std::vector<std::string>& argv) {
   headless::render_scene_to_file(p.draw(draw_options), *out, w, h, palette, view);
   std::printf("%s: step %llu, %s\n", out->c_str(), static_cast<unsigned long long>(p.step_count()),
               p.finished() ? "pipeline finished" : std::string(p.current_stage()->title()).c_str());
-  return 0;
-}
-
-int cmd_figures(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "--domains"}, {"--help"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh figures [--out DIR] [--domains DIR]\n"
-              "Regenerates the figures of screenshots/ (default --out screenshots, --domains\n"
-              "lessons/domains, both relative to the working directory: run it from the repository root).");
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  std::filesystem::path out = args.value("--out").value_or("screenshots");
-  std::filesystem::path domains = args.value("--domains").value_or("lessons/domains");
-  std::filesystem::create_directories(out);
-  Palette light = light_palette();
-  auto figure = [&](const std::string& domain, const std::string& name, auto&& place, std::optional<BBox> view) {
-    auto d = load_domain((domains / (domain + ".json")).string(), {});
-    Pipeline p(d, PipelineOptions{false});
-    place(p);
-    std::string path = (out / name).string();
-    headless::render_scene_to_file(p.draw(), path, 1200, 900, light, view);
-    std::printf("%s\n", path.c_str());
-  };
-  auto to_end = [](Pipeline& p) { p.run_to_end(); };
-  for (const char* dom : {"square-hole", "annulus", "naca0012", "binaca0012", "e211"})
-    figure(dom, std::string("sample-") + dom + ".png", to_end, std::nullopt);
-  BBox airfoil_box;
-  airfoil_box.add({-0.1, -0.4});
-  airfoil_box.add({1.1, 0.4});
-  figure("naca0012", "sample-naca0012-airfoil.png", to_end, airfoil_box);
-  BBox leading_edge;
-  leading_edge.add({-0.01, -0.03});
-  leading_edge.add({0.05, 0.03});
-  figure("naca0012", "sample-naca0012-leading-edge.png", to_end, leading_edge);
-  figure("naca0012", "sample-naca0012-midway.png", [](Pipeline& p) { p.seek(120); }, airfoil_box);
   return 0;
 }
 
