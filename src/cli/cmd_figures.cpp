@@ -1,12 +1,45 @@
-// `hymesh figures`: regenerates every figure of screenshots/ from the shipped domains (the
-// paper's Figs. 2-8 and the stage figures the README shows).
+// `hymesh figures`: regenerates every figure of screenshots/ from the shipped domains: the
+// paper's Figs. 2-8 (§4) and the stage figures the README shows (sampling, a ring being mapped,
+// the front mid-way, a Bowyer-Watson cavity, before and after smoothing).
 #include "cli/commands.hpp"
 #include "headless/headless.hpp"
+#include "io/input_error.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 namespace hymesh {
+
+namespace {
+
+BBox box(double x0, double y0, double x1, double y1) {
+  BBox b;
+  b.add({x0, y0});
+  b.add({x1, y1});
+  return b;
+}
+
+struct Figure {
+  const char* file;
+  const char* domain;
+  std::vector<std::string> overrides;
+  std::function<void(Pipeline&)> place;
+  std::optional<BBox> view;
+};
+
+// Within a stage: the step that is `fraction` of the way through it.
+std::function<void(Pipeline&)> part_of(const char* stage, double fraction) {
+  return [stage, fraction](Pipeline& p) {
+    Pipeline probe(std::shared_ptr<const Domain>(p.state().domain), PipelineOptions{false});
+    probe.run_to_stage(stage);
+    std::uint64_t first = probe.step_count();
+    probe.run_to_stage_end(stage);
+    p.seek(first + std::uint64_t(fraction * double(probe.step_count() - first)));
+  };
+}
+
+}  // namespace
 
 int cmd_figures(const std::vector<std::string>& argv) {
   Args args(argv, {"--out", "--domains"}, {"--help"});
@@ -20,27 +53,40 @@ int cmd_figures(const std::vector<std::string>& argv) {
   std::filesystem::path out = args.value("--out").value_or("screenshots");
   std::filesystem::path domains = args.value("--domains").value_or("lessons/domains");
   std::filesystem::create_directories(out);
-  Palette light = light_palette();
-  auto figure = [&](const std::string& domain, const std::string& name, auto&& place, std::optional<BBox> view) {
-    auto d = load_domain((domains / (domain + ".json")).string(), {});
-    Pipeline p(d, PipelineOptions{false});
-    place(p);
-    std::string path = (out / name).string();
-    headless::render_scene_to_file(p.draw(), path, 1200, 900, light, view);
-    std::printf("%s\n", path.c_str());
-  };
+
   auto to_end = [](Pipeline& p) { p.run_to_end(); };
-  for (const char* dom : {"square-hole", "annulus", "naca0012", "binaca0012", "e211"})
-    figure(dom, std::string("sample-") + dom + ".png", to_end, std::nullopt);
-  BBox airfoil_box;
-  airfoil_box.add({-0.1, -0.4});
-  airfoil_box.add({1.1, 0.4});
-  figure("naca0012", "sample-naca0012-airfoil.png", to_end, airfoil_box);
-  BBox leading_edge;
-  leading_edge.add({-0.01, -0.03});
-  leading_edge.add({0.05, 0.03});
-  figure("naca0012", "sample-naca0012-leading-edge.png", to_end, leading_edge);
-  figure("naca0012", "sample-naca0012-midway.png", [](Pipeline& p) { p.seek(120); }, airfoil_box);
+  auto end_of = [](const char* stage) { return [stage](Pipeline& p) { p.run_to_stage_end(stage); }; };
+  const BBox airfoil = box(-0.35, -0.45, 1.45, 0.45);
+  const BBox biplane = box(-0.4, -1.0, 1.9, 1.0);
+  const std::vector<Figure> figures = {
+      {"fig2-naca0012-structured.png", "naca0012-structured", {}, to_end, box(-1.2, -1.4, 2.2, 1.4)},
+      {"fig3-binaca0012-2-layers.png", "binaca0012-rings", {}, to_end, biplane},
+      {"fig4-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, airfoil},
+      {"fig5-binaca0012-5-and-2-layers.png", "binaca0012-rings", {"zones[0].layers=5"}, to_end, biplane},
+      {"fig6-binaca0012-2-and-2-layers.png", "binaca0012-rings", {}, to_end, box(-0.15, -0.7, 1.25, 0.0)},
+      {"fig7-naca0012-outer-loop.png", "naca0012-outer-loop", {}, to_end, airfoil},
+      {"fig8-naca0012-density.png", "naca0012-density2", {}, to_end, box(-2.5, -2.0, 3.5, 2.0)},
+      {"farfield-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, std::nullopt},
+      {"sample-naca0012-airfoil.png", "naca0012", {}, end_of("sample"), airfoil},
+      {"sample-naca0012-leading-edge.png", "naca0012", {}, end_of("sample"), box(-0.01, -0.03, 0.05, 0.03)},
+      {"sample-square-hole.png", "square-hole", {}, end_of("sample"), std::nullopt},
+      {"stage-ring-mapping.png", "naca0012-8-layers", {}, part_of("structured", 0.6), box(-0.15, -0.3, 1.2, 0.3)},
+      {"stage-front-midway.png", "naca0012-8-layers", {}, part_of("front", 0.5), airfoil},
+      {"stage-delaunay-cavity.png", "square-hole", {}, part_of("delaunay", 0.7), std::nullopt},
+      {"stage-delaunay-cavity-naca0012.png", "naca0012-8-layers", {}, part_of("delaunay", 0.93), airfoil},
+      {"stage-before-smoothing.png", "naca0012-8-layers", {}, end_of("recover"), box(0.75, -0.2, 1.35, 0.2)},
+      {"stage-after-smoothing.png", "naca0012-8-layers", {}, to_end, box(0.75, -0.2, 1.35, 0.2)},
+  };
+  Palette light = light_palette();
+  for (const Figure& f : figures) {
+    auto d = load_domain((domains / (std::string(f.domain) + ".json")).string(), f.overrides);
+    Pipeline p(d);  // narrating: a step records what it did (cavities, circles), so it can be drawn
+    f.place(p);
+    if (p.failed()) throw InputError(p.state().error);
+    std::string path = (out / f.file).string();
+    headless::render_scene_to_file(p.draw(), path, 1200, 900, light, f.view);
+    std::printf("%s\n", path.c_str());
+  }
   return 0;
 }
 

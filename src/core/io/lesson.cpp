@@ -1,0 +1,274 @@
+// Lesson files: parsing with errors that name the file and the JSON path, resolution of each
+// beat's position against a finished pipeline, and the layer filter (see lesson.hpp and
+// lessons/README.md). No paper equation: this is the teaching layer over the pipeline.
+#include "io/lesson.hpp"
+#include "io/domain_json.hpp"
+#include "io/input_error.hpp"
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace hymesh {
+
+using nlohmann::json;
+
+namespace {
+
+class LessonParser {
+ public:
+  LessonParser(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+    throw InputError(file_ + ": " + (path.empty() ? std::string() : path + ": ") + why);
+  }
+
+  static std::string kind(const json& j) {
+    if (j.is_null()) return "null";
+    if (j.is_boolean()) return "a boolean";
+    if (j.is_number()) return "a number";
+    if (j.is_string()) return "a string";
+    if (j.is_array()) return "an array";
+    return "an object";
+  }
+
+  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool known = false;
+      for (const char* a : allowed) known = known || it.key() == a;
+      if (known) continue;
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(path.empty() ? it.key() : path + "." + it.key(), "unknown key (expected one of: " + list + ")");
+    }
+  }
+
+  const json& object(const json& j, const std::string& path) const {
+    if (!j.is_object()) fail(path, "expected an object, got " + kind(j));
+    return j;
+  }
+
+  std::string string(const json& j, const std::string& path) const {
+    if (!j.is_string()) fail(path, "expected a string, got " + kind(j));
+    return j.get<std::string>();
+  }
+
+  bool boolean(const json& j, const std::string& path) const {
+    if (!j.is_boolean()) fail(path, "expected true or false, got " + kind(j));
+    return j.get<bool>();
+  }
+
+  std::uint64_t count(const json& j, const std::string& path) const {
+    if (j.is_number_unsigned() || (j.is_number_integer() && j.get<long long>() >= 0))
+      return j.get<std::uint64_t>();
+    if (j.is_number_float()) {
+      double d = j.get<double>();
+      if (d >= 0 && d == std::floor(d) && d < 9e15) return std::uint64_t(d);
+    }
+    fail(path, "expected a whole number >= 0, got " + (j.is_number() ? j.dump() : kind(j)));
+  }
+
+  Role layer(const json& j, const std::string& path) const {
+    std::string name = string(j, path);
+    if (auto r = role_from_name(name)) return *r;
+    std::string list;
+    for (int k = 0; k < int(Role::Count); ++k) list += (k ? ", " : "") + std::string(role_name(Role(k)));
+    fail(path, "unknown layer '" + name + "' (layers: " + list + ")");
+  }
+
+  LessonPosition position(const json& j, const std::string& path) const {
+    object(j, path);
+    only_keys(j, path, {"stage", "step", "end"});
+    LessonPosition at;
+    if (j.contains("stage")) {
+      std::string name = string(j["stage"], path + ".stage");
+      const auto& names = Pipeline::stage_names();
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        fail(path + ".stage", "unknown stage '" + name + "' (stages: " + list + ")");
+      }
+      at.stage = name;
+    }
+    bool has_step = j.contains("step");
+    if (has_step) at.step = count(j["step"], path + ".step");
+    if (j.contains("end")) {
+      at.end = boolean(j["end"], path + ".end");
+      if (!at.end) fail(path + ".end", "write \"end\": true or leave it out");
+    }
+    if (has_step && at.end) fail(path, "give either \"step\" or \"end\", not both");
+    if (!has_step && !at.end) fail(path, "give \"step\" (a number) or \"end\": true");
+    return at;
+  }
+
+  BBox view(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 4) fail(path, "expected [x0, y0, x1, y1]");
+    double v[4];
+    for (int k = 0; k < 4; ++k) {
+      const json& c = j[size_t(k)];
+      if (!c.is_number()) fail(path + "[" + std::to_string(k) + "]", "expected a number, got " + kind(c));
+      v[k] = c.get<double>();
+      if (!std::isfinite(v[k])) fail(path + "[" + std::to_string(k) + "]", "expected a finite number");
+    }
+    if (!(v[2] > v[0]) || !(v[3] > v[1])) fail(path, "expected x0 < x1 and y0 < y1");
+    BBox b;
+    b.add({v[0], v[1]});
+    b.add({v[2], v[3]});
+    return b;
+  }
+
+  LessonBeat beat(const json& j, const std::string& path) const {
+    object(j, path);
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels"});
+    LessonBeat b;
+    if (!j.contains("title")) fail(path, "missing \"title\"");
+    b.title = string(j["title"], path + ".title");
+    if (j.contains("text")) b.text = string(j["text"], path + ".text");
+    if (!j.contains("at")) fail(path, "missing \"at\" (the pipeline position of the beat)");
+    b.at = position(j["at"], path + ".at");
+    if (j.contains("layers")) {
+      const std::string lp = path + ".layers";
+      const json& l = object(j["layers"], lp);
+      only_keys(l, lp, {"show", "hide"});
+      if (l.contains("show")) {
+        const json& show = l["show"];
+        if (!show.is_array()) fail(lp + ".show", "expected an array of layer names, got " + kind(show));
+        std::set<Role> shown;
+        for (size_t k = 0; k < show.size(); ++k) shown.insert(layer(show[k], lp + ".show[" + std::to_string(k) + "]"));
+        for (int r = 0; r < int(Role::Count); ++r)
+          if (!shown.count(Role(r))) b.hidden.insert(Role(r));
+      }
+      if (l.contains("hide")) {
+        const json& hide = l["hide"];
+        if (!hide.is_array()) fail(lp + ".hide", "expected an array of layer names, got " + kind(hide));
+        for (size_t k = 0; k < hide.size(); ++k) b.hidden.insert(layer(hide[k], lp + ".hide[" + std::to_string(k) + "]"));
+      }
+    }
+    if (j.contains("view")) b.view = view(j["view"], path + ".view");
+    if (j.contains("labels")) b.labels = boolean(j["labels"], path + ".labels");
+    return b;
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+std::optional<Role> role_from_name(const std::string& name) {
+  for (int k = 0; k < int(Role::Count); ++k)
+    if (name == role_name(Role(k))) return Role(k);
+  return std::nullopt;
+}
+
+Lesson parse_lesson(const json& doc, const std::string& file_name, const std::string& base_dir) {
+  LessonParser p(file_name);
+  p.object(doc, "");
+  p.only_keys(doc, "", {"title", "domain", "overrides", "beats"});
+  Lesson lesson;
+  lesson.file = file_name;
+  if (!doc.contains("title")) p.fail("", "missing \"title\"");
+  lesson.title = p.string(doc["title"], "title");
+
+  if (!doc.contains("domain")) p.fail("", "missing \"domain\" (the domain file, relative to the lesson)");
+  std::string domain = p.string(doc["domain"], "domain");
+  std::filesystem::path dpath(domain);
+  if (dpath.is_relative()) dpath = std::filesystem::path(base_dir) / dpath;
+  lesson.domain_file = dpath.lexically_normal().string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(lesson.domain_file, ec))
+    p.fail("domain", "no such domain file '" + lesson.domain_file + "'");
+
+  json domain_doc = read_json_file(lesson.domain_file);
+  if (doc.contains("overrides")) {
+    const json& o = p.object(doc["overrides"], "overrides");
+    for (auto it = o.begin(); it != o.end(); ++it) {
+      const std::string opath = "overrides." + it.key();
+      if (it->is_structured() || it->is_null()) p.fail(opath, "expected a number, string or boolean");
+      std::string assignment = it.key() + "=" + it->dump();
+      try {
+        apply_override(domain_doc, assignment, lesson.domain_file);
+      } catch (const InputError& e) {
+        p.fail(opath, e.what());
+      }
+      lesson.overrides.push_back(assignment);
+    }
+  }
+  std::string domain_base = dpath.parent_path().string();
+  lesson.domain = std::make_shared<Domain>(parse_domain(domain_doc, lesson.domain_file, domain_base.empty() ? "." : domain_base));
+
+  if (!doc.contains("beats")) p.fail("", "missing \"beats\"");
+  const json& beats = doc["beats"];
+  if (!beats.is_array() || beats.empty()) p.fail("beats", "expected a non-empty array of beats");
+  for (size_t k = 0; k < beats.size(); ++k) lesson.beats.push_back(p.beat(beats[k], "beats[" + std::to_string(k) + "]"));
+  return lesson;
+}
+
+Lesson read_lesson_file(const std::string& path) {
+  json doc = read_json_file(path);
+  std::string base = std::filesystem::path(path).parent_path().string();
+  return parse_lesson(doc, path, base.empty() ? "." : base);
+}
+
+std::uint64_t resolve_beat_step(const Lesson& lesson, std::size_t beat, const std::vector<StageInfo>& stages,
+                                std::uint64_t total_steps, bool failed) {
+  const LessonPosition& at = lesson.beats.at(beat).at;
+  const std::string where = lesson.file + ": beats[" + std::to_string(beat) + "].at";
+  const std::string stopped = failed ? " (the pipeline stopped with an error at step " + std::to_string(total_steps) + ")" : "";
+  if (!at.stage) {
+    if (at.end) {
+      if (failed) throw InputError(where + ".end: the pipeline does not reach its end" + stopped);
+      return total_steps;
+    }
+    if (at.step > total_steps)
+      throw InputError(where + ".step: step " + std::to_string(at.step) + " is beyond the end of the pipeline (" +
+                       std::to_string(total_steps) + " steps)" + stopped);
+    return at.step;
+  }
+  auto it = std::find_if(stages.begin(), stages.end(), [&](const StageInfo& s) { return s.name == *at.stage; });
+  if (it == stages.end()) throw InputError(where + ".stage: unknown stage '" + *at.stage + "'");
+  if (!it->started) throw InputError(where + ".stage: the pipeline never reaches stage '" + *at.stage + "'" + stopped);
+  if (at.end) {
+    if (!it->finished) throw InputError(where + ".end: stage '" + *at.stage + "' never finishes" + stopped);
+    return it->first_step + it->steps;
+  }
+  if (at.step > it->steps)
+    throw InputError(where + ".step: step " + std::to_string(at.step) + " is beyond the end of stage '" + *at.stage +
+                     "' (" + std::to_string(it->steps) + " steps)" + stopped);
+  return it->first_step + at.step;
+}
+
+std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
+  PipelineOptions options;
+  options.narrate = false;
+  Pipeline p(lesson.domain, options);
+  p.run_to_end();
+  std::vector<std::uint64_t> steps;
+  for (std::size_t k = 0; k < lesson.beats.size(); ++k)
+    steps.push_back(resolve_beat_step(lesson, k, p.stages(), p.step_count(), p.failed()));
+  return steps;
+}
+
+Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
+  Scene out;
+  out.title = scene.title;
+  auto keep = [&](const auto& from, auto& to) {
+    for (const auto& item : from)
+      if (!hidden.count(item.role)) to.push_back(item);
+  };
+  keep(scene.triangles, out.triangles);
+  keep(scene.quads, out.quads);
+  keep(scene.circles, out.circles);
+  keep(scene.segments, out.segments);
+  keep(scene.arrows, out.arrows);
+  keep(scene.points, out.points);
+  keep(scene.labels, out.labels);
+  return out;
+}
+
+Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
+  Pipeline::DrawOptions options;
+  options.labels = beat.labels;
+  return filter_scene(pipeline.draw(options), beat.hidden);
+}
+
+}  // namespace hymesh

@@ -1,0 +1,74 @@
+// Lessons: guided walkthroughs of the pipeline (format documented in lessons/README.md). A lesson
+// file names a domain file (with overrides, as `--set`) and a list of beats; each beat has a title,
+// Markdown-lite text, a pipeline position (a step within a stage, the end of a stage, or a global
+// step), the layers to hide, and an optional camera box. The text cites the paper's equations; the
+// code here follows no equation, it only positions the Pipeline and filters its Scene.
+// Every error is an InputError naming the file and the JSON path, e.g.
+//   "lessons/04-mapping.json: beats[2].at.step: step 900 is beyond the end of stage 'structured' (640 steps)".
+#pragma once
+#include "domain/domain.hpp"
+#include "geometry/vec.hpp"
+#include "scene/scene.hpp"
+#include "stages/pipeline.hpp"
+#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+// Where a beat puts the pipeline. Exactly one of the three forms:
+//   stage + step   after `step` steps of that stage (0: the stage's start)
+//   stage + end    when that stage has finished
+//   step (global)  after `step` global steps;  end alone: the end of the whole pipeline
+struct LessonPosition {
+  std::optional<std::string> stage;
+  std::uint64_t step = 0;
+  bool end = false;
+};
+
+struct LessonBeat {
+  std::string title;
+  std::string text;            // Markdown-lite: *emphasis*, `code`, paragraphs split by blank lines
+  LessonPosition at;
+  std::set<Role> hidden;       // roles not drawn at this beat
+  std::optional<BBox> view;    // camera box in world coordinates (default: the whole scene)
+  bool labels = false;         // number the boundary points
+};
+
+struct Lesson {
+  std::string file;                          // the lesson file as given
+  std::string title;
+  std::string domain_file;                   // resolved against the lesson file's directory
+  std::vector<std::string> overrides;        // "PATH=VALUE", applied to the domain document
+  std::shared_ptr<const Domain> domain;      // parsed with the overrides applied
+  std::vector<LessonBeat> beats;
+};
+
+// Reads and parses a lesson file and loads its domain. Checks the structure (unknown stage,
+// unknown layer, missing domain, bad view box, ...) but not whether the steps exist: see
+// resolve_beat_steps.
+Lesson read_lesson_file(const std::string& path);
+Lesson parse_lesson(const nlohmann::json& doc, const std::string& file_name, const std::string& base_dir);
+
+// The global step each beat names, from the stage table of a pipeline that has run to its end
+// (stages() and step_count() after run_to_end()). Throws InputError for a step beyond the end of
+// its stage or of the pipeline, or when the pipeline failed before the beat's position.
+std::uint64_t resolve_beat_step(const Lesson& lesson, std::size_t beat, const std::vector<StageInfo>& stages,
+                                std::uint64_t total_steps, bool failed = false);
+// Runs the lesson's pipeline once to its end (no narration) and resolves every beat; this is the
+// full validation of a lesson. Seek a pipeline of the same domain to these steps to show a beat.
+std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson);
+
+// The scene without the items whose role is hidden (title kept).
+Scene filter_scene(const Scene& scene, const std::set<Role>& hidden);
+// The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers.
+Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat);
+
+// Role from its role_name ("front_edge", ...); nullopt for an unknown name.
+std::optional<Role> role_from_name(const std::string& name);
+
+}  // namespace hymesh
