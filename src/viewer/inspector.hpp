@@ -47,8 +47,7 @@ class MeshInspector {
   // The element whose closed area holds p (the first by index when several touch it).
   std::optional<ElementRef> element_at(Vec2 p) const;
   std::vector<Vec2> corners(ElementRef e) const;
-  // "triangle 12 (nodes 4 9 10): min angle 31.2 deg, radius ratio 0.874"; the element number in
-  // the .vtu cell order is quads first, then triangles.
+  // "triangle 12 of unstructured (nodes 4 9 10): min angle 31.2 deg, radius ratio 0.874".
   std::string describe(ElementRef e) const;
 
  private:

@@ -1,0 +1,105 @@
+// The unstructured zone end to end on every shipped domain (paper §3.2): before smoothing the
+// triangulation is valid and constrained Delaunay with every boundary segment present; the final
+// hybrid mesh is conforming, has no inverted element, and its area equals the area enclosed by
+// the sampled boundary polygons. Degenerate boundaries (collinear points on the square,
+// cocircular points on the circles) are part of the shipped domains.
+#include "io/domain_json.hpp"
+#include "mesh/hybrid_mesh.hpp"
+#include "stages/assemble.hpp"
+#include "stages/pipeline.hpp"
+#include <catch2/catch.hpp>
+
+using namespace hymesh;
+
+static const std::string kSrc = HYMESH_SOURCE_DIR;
+static const char* kDomains[] = {"square-hole", "annulus", "naca0012", "naca0012-8-layers", "binaca0012",
+                                 "binaca0012-rings", "e211", "naca0012-outer-loop", "naca0012-density2"};
+
+// Area enclosed by the sampled loops that bound the mesh: the outer loop's polygon minus every
+// hole's (a ring's inner row is its hole's sampled polygon).
+static double sampled_area(const PipelineState& s) {
+  double a = 0;
+  for (size_t l = 0; l < s.domain->loops.size(); ++l)
+    if (s.domain->loops[l].kind != LoopKind::Interior) a += polygon_signed_area(s.samples[l].points);
+  return a;
+}
+
+TEST_CASE("before smoothing: valid, constrained Delaunay, every boundary segment an edge", "[unstructured]") {
+  for (const char* name : kDomains) {
+    INFO(name);
+    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/" + name + ".json"));
+    Pipeline p(d, PipelineOptions{false});
+    p.run_to_stage_end("recover");
+    REQUIRE_FALSE(p.failed());
+    const UnstructuredZone& u = p.state().unstructured;
+    REQUIRE(u.exists);
+    CHECK(u.triangulation.check_topology() == "");
+    CHECK(u.triangulation.is_locally_delaunay(true));
+    for (const auto& [a, b] : u.segments) {
+      CHECK(u.triangulation.has_edge(a, b));
+      CHECK(u.triangulation.is_constrained(a, b));
+    }
+    // The zone's boundary points are exactly the samples and ring nodes they came from.
+    for (size_t k = 0; k < u.boundary_points; ++k) CHECK(u.points[k] == u.front->points()[k]);
+  }
+}
+
+TEST_CASE("the hybrid mesh of every shipped domain is conforming and fills the domain", "[unstructured]") {
+  for (const char* name : kDomains) {
+    INFO(name);
+    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/" + name + ".json"));
+    Pipeline p(d, PipelineOptions{false});
+    p.run_to_end();
+    REQUIRE_FALSE(p.failed());
+    HybridMesh m = assemble_mesh(p.state());
+    CHECK(check_mesh(m) == "");
+    CHECK(m.triangles.size() > 100);
+    double area = mesh_area(m), expected = sampled_area(p.state());
+    CHECK(std::abs(area - expected) <= 1e-9 * expected);
+    // Every boundary edge lies on a domain loop (none on a ring interface).
+    for (const BoundaryEdge& e : m.boundary_edges) CHECK(e.loop < int(d->loops.size()));
+    // Shared interface: no two nodes coincide (check_mesh), and each ring's outer row is used by
+    // both quads and triangles.
+    std::vector<char> in_quad(m.nodes.size(), 0), shared(m.nodes.size(), 0);
+    for (const auto& q : m.quads)
+      for (int v : q) in_quad[size_t(v)] = 1;
+    for (const auto& t : m.triangles)
+      for (int v : t) shared[size_t(v)] = in_quad[size_t(v)];
+    size_t interface_nodes = size_t(std::count(shared.begin(), shared.end(), 1));
+    size_t outer_rows = 0;
+    for (const RingZone& r : p.state().rings) outer_rows += size_t(r.grid.ni);
+    CHECK(interface_nodes == outer_rows);
+  }
+}
+
+TEST_CASE("smoothing moves only interior nodes and keeps every triangle positive", "[unstructured]") {
+  auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/naca0012-8-layers.json"));
+  Pipeline p(d, PipelineOptions{false});
+  p.run_to_stage_end("recover");
+  std::vector<Vec2> before = p.state().unstructured.points;
+  p.run_to_end();
+  const UnstructuredZone& u = p.state().unstructured;
+  REQUIRE(u.sweeps_done == 5);
+  size_t moved = 0;
+  for (size_t k = 0; k < before.size(); ++k) {
+    if (k < u.boundary_points) CHECK(u.points[k] == before[k]);
+    else moved += u.points[k] != before[k];
+  }
+  CHECK(moved > (before.size() - u.boundary_points) / 2);
+  MeshStats s = mesh_stats(assemble_mesh(p.state()));
+  CHECK(s.conforming);
+  CHECK(s.min_angle_deg > 10);
+  CHECK(s.mean_radius_ratio > 0.95);
+}
+
+TEST_CASE("the unstructured stages step, seek and batch to identical states", "[unstructured][pipeline]") {
+  auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/square-hole.json"));
+  Pipeline batch(d, PipelineOptions{false});
+  std::uint64_t n = batch.run_to_end();
+  Pipeline stepper(d);
+  stepper.seek(n - 7);
+  stepper.seek(n / 2);
+  stepper.run_to_end();
+  CHECK(fingerprint(stepper.state()) == fingerprint(batch.state()));
+  CHECK(stepper.step_count() == n);
+}
