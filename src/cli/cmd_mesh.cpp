@@ -4,6 +4,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/mesh_writers.hpp"
+#include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include <chrono>
@@ -15,13 +16,16 @@
 namespace hymesh {
 
 int cmd_mesh(const std::vector<std::string>& argv) {
-  Args args(argv, {"-o", "--stats"}, {"--help"}, {"--set"});
+  Args args(argv, {"-o", "--stats", "--max-elements"}, {"--help"}, {"--set"});
   if (args.flag("--help")) {
     std::puts("usage: hymesh mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg [--stats FILE|-] [--set PATH=VALUE ...]\n"
+              "                   [--max-elements N]\n"
               "Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical\n"
               "group per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.\n"
               "--stats writes JSON: nodes, quads, triangles, min_scaled_jacobian, max_aspect_ratio,\n"
-              "conforming, and per stage its steps and seconds.");
+              "conforming, and per stage its steps and seconds.\n"
+              "--max-elements N (default 20000000): refuse, before meshing, a density whose estimated\n"
+              "element count (the integral of 4 / (sqrt(3) h^2) over the domain) exceeds N.");
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -29,7 +33,9 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (!out) throw UsageError("missing -o OUT.msh|OUT.vtu|OUT.svg");
   std::string ext = std::filesystem::path(*out).extension().string();
   if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + *out + "'");
+  const long max_elements = args.integer("--max-elements", 20000000, 1, 1000000000000L);
   auto d = load_domain(file, args.values("--set"));
+  enforce_element_budget(*d, double(max_elements));
 
   Pipeline p(d, PipelineOptions{false});
   nlohmann::json stages = nlohmann::json::array();

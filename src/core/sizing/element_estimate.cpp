@@ -1,0 +1,100 @@
+// Element-count estimate from the density (see element_estimate.hpp): a midpoint sum of
+// 4 / (sqrt(3) h^2) over a quadtree refined where h varies across a cell.
+#include "sizing/element_estimate.hpp"
+#include "io/input_error.hpp"
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace hymesh {
+
+namespace {
+
+struct Cell {
+  Vec2 center;
+  double half_w, half_h;
+  double h;  // density at the center
+};
+
+double lipschitz_constant(const DensityFunction& f) {
+  double g = 0;
+  for (const DensityTerm& t : f.terms)
+    if (t.kind == DensityTerm::Kind::Distance) g = std::max(g, std::abs(t.growth));
+  return g;
+}
+
+}  // namespace
+
+ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) {
+  ElementEstimate est;
+  std::vector<std::vector<Vec2>> polygons;
+  for (const Loop& l : d.loops)
+    if (l.kind != LoopKind::Interior) polygons.push_back(loop_polygon(l, 16));
+  auto inside = [&](Vec2 p) {
+    bool in = false;  // even-odd over the outer loop and the holes
+    for (const auto& poly : polygons) in ^= point_in_polygon(poly, p);
+    return in;
+  };
+  const BBox box = d.bounds();
+  const double width = box.hi.x - box.lo.x, height = box.hi.y - box.lo.y;
+  if (!(width > 0) || !(height > 0)) return est;
+  const double lipschitz = lipschitz_constant(d.density);
+  const int base = 32;  // cells along the longer side
+  const double side = std::max(width, height) / base;
+  const int nx = std::max(1, int(std::ceil(width / side))), ny = std::max(1, int(std::ceil(height / side)));
+
+  std::vector<Cell> level, next;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      Vec2 c{box.lo.x + (i + 0.5) * side, box.lo.y + (j + 0.5) * side};
+      level.push_back({c, 0.5 * side, 0.5 * side, d.density(c)});
+    }
+  est.evaluations = level.size();
+  const double per_area = 4.0 / std::sqrt(3.0);
+  auto add_leaf = [&](const Cell& c) {
+    if (!inside(c.center)) return;
+    double a = 4 * c.half_w * c.half_h;
+    est.area += a;
+    est.elements += per_area * a / (c.h * c.h);
+  };
+  const int max_depth = 40;
+  for (int depth = 0; !level.empty(); ++depth) {
+    std::vector<const Cell*> split;
+    for (const Cell& c : level) {
+      double half_diagonal = std::hypot(c.half_w, c.half_h);
+      if (depth < max_depth && lipschitz * half_diagonal > 0.25 * c.h) split.push_back(&c);
+      else add_leaf(c);
+    }
+    // The budget is spent a whole level at a time, so the result does not depend on cell order.
+    if (est.evaluations + 4 * split.size() > max_evaluations) {
+      for (const Cell* c : split) add_leaf(*c);
+      break;
+    }
+    next.clear();
+    for (const Cell* c : split)
+      for (int k = 0; k < 4; ++k) {
+        double hw = 0.5 * c->half_w, hh = 0.5 * c->half_h;
+        Vec2 p{c->center.x + (k & 1 ? hw : -hw), c->center.y + (k & 2 ? hh : -hh)};
+        next.push_back({p, hw, hh, d.density(p)});
+      }
+    est.evaluations += next.size();
+    level.swap(next);
+  }
+  return est;
+}
+
+ElementEstimate enforce_element_budget(const Domain& d, double max_elements) {
+  ElementEstimate est = estimate_elements(d);
+  if (est.elements > max_elements) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "density: asks for about %.3g elements, more than the limit of %.3g "
+                  "(use a larger h, or raise --max-elements)",
+                  est.elements, max_elements);
+    throw InputError(d.source_file + ": " + buf);
+  }
+  return est;
+}
+
+}  // namespace hymesh
