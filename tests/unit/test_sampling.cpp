@@ -111,10 +111,22 @@ TEST_CASE("stepping, seeking at random and running in one go give identical stat
   }
 }
 
-TEST_CASE("checkpoints stay bounded and seeking back is cheap", "[pipeline]") {
-  auto d = shipped("naca0012");
+TEST_CASE("checkpoints stay bounded and seeking back in a 100 000-step run is cheap", "[pipeline]") {
+  nlohmann::json doc = read_json_file(kSrc + "/lessons/domains/square-hole.json");
+  doc["density"] = {{"type", "constant"}, {"h", 0.02}};
+  auto d = std::make_shared<Domain>(parse_domain(doc, "fine-square-hole.json", "."));
   Pipeline p(d);
-  p.run_to_end();
+  std::uint64_t total = p.run_to_end();
+  REQUIRE(total > 100000);
   CHECK(p.checkpoint_count() <= 65);
-  CHECK(p.checkpoint_count() >= 1);
+  CHECK(p.checkpoint_count() >= 32);
+  std::string end_print = fingerprint(p.state());
+  for (std::uint64_t target : {total / 2, total / 7, total - 1000, std::uint64_t(12345)}) {
+    p.seek(target);
+    CHECK(p.step_count() == target);
+    // At most one checkpoint interval is replayed: far less than the target itself.
+    CHECK(p.last_seek_replayed() <= total / 32);
+  }
+  p.seek(total);
+  CHECK(fingerprint(p.state()) == end_print);
 }

@@ -145,13 +145,15 @@ void Pipeline::restore(const Checkpoint& c) {
 }
 
 void Pipeline::seek(std::uint64_t n) {
-  if (n < step_) {
-    const Checkpoint* best = &checkpoints_.front();
-    for (const Checkpoint& c : checkpoints_)
-      if (c.step <= n) best = &c;
-    restore(*best);
-  }
+  // The latest checkpoint at or before n; restored when going back, or when it lies ahead of the
+  // current step (a forward jump need not replay what a checkpoint already holds).
+  const Checkpoint* best = nullptr;
+  for (const Checkpoint& c : checkpoints_)
+    if (c.step <= n) best = &c;
+  if (best && (n < step_ || best->step > step_)) restore(*best);
+  std::uint64_t from = step_;
   while (step_ < n && step()) {}
+  last_seek_replayed_ = step_ - from;
 }
 
 Scene Pipeline::draw(const DrawOptions& options) const {

@@ -54,6 +54,8 @@ class Pipeline {
   Scene draw() const { return draw(DrawOptions{}); }
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
+  // Steps the last seek() (or back()) had to execute after restoring a checkpoint.
+  std::uint64_t last_seek_replayed() const { return last_seek_replayed_; }
 
  private:
   struct Checkpoint {
@@ -78,6 +80,7 @@ class Pipeline {
   std::string narration_;
   std::vector<Checkpoint> checkpoints_;
   std::uint64_t checkpoint_interval_ = 256;
+  std::uint64_t last_seek_replayed_ = 0;
 };
 
 }  // namespace hymesh
