@@ -16,6 +16,21 @@ if(HYMESH_WERROR)
   list(APPEND HYMESH_WARNINGS -Werror)
 endif()
 
+# ---- hardening builds (scripts/test.sh; README "Robustness"): both off by default ----
+option(HYMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYMESH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies the sanitizers)" OFF)
+if(HYMESH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "HYMESH_FUZZ needs clang++ (cmake -DCMAKE_CXX_COMPILER=clang++ ...)")
+endif()
+if(HYMESH_SANITIZE OR HYMESH_FUZZ)
+  set(HYMESH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${HYMESH_SANITIZER_FLAGS})
+  add_link_options(${HYMESH_SANITIZER_FLAGS})
+endif()
+if(HYMESH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -59,7 +74,11 @@ target_compile_options(hymesh_headless PRIVATE ${HYMESH_WARNINGS})
 # ---- cli: the hymesh program ----
 file(GLOB HYMESH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(hymesh ${HYMESH_CLI_SOURCES})
-target_link_libraries(hymesh PRIVATE hymesh_headless)
+# giflib (Debian libgif-dev) encodes `hymesh animate` GIFs; it ships no CMake or pkg-config file.
+find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
+find_library(GIF_LIBRARY gif REQUIRED)
+target_include_directories(hymesh PRIVATE ${GIF_INCLUDE_DIR})
+target_link_libraries(hymesh PRIVATE hymesh_headless ${GIF_LIBRARY})
 target_compile_options(hymesh PRIVATE ${HYMESH_WARNINGS})
 
 # ---- viewer: GLFW + Dear ImGui window (added when src/viewer has sources) ----
@@ -100,12 +119,34 @@ if(BUILD_TESTING)
     catch_discover_tests(hymesh_snapshot_tests TEST_PREFIX "snapshot: ")
   endif()
 
+  # Property tests over random domains (tests/property/): their own executable, as they are long.
+  file(GLOB HYMESH_PROPERTY_SOURCES CONFIGURE_DEPENDS tests/property/*.cpp)
+  if(HYMESH_PROPERTY_SOURCES)
+    add_executable(hymesh_property_tests ${HYMESH_PROPERTY_SOURCES})
+    target_link_libraries(hymesh_property_tests PRIVATE hymesh_core hymesh_catch_main)
+    target_compile_options(hymesh_property_tests PRIVATE ${HYMESH_WARNINGS})
+    target_compile_definitions(hymesh_property_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    catch_discover_tests(hymesh_property_tests TEST_PREFIX "property: ")
+  endif()
+
   # Command-line tests: the real program on shipped and broken files (tests/cli/*.sh).
   file(GLOB HYMESH_CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
   foreach(script ${HYMESH_CLI_TESTS})
     get_filename_component(tname ${script} NAME_WE)
     add_test(NAME "cli: ${tname}" COMMAND bash ${script} $<TARGET_FILE:hymesh> ${CMAKE_SOURCE_DIR}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  endforeach()
+endif()
+
+# ---- libFuzzer targets (tests/fuzz/fuzz_*.cpp), with HYMESH_FUZZ only ----
+if(HYMESH_FUZZ)
+  file(GLOB HYMESH_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
+  foreach(src ${HYMESH_FUZZ_SOURCES})
+    get_filename_component(fname ${src} NAME_WE)
+    add_executable(${fname} ${src} tests/property/random_domain.cpp)
+    target_include_directories(${fname} PRIVATE tests/property)
+    target_link_libraries(${fname} PRIVATE hymesh_core)
+    target_link_options(${fname} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
 
@@ -116,3 +157,11 @@ foreach(src ${HYMESH_BENCH_SOURCES})
   add_executable(${bname} ${src})
   target_link_libraries(${bname} PRIVATE hymesh_headless)
 endforeach()
+# CGAL (header-only, Debian libcgal-dev) is the side-by-side reference of delaunay_bench only.
+if(TARGET delaunay_bench AND EXISTS /usr/include/CGAL/Delaunay_triangulation_2.h)
+  find_library(HYMESH_GMP gmp)
+  find_library(HYMESH_MPFR mpfr)
+  if(HYMESH_GMP AND HYMESH_MPFR)
+    target_link_libraries(delaunay_bench PRIVATE ${HYMESH_GMP} ${HYMESH_MPFR})
+  endif()
+endif()

@@ -6,7 +6,7 @@ build=${1:-build}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 echo "| domain | nodes | quads | triangles | min scaled Jacobian | min angle | mean radius ratio | time | peak memory |"
 echo "|---|---|---|---|---|---|---|---|---|"
-for d in naca0012-structured naca0012-8-layers binaca0012-rings naca0012-outer-loop naca0012-density2 naca0012 binaca0012 e211 square-hole annulus; do
+for d in naca0012-structured naca0012-8-layers binaca0012-2-2 binaca0012-5-2 naca0012-zone-loop naca0012-density naca0012 binaca0012 e211 square-hole annulus; do
   /usr/bin/time -f "%e %M" -o "$tmp/time" "$build/hymesh" mesh "lessons/domains/$d.json" -o "$tmp/m.msh" --stats "$tmp/s.json" 2>/dev/null
   /usr/bin/python3 - "$d" "$tmp" <<'PY'
 import json, sys

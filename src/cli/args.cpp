@@ -9,7 +9,8 @@ namespace hymesh {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
-      {"check", cmd_check}, {"steps", cmd_steps}, {"render", cmd_render}, {"mesh", cmd_mesh}, {"figures", cmd_figures}};
+      {"check", cmd_check}, {"steps", cmd_steps}, {"render", cmd_render}, {"mesh", cmd_mesh}, {"figures", cmd_figures},
+      {"lesson", cmd_lesson}, {"animate", cmd_animate}};
   return list;
 }
 

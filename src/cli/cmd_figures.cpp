@@ -26,6 +26,7 @@ struct Figure {
   std::vector<std::string> overrides;
   std::function<void(Pipeline&)> place;
   std::optional<BBox> view;
+  bool quality = false;  // colour the elements by quality
 };
 
 // Within a stage: the step that is `fraction` of the way through it.
@@ -60,17 +61,18 @@ int cmd_figures(const std::vector<std::string>& argv) {
   const BBox biplane = box(-0.4, -1.0, 1.9, 1.0);
   const std::vector<Figure> figures = {
       {"fig2-naca0012-structured.png", "naca0012-structured", {}, to_end, box(-1.2, -1.4, 2.2, 1.4)},
-      {"fig3-binaca0012-2-layers.png", "binaca0012-rings", {}, to_end, biplane},
+      {"fig3-binaca0012-2-layers.png", "binaca0012-2-2", {}, to_end, biplane},
       {"fig4-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, airfoil},
-      {"fig5-binaca0012-5-and-2-layers.png", "binaca0012-rings", {"zones[0].layers=5"}, to_end, biplane},
-      {"fig6-binaca0012-2-and-2-layers.png", "binaca0012-rings", {}, to_end, box(-0.15, -0.7, 1.25, 0.0)},
-      {"fig7-naca0012-outer-loop.png", "naca0012-outer-loop", {}, to_end, airfoil},
-      {"fig8-naca0012-density.png", "naca0012-density2", {}, to_end, box(-2.5, -2.0, 3.5, 2.0)},
+      {"fig5-binaca0012-5-and-2-layers.png", "binaca0012-5-2", {}, to_end, biplane},
+      {"fig6-binaca0012-2-and-2-layers.png", "binaca0012-2-2", {}, to_end, box(-0.15, -0.7, 1.25, 0.0)},
+      {"fig7-naca0012-zone-loop.png", "naca0012-zone-loop", {}, to_end, airfoil},
+      {"fig8-naca0012-density.png", "naca0012-density", {}, to_end, box(-2.5, -2.0, 3.5, 2.0)},
       {"farfield-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, std::nullopt},
       {"sample-naca0012-airfoil.png", "naca0012", {}, end_of("sample"), airfoil},
       {"sample-naca0012-leading-edge.png", "naca0012", {}, end_of("sample"), box(-0.01, -0.03, 0.05, 0.03)},
       {"sample-square-hole.png", "square-hole", {}, end_of("sample"), std::nullopt},
-      {"stage-ring-mapping.png", "naca0012-8-layers", {}, part_of("structured", 0.6), box(-0.15, -0.3, 1.2, 0.3)},
+      {"stage-ring-mapping.png", "naca0012-8-layers", {}, part_of("structured", 0.6), box(-0.15, -0.45, 2.0, 0.45)},
+      {"quality-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, airfoil, true},
       {"stage-front-midway.png", "naca0012-8-layers", {}, part_of("front", 0.5), airfoil},
       {"stage-delaunay-cavity.png", "square-hole", {}, part_of("delaunay", 0.7), std::nullopt},
       {"stage-delaunay-cavity-naca0012.png", "naca0012-8-layers", {}, part_of("delaunay", 0.93), airfoil},
@@ -84,7 +86,9 @@ int cmd_figures(const std::vector<std::string>& argv) {
     f.place(p);
     if (p.failed()) throw InputError(p.state().error);
     std::string path = (out / f.file).string();
-    headless::render_scene_to_file(p.draw(), path, 1200, 900, light, f.view);
+    Pipeline::DrawOptions options;
+    options.quality = f.quality;
+    headless::render_scene_to_file(p.draw(options), path, 1200, 900, light, f.view);
     std::printf("%s\n", path.c_str());
   }
   return 0;

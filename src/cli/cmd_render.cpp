@@ -58,16 +58,18 @@ void position(Pipeline& p, const std::optional<std::string>& stage, std::optiona
 }  // namespace
 
 int cmd_render(const std::vector<std::string>& argv) {
-  Args args(argv, {"-o", "--stage", "--step", "--size", "--palette", "--view"}, {"--help", "--labels"}, {"--set"});
+  Args args(argv, {"-o", "--stage", "--step", "--size", "--palette", "--view"}, {"--help", "--labels", "--quality"}, {"--set"});
   if (args.flag("--help")) {
     std::puts("usage: hymesh render DOMAIN.json -o OUT.png|OUT.svg [--stage NAME] [--step N]\n"
-              "                     [--size WxH] [--palette light|dark] [--view X0,Y0,X1,Y1] [--labels]\n"
+              "                     [--size WxH] [--palette light|dark] [--view X0,Y0,X1,Y1] [--labels] [--quality]\n"
               "                     [--set PATH=VALUE ...]\n"
               "Draws the pipeline state after N global steps (--step N), after N steps of a stage\n"
               "(--stage NAME --step N), at the end of a stage (--stage NAME), or at the end (default).\n"
               "PNG is rendered headless with OSMesa (no display needed); SVG comes from the same Scene.\n"
               "--view zooms to a world box (default: the whole scene). Default size 1600x1200.\n"
-              "--labels numbers the boundary points (their index in their loop).");
+              "--labels numbers the boundary points (their index in their loop).\n"
+              "--quality colours the elements by quality: triangles by their smallest angle (green >= 30,\n"
+              "yellow >= 20 degrees, red below), quads by their scaled Jacobian (0.7, 0.4).");
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -94,6 +96,7 @@ int cmd_render(const std::vector<std::string>& argv) {
   position(p, stage, step);
   Pipeline::DrawOptions draw_options;
   draw_options.labels = args.flag("--labels");
+  draw_options.quality = args.flag("--quality");
   headless::render_scene_to_file(p.draw(draw_options), *out, w, h, palette, view);
   std::printf("%s: step %llu, %s\n", out->c_str(), static_cast<unsigned long long>(p.step_count()),
               p.finished() ? "pipeline finished" : std::string(p.current_stage()->title()).c_str());

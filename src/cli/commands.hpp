@@ -44,5 +44,7 @@ int cmd_steps(const std::vector<std::string>& args);
 int cmd_render(const std::vector<std::string>& args);
 int cmd_figures(const std::vector<std::string>& args);
 int cmd_mesh(const std::vector<std::string>& args);
+int cmd_lesson(const std::vector<std::string>& args);
+int cmd_animate(const std::vector<std::string>& args);
 
 }  // namespace hymesh

@@ -3,6 +3,8 @@
 //   steps DOMAIN         print the narration of every step (the debugging view of every stage)
 //   render DOMAIN -o F   render the state after N steps to PNG (headless OSMesa) or SVG
 //   figures              regenerate the figures in screenshots/
+//   lesson LESSON        render a lesson's beats and an index.html
+//   animate DOMAIN       a GIF or MP4 of the steps between two positions
 // Bad input: one line "hymesh: FILE: PLACE: reason" on stderr, exit status 2, no output file.
 #include "cli/commands.hpp"
 #include "io/input_error.hpp"
@@ -26,6 +28,8 @@ static const char* kUsage =
     "  render DOMAIN.json -o OUT.png|OUT.svg   draw the pipeline state after some steps\n"
     "  mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg   run the pipeline, write the mesh\n"
     "  figures [--out DIR]      regenerate the figures of screenshots/\n"
+    "  lesson LESSON.json --out DIR [--svg]   render a lesson's beats and an index.html\n"
+    "  animate DOMAIN.json --from A --to B -o OUT.gif|OUT.mp4   animate the steps between two positions\n"
     "\n"
     "  hymesh <command> --help  options of a command\n"
     "  hymesh --version         print the version\n";

@@ -48,3 +48,38 @@ TEST_CASE("structured ring being mapped and finished", "[snapshot][structured]")
   p.run_to_stage_end("structured");
   snapshot::check_snapshot("ring-trailing-edge", p.draw(), 640, 480, light_palette(), box(0.9, -0.08, 1.1, 0.08));
 }
+
+TEST_CASE("structured rings: an exact polar grid, NACA0012 with 2 and 8 layers", "[snapshot][structured]") {
+  Pipeline annulus(shipped("annulus-ring"), PipelineOptions{false});
+  annulus.run_to_end();
+  snapshot::check_snapshot("ring-annulus-polar", annulus.draw(), 640, 480, light_palette());
+
+  auto d = shipped("naca0012-8-layers");
+  Pipeline eight(d, PipelineOptions{false});
+  eight.run_to_stage_end("structured");
+  snapshot::check_snapshot("ring-naca0012-8-layers", eight.draw(), 640, 480, light_palette(), box(-0.15, -0.2, 1.15, 0.2));
+
+  nlohmann::json doc = read_json_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/domains/naca0012-8-layers.json");
+  doc["zones"][0]["layers"] = 2;
+  doc["zones"][0]["offset"] = 0.03;
+  Pipeline two(std::make_shared<Domain>(parse_domain(doc, "naca0012-2-layers.json", ".")), PipelineOptions{false});
+  two.run_to_stage_end("structured");
+  snapshot::check_snapshot("ring-naca0012-2-layers", two.draw(), 640, 480, light_palette(), box(-0.15, -0.2, 1.15, 0.2));
+}
+
+TEST_CASE("unstructured stages: front, Delaunay cavity, recovery, the final hybrid mesh", "[snapshot][unstructured]") {
+  auto d = shipped("square-hole");
+  Pipeline p(d);
+  p.run_to_stage("front");
+  p.seek(p.step_count() + 300);
+  snapshot::check_snapshot("front-square-hole", p.draw(), 640, 480, light_palette());
+  p.run_to_stage("delaunay");
+  p.seek(p.step_count() + 200);
+  snapshot::check_snapshot("delaunay-square-hole", p.draw(), 640, 480, light_palette());
+  p.run_to_stage("recover");
+  p.seek(p.step_count() + 3);
+  snapshot::check_snapshot("recover-square-hole", p.draw(), 640, 480, light_palette());
+  Pipeline hybrid(shipped("naca0012-8-layers"), PipelineOptions{false});
+  hybrid.run_to_end();
+  snapshot::check_snapshot("hybrid-naca0012-8-layers", hybrid.draw(), 640, 480, light_palette(), box(-0.3, -0.4, 1.4, 0.4));
+}

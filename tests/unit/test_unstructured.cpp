@@ -13,7 +13,7 @@ using namespace hymesh;
 
 static const std::string kSrc = HYMESH_SOURCE_DIR;
 static const char* kDomains[] = {"square-hole", "annulus", "naca0012", "naca0012-8-layers", "binaca0012",
-                                 "binaca0012-rings", "e211", "naca0012-outer-loop", "naca0012-density2"};
+                                 "binaca0012-2-2", "binaca0012-5-2", "e211", "naca0012-zone-loop", "naca0012-density"};
 
 // Area enclosed by the sampled loops that bound the mesh: the outer loop's polygon minus every
 // hole's (a ring's inner row is its hole's sampled polygon).

@@ -116,9 +116,28 @@ class LessonParser {
     return b;
   }
 
+  // Applies {"PATH": value, ...} to doc as `--set PATH=value` would; returns the assignments.
+  std::vector<std::string> overrides(const json& j, const std::string& path, json& doc,
+                                     const std::string& domain_file) const {
+    object(j, path);
+    std::vector<std::string> out;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string opath = path + "." + it.key();
+      if (it->is_structured() || it->is_null()) fail(opath, "expected a number, string or boolean");
+      std::string assignment = it.key() + "=" + it->dump();
+      try {
+        apply_override(doc, assignment, domain_file);
+      } catch (const InputError& e) {
+        fail(opath, e.what());
+      }
+      out.push_back(assignment);
+    }
+    return out;
+  }
+
   LessonBeat beat(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels"});
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides"});
     LessonBeat b;
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
@@ -179,27 +198,33 @@ Lesson parse_lesson(const json& doc, const std::string& file_name, const std::st
     p.fail("domain", "no such domain file '" + lesson.domain_file + "'");
 
   json domain_doc = read_json_file(lesson.domain_file);
-  if (doc.contains("overrides")) {
-    const json& o = p.object(doc["overrides"], "overrides");
-    for (auto it = o.begin(); it != o.end(); ++it) {
-      const std::string opath = "overrides." + it.key();
-      if (it->is_structured() || it->is_null()) p.fail(opath, "expected a number, string or boolean");
-      std::string assignment = it.key() + "=" + it->dump();
-      try {
-        apply_override(domain_doc, assignment, lesson.domain_file);
-      } catch (const InputError& e) {
-        p.fail(opath, e.what());
-      }
-      lesson.overrides.push_back(assignment);
-    }
-  }
   std::string domain_base = dpath.parent_path().string();
-  lesson.domain = std::make_shared<Domain>(parse_domain(domain_doc, lesson.domain_file, domain_base.empty() ? "." : domain_base));
+  if (domain_base.empty()) domain_base = ".";
+  if (doc.contains("overrides"))
+    lesson.overrides = p.overrides(doc["overrides"], "overrides", domain_doc, lesson.domain_file);
+  lesson.domain = std::make_shared<Domain>(parse_domain(domain_doc, lesson.domain_file, domain_base));
 
   if (!doc.contains("beats")) p.fail("", "missing \"beats\"");
   const json& beats = doc["beats"];
   if (!beats.is_array() || beats.empty()) p.fail("beats", "expected a non-empty array of beats");
-  for (size_t k = 0; k < beats.size(); ++k) lesson.beats.push_back(p.beat(beats[k], "beats[" + std::to_string(k) + "]"));
+  std::vector<std::pair<std::vector<std::string>, std::shared_ptr<const Domain>>> variants;
+  for (size_t k = 0; k < beats.size(); ++k) {
+    const std::string path = "beats[" + std::to_string(k) + "]";
+    LessonBeat beat = p.beat(beats[k], path);
+    beat.domain = lesson.domain;
+    if (beats[k].contains("overrides")) {
+      json variant_doc = domain_doc;
+      beat.overrides = p.overrides(beats[k]["overrides"], path + ".overrides", variant_doc, lesson.domain_file);
+      auto same = std::find_if(variants.begin(), variants.end(), [&](const auto& v) { return v.first == beat.overrides; });
+      if (same != variants.end()) {
+        beat.domain = same->second;
+      } else {
+        beat.domain = std::make_shared<Domain>(parse_domain(variant_doc, lesson.domain_file, domain_base));
+        variants.emplace_back(beat.overrides, beat.domain);
+      }
+    }
+    lesson.beats.push_back(std::move(beat));
+  }
   return lesson;
 }
 
@@ -209,11 +234,10 @@ Lesson read_lesson_file(const std::string& path) {
   return parse_lesson(doc, path, base.empty() ? "." : base);
 }
 
-std::uint64_t resolve_beat_step(const Lesson& lesson, std::size_t beat, const std::vector<StageInfo>& stages,
-                                std::uint64_t total_steps, bool failed) {
-  const LessonPosition& at = lesson.beats.at(beat).at;
-  const std::string where = lesson.file + ": beats[" + std::to_string(beat) + "].at";
-  const std::string stopped = failed ? " (the pipeline stopped with an error at step " + std::to_string(total_steps) + ")" : "";
+std::uint64_t resolve_position(const LessonPosition& at, const std::vector<StageInfo>& stages,
+                               std::uint64_t total_steps, bool failed, const std::string& where) {
+  const std::string stopped =
+      failed ? " (the pipeline stopped with an error at step " + std::to_string(total_steps) + ")" : "";
   if (!at.stage) {
     if (at.end) {
       if (failed) throw InputError(where + ".end: the pipeline does not reach its end" + stopped);
@@ -237,14 +261,55 @@ std::uint64_t resolve_beat_step(const Lesson& lesson, std::size_t beat, const st
   return it->first_step + at.step;
 }
 
+LessonPosition parse_position(const std::string& text, const std::string& what) {
+  auto whole_number = [&](const std::string& s) -> std::optional<std::uint64_t> {
+    if (s.empty() || s.size() > 18 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return std::nullopt;
+    return std::stoull(s);
+  };
+  LessonPosition at;
+  if (text == "end") {
+    at.end = true;
+    return at;
+  }
+  if (auto n = whole_number(text)) {
+    at.step = *n;
+    return at;
+  }
+  auto colon = text.find(':');
+  std::string stage = text.substr(0, colon);
+  const auto& names = Pipeline::stage_names();
+  if (std::find(names.begin(), names.end(), stage) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InputError(what + ": unknown stage '" + stage + "' (stages: " + list + ")");
+  }
+  at.stage = stage;
+  if (colon == std::string::npos) return at;
+  std::string rest = text.substr(colon + 1);
+  if (rest == "end") at.end = true;
+  else if (auto n = whole_number(rest)) at.step = *n;
+  else throw InputError(what + ": expected STAGE:N or STAGE:end, got '" + text + "'");
+  return at;
+}
+
 std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
   PipelineOptions options;
   options.narrate = false;
-  Pipeline p(lesson.domain, options);
-  p.run_to_end();
-  std::vector<std::uint64_t> steps;
-  for (std::size_t k = 0; k < lesson.beats.size(); ++k)
-    steps.push_back(resolve_beat_step(lesson, k, p.stages(), p.step_count(), p.failed()));
+  std::vector<std::uint64_t> steps(lesson.beats.size());
+  std::vector<bool> done(lesson.beats.size(), false);
+  for (std::size_t first = 0; first < lesson.beats.size(); ++first) {
+    if (done[first]) continue;
+    const auto& domain = lesson.beats[first].domain;
+    Pipeline p(domain, options);
+    p.run_to_end();
+    for (std::size_t k = first; k < lesson.beats.size(); ++k) {
+      if (lesson.beats[k].domain != domain) continue;
+      steps[k] = resolve_position(lesson.beats[k].at, p.stages(), p.step_count(), p.failed(),
+                                  lesson.file + ": beats[" + std::to_string(k) + "].at");
+      done[k] = true;
+    }
+  }
   return steps;
 }
 
@@ -269,6 +334,127 @@ Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
   Pipeline::DrawOptions options;
   options.labels = beat.labels;
   return filter_scene(pipeline.draw(options), beat.hidden);
+}
+
+namespace {
+
+bool is_blank(const std::string& line) {
+  return std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r'; });
+}
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+bool is_list_paragraph(const std::string& paragraph) {
+  size_t start = 0;
+  while (start <= paragraph.size()) {
+    size_t end = paragraph.find('\n', start);
+    std::string line = paragraph.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (line.rfind("- ", 0) != 0) return false;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return true;
+}
+
+void append_escaped(std::string& out, char c) {
+  switch (c) {
+    case '&': out += "&amp;"; break;
+    case '<': out += "&lt;"; break;
+    case '>': out += "&gt;"; break;
+    case '"': out += "&quot;"; break;
+    default: out += c;
+  }
+}
+
+// A run of n stars opens emphasis when followed by a non-space and closed later by the same run
+// preceded by a non-space; otherwise the stars are literal (so "a * b" stays as written).
+size_t closing_stars(const std::string& s, size_t open, size_t n) {
+  if (open + n >= s.size() || s[open + n] == ' ') return std::string::npos;
+  for (size_t k = open + n + 1; k + n <= s.size(); ++k) {
+    if (s.compare(k, n, std::string(n, '*')) != 0 || s[k - 1] == ' ') continue;
+    if (n == 1 && k + 1 < s.size() && s[k + 1] == '*') { ++k; continue; }
+    return k;
+  }
+  return std::string::npos;
+}
+
+std::string inline_html(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    char c = s[i];
+    if (c == '`') {
+      size_t close = s.find('`', i + 1);
+      if (close != std::string::npos) {
+        out += "<code>";
+        for (size_t k = i + 1; k < close; ++k) append_escaped(out, s[k]);
+        out += "</code>";
+        i = close;
+        continue;
+      }
+    }
+    if (c == '*') {
+      size_t n = (i + 1 < s.size() && s[i + 1] == '*') ? 2 : 1;
+      size_t close = closing_stars(s, i, n);
+      if (close != std::string::npos) {
+        const char* tag = n == 2 ? "strong" : "em";
+        out += std::string("<") + tag + ">" + inline_html(s.substr(i + n, close - i - n)) + "</" + tag + ">";
+        i = close + n - 1;
+        continue;
+      }
+    }
+    append_escaped(out, c);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> markdown_lite_paragraphs(const std::string& text) {
+  std::vector<std::string> out;
+  std::vector<std::string> lines;
+  auto flush = [&] {
+    if (lines.empty()) return;
+    bool list = std::all_of(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("- ", 0) == 0; });
+    std::string p;
+    for (const std::string& l : lines) p += (p.empty() ? "" : (list ? "\n" : " ")) + l;
+    out.push_back(p);
+    lines.clear();
+  };
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (is_blank(line)) flush();
+    else lines.push_back(trim(line));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  flush();
+  return out;
+}
+
+std::string markdown_lite_to_html(const std::string& text) {
+  std::string html;
+  for (const std::string& p : markdown_lite_paragraphs(text)) {
+    if (is_list_paragraph(p)) {
+      html += "<ul>\n";
+      size_t start = 0;
+      while (start < p.size()) {
+        size_t end = p.find('\n', start);
+        std::string item = p.substr(start + 2, end == std::string::npos ? std::string::npos : end - start - 2);
+        html += "<li>" + inline_html(item) + "</li>\n";
+        if (end == std::string::npos) break;
+        start = end + 1;
+      }
+      html += "</ul>\n";
+    } else {
+      html += "<p>" + inline_html(p) + "</p>\n";
+    }
+  }
+  return html;
 }
 
 }  // namespace hymesh

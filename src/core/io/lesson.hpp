@@ -37,6 +37,11 @@ struct LessonBeat {
   std::set<Role> hidden;       // roles not drawn at this beat
   std::optional<BBox> view;    // camera box in world coordinates (default: the whole scene)
   bool labels = false;         // number the boundary points
+  // Overrides of this beat on top of the lesson's (e.g. another layer count, for a comparison),
+  // and the domain the beat shows: the lesson's own unless the beat has overrides. Beats with
+  // the same overrides share one Domain object, so a player can keep one Pipeline per domain.
+  std::vector<std::string> overrides;
+  std::shared_ptr<const Domain> domain;
 };
 
 struct Lesson {
@@ -54,19 +59,31 @@ struct Lesson {
 Lesson read_lesson_file(const std::string& path);
 Lesson parse_lesson(const nlohmann::json& doc, const std::string& file_name, const std::string& base_dir);
 
-// The global step each beat names, from the stage table of a pipeline that has run to its end
-// (stages() and step_count() after run_to_end()). Throws InputError for a step beyond the end of
-// its stage or of the pipeline, or when the pipeline failed before the beat's position.
-std::uint64_t resolve_beat_step(const Lesson& lesson, std::size_t beat, const std::vector<StageInfo>& stages,
-                                std::uint64_t total_steps, bool failed = false);
-// Runs the lesson's pipeline once to its end (no narration) and resolves every beat; this is the
-// full validation of a lesson. Seek a pipeline of the same domain to these steps to show a beat.
+// The global step a position names, from the stage table of a pipeline that has run to its end
+// (stages(), step_count() and failed() after run_to_end()). Throws InputError "WHERE.step: ..."
+// for a step beyond the end of its stage or of the pipeline, or a position the pipeline never
+// reaches because it failed; where is the place to name, e.g. "lesson.json: beats[2].at".
+std::uint64_t resolve_position(const LessonPosition& at, const std::vector<StageInfo>& stages,
+                               std::uint64_t total_steps, bool failed, const std::string& where);
+// Parses the command-line form of a position: "N" (global step), "STAGE" (its start),
+// "STAGE:N" or "STAGE:end", or "end". Throws InputError naming what for a malformed one.
+LessonPosition parse_position(const std::string& text, const std::string& what);
+// Runs the pipeline of each of the lesson's domains once to its end (no narration) and resolves
+// every beat; this is the full validation of a lesson. Seek a Pipeline of the beat's domain to
+// its step to show it.
 std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson);
 
 // The scene without the items whose role is hidden (title kept).
 Scene filter_scene(const Scene& scene, const std::set<Role>& hidden);
 // The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers.
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat);
+
+// Markdown-lite, the beats' text: paragraphs separated by blank lines, a paragraph whose lines all
+// start with "- " is a list, *emphasis*, **strong**, `code`. Everything else is literal text.
+// paragraphs() splits a text into its paragraphs (lines joined by spaces, list lines kept apart
+// with their "- "); to_html() gives escaped HTML (<p>, <ul>, <em>, <strong>, <code>).
+std::vector<std::string> markdown_lite_paragraphs(const std::string& text);
+std::string markdown_lite_to_html(const std::string& text);
 
 // Role from its role_name ("front_edge", ...); nullopt for an unknown name.
 std::optional<Role> role_from_name(const std::string& name);

@@ -45,6 +45,9 @@ const char* role_name(Role r) {
     case Role::Located: return "located";
     case Role::Highlight: return "highlight";
     case Role::Label: return "label";
+    case Role::QualityGood: return "quality_good";
+    case Role::QualityFair: return "quality_fair";
+    case Role::QualityPoor: return "quality_poor";
     case Role::Count: break;
   }
   return "unknown";
@@ -211,6 +214,9 @@ Palette light_palette() {
   set(p, Role::Located, {with_alpha(kYellow, 0.65f), kOrange, 2.0f, 0, Marker::Disc});
   set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
   set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
+  set(p, Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), ink, 0.8f, 0, Marker::Disc});
+  set(p, Role::QualityFair, {with_alpha(kYellow, 0.75f), ink, 0.8f, 0, Marker::Disc});
+  set(p, Role::QualityPoor, {with_alpha(kVermillion, 0.85f), ink, 0.8f, 0, Marker::Disc});
   return p;
 }
 
@@ -239,6 +245,9 @@ Palette dark_palette() {
   set(p, Role::Located, {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc});
   set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
   set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
+  set(p, Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), ink, 0.8f, 0, Marker::Disc});
+  set(p, Role::QualityFair, {with_alpha(kYellow, 0.75f), ink, 0.8f, 0, Marker::Disc});
+  set(p, Role::QualityPoor, {with_alpha(kVermillion, 0.85f), ink, 0.8f, 0, Marker::Disc});
   return p;
 }
 

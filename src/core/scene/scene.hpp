@@ -32,6 +32,9 @@ enum class Role : std::uint8_t {
   Located,         // triangle containing the point being inserted
   Highlight,       // user selection, bad elements
   Label,           // node / element numbers and annotations
+  QualityGood,     // element coloured by quality (triangle min angle >= 30 deg, quad scaled Jacobian >= 0.7)
+  QualityFair,     // 20..30 deg, 0.4..0.7
+  QualityPoor,     // below
   Count
 };
 const char* role_name(Role r);

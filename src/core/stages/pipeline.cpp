@@ -1,8 +1,12 @@
 // Pipeline: stage order, global step counter, checkpoints for seek/back (see pipeline.hpp).
 // Checkpoints are taken every checkpoint_interval_ steps; when more than kMaxCheckpoints exist,
 // every other one is dropped and the interval doubles, so memory stays bounded on long runs
-// while seeking anywhere costs at most one interval of replayed steps.
+// while seeking anywhere costs at most one interval of replayed steps. The same thinning runs
+// while the checkpoints' estimated memory exceeds kCheckpointBudgetBytes (step 0 always stays).
+// In batch mode (options.narrate == false, nobody steps back) only the step-0 checkpoint is
+// kept: later copies of the state would only cost memory and time.
 #include "stages/pipeline.hpp"
+#include "mesh/hybrid_mesh.hpp"
 #include "stages/sample_boundary.hpp"
 #include "stages/structured_zones.hpp"
 #include "stages/unstructured.hpp"
@@ -40,6 +44,33 @@ const std::vector<StageKind>& stage_kinds() {
 }
 
 constexpr std::size_t kMaxCheckpoints = 64;
+constexpr std::size_t kCheckpointBudgetBytes = std::size_t{1} << 30;
+
+template <class T>
+std::size_t bytes_of(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+// The heap memory of a copy of the state, estimated from its vectors' sizes (the copy holds the
+// same elements; the front's grid and heap are counted per point).
+std::size_t estimated_bytes(const PipelineState& s) {
+  std::size_t bytes = sizeof(PipelineState);
+  for (const LoopSamples& l : s.samples)
+    bytes += bytes_of(l.points) + bytes_of(l.point_curve) + bytes_of(l.point_t) + l.is_corner.size() / 8 +
+             bytes_of(l.edge_curve);
+  for (const RingZone& r : s.rings) {
+    bytes += bytes_of(r.grid.nodes);
+    for (const auto& column : r.v) bytes += bytes_of(column);
+  }
+  const UnstructuredZone& u = s.unstructured;
+  for (const auto& loop : u.zone.loops) bytes += bytes_of(loop);
+  bytes += bytes_of(u.loop_tag) + bytes_of(u.ring_node) + bytes_of(u.insert_order) + bytes_of(u.segments) +
+           bytes_of(u.triangles) + bytes_of(u.points);
+  // Front: point (16), grid link (4), out edge target and id (8), two heap entries (2 x 24).
+  if (u.front) bytes += u.front->points().size() * (16 + 4 + 8 + 48);
+  bytes += u.triangulation.points().size() * sizeof(Vec2) + u.triangulation.raw_triangles().size() * sizeof(Tri);
+  return bytes;
+}
 
 }  // namespace
 
@@ -123,9 +154,15 @@ void Pipeline::run_to_stage_end(const std::string& name) {
 void Pipeline::maybe_checkpoint() {
   if (step_ % checkpoint_interval_ != 0) return;
   if (!checkpoints_.empty() && checkpoints_.back().step >= step_) return;
+  if (!state_.options.narrate && !checkpoints_.empty()) return;  // batch mode: step 0 only
   checkpoints_.push_back({step_, stage_index_, state_, current_ ? current_->clone() : nullptr,
                           last_finished_ ? last_finished_->clone() : nullptr, info_, narration_});
-  if (checkpoints_.size() > kMaxCheckpoints) {
+  auto total_bytes = [&] {
+    std::size_t bytes = 0;
+    for (const Checkpoint& c : checkpoints_) bytes += estimated_bytes(c.state);
+    return bytes;
+  };
+  while (checkpoints_.size() > 1 && (checkpoints_.size() > kMaxCheckpoints || total_bytes() > kCheckpointBudgetBytes)) {
     checkpoint_interval_ *= 2;
     std::vector<Checkpoint> kept;
     for (auto& c : checkpoints_)
@@ -172,7 +209,21 @@ Scene Pipeline::draw(const DrawOptions& options) const {
                   static_cast<unsigned long long>(step_));
     b.title(buf);
   }
-  return std::move(b).build();
+  Scene scene = std::move(b).build();
+  if (options.quality) {
+    for (SceneTriangle& t : scene.triangles) {
+      if (t.role != Role::Triangle) continue;
+      double a = triangle_quality(t.v[0], t.v[1], t.v[2]).min_angle_deg;
+      t.role = a >= 30 ? Role::QualityGood : a >= 20 ? Role::QualityFair : Role::QualityPoor;
+    }
+    for (SceneQuad& q : scene.quads) {
+      if (q.role != Role::Quad) continue;
+      double j = quad_quality(q.v[0], q.v[1], q.v[2], q.v[3], 1).scaled_jacobian;
+      q.role = j >= 0.7 ? Role::QualityGood : j >= 0.4 ? Role::QualityFair : Role::QualityPoor;
+    }
+    scene.title += " (quality: green >= 30 deg / 0.7, yellow >= 20 deg / 0.4, red below)";
+  }
+  return scene;
 }
 
 // Hex of each double's bits: exact, locale-free, and stable across runs.

@@ -47,8 +47,11 @@ class Pipeline {
   const std::string& narration() const { return narration_; }  // of the last step
   // The Scene of the current state: the current stage's drawing, or the last stage's at the end.
   // With labels, every boundary point is labelled with its index in its loop.
+  // With quality, the elements are coloured by their quality: triangles by their smallest angle
+  // (>= 30, 20..30, < 20 degrees), quads by their scaled Jacobian (>= 0.7, 0.4..0.7, < 0.4).
   struct DrawOptions {
     bool labels = false;
+    bool quality = false;
   };
   Scene draw(const DrawOptions& options) const;
   Scene draw() const { return draw(DrawOptions{}); }

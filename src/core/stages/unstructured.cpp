@@ -5,6 +5,7 @@
 #include "stages/unstructured.hpp"
 #include "geometry/predicates.hpp"
 #include "mesh/hilbert.hpp"
+#include "mesh/hybrid_mesh.hpp"
 #include "stages/structured_zones.hpp"
 #include <algorithm>
 #include <cstdio>
@@ -315,7 +316,31 @@ void SmoothStage::step(PipelineState& state) {
     }
   }
   // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
-  // neighbours unless that would turn one of its triangles over (then it stays).
+  // neighbours, unless that would turn one of its triangles over, or would make the smallest
+  // angle round it both smaller than before and smaller than kAngleBound degrees.
+  constexpr double kAngleBound = 15.0;
+  auto worst_angle_round = [&](size_t i) {
+    double worst = 180;
+    for (int t : incident_[i]) {
+      const auto& v = u.triangles[size_t(t)];
+      const Vec2 a = u.points[size_t(v[0])], b = u.points[size_t(v[1])], c = u.points[size_t(v[2])];
+      if (orient2d(a, b, c) <= 0) return -1.0;  // inverted
+      worst = std::min(worst, triangle_quality(a, b, c).min_angle_deg);
+    }
+    return worst;
+  };
+  auto zone_quality = [&]() {
+    double min_angle = 180, rr = 0;
+    for (const auto& t : u.triangles) {
+      TriangleQuality q = triangle_quality(u.points[size_t(t[0])], u.points[size_t(t[1])], u.points[size_t(t[2])]);
+      min_angle = std::min(min_angle, q.min_angle_deg);
+      rr += q.radius_ratio;
+    }
+    return std::pair<double, double>{min_angle, u.triangles.empty() ? 1.0 : rr / double(u.triangles.size())};
+  };
+  const bool narrate = state.options.narrate;
+  std::pair<double, double> before{0, 0};
+  if (narrate) before = zone_quality();
   size_t moved = 0, refused = 0;
   double max_move = 0;
   for (size_t i = u.boundary_points; i < n; ++i) {
@@ -324,23 +349,31 @@ void SmoothStage::step(PipelineState& state) {
     for (int j : neighbours_[i]) mean += u.points[size_t(j)];
     mean /= double(neighbours_[i].size());
     Vec2 old = u.points[i];
+    double old_worst = worst_angle_round(i);
     u.points[i] = mean;
-    bool ok = true;
-    for (int t : incident_[i]) {
-      const auto& v = u.triangles[size_t(t)];
-      if (orient2d(u.points[size_t(v[0])], u.points[size_t(v[1])], u.points[size_t(v[2])]) <= 0) { ok = false; break; }
+    double new_worst = worst_angle_round(i);
+    if (new_worst < 0 || (new_worst < old_worst && new_worst < kAngleBound)) {
+      u.points[i] = old;
+      ++refused;
+      continue;
     }
-    if (!ok) { u.points[i] = old; ++refused; continue; }
     ++moved;
     max_move = std::max(max_move, dist(old, mean));
   }
   ++u.sweeps_done;
-  progress_ = double(u.sweeps_done) / double(state.options.smoothing_sweeps);
-  done_ = u.sweeps_done >= state.options.smoothing_sweeps;
-  if (state.options.narrate) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "sweep %d of %d: %zu interior nodes moved to the mean of their neighbours (largest move %.3g), %zu kept to avoid inverting a triangle",
-                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused);
+  // Stop early once nothing moves any more (relative to the domain's size).
+  const double tolerance = 1e-9 * state.domain->bounds().diagonal();
+  done_ = u.sweeps_done >= state.options.smoothing_sweeps || max_move <= tolerance;
+  progress_ = done_ ? 1.0 : double(u.sweeps_done) / double(state.options.smoothing_sweeps);
+  if (narrate) {
+    auto after = zone_quality();
+    char buf[360];
+    std::snprintf(buf, sizeof buf,
+                  "sweep %d of %d: %zu interior nodes moved to the mean of their neighbours (largest move %.3g), %zu kept "
+                  "(the move would invert a triangle or make an angle worse below %.0f deg); min angle %.2f -> %.2f deg, "
+                  "mean radius ratio %.4f -> %.4f",
+                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused, kAngleBound, before.first,
+                  after.first, before.second, after.second);
     narration_ = buf;
   }
 }

@@ -1,0 +1,178 @@
+// Lesson files (io/lesson.hpp): parsing with errors naming the file and JSON path, resolution of
+// beat positions against a finished pipeline, the layer filter and the Markdown-lite text.
+#include "io/input_error.hpp"
+#include "io/lesson.hpp"
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+using namespace hymesh;
+using nlohmann::json;
+
+namespace {
+
+const std::string kDomains = std::string(HYMESH_SOURCE_DIR) + "/lessons/domains";
+
+json minimal_lesson() {
+  return json::parse(R"({"title": "t", "domain": "square-hole.json",
+    "beats": [{"title": "b", "text": "x", "at": {"stage": "sample", "step": 3}}]})");
+}
+
+std::string error_of(const json& doc) {
+  try {
+    parse_lesson(doc, "l.json", kDomains);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a lesson parses and its beats resolve to global steps", "[lesson]") {
+  json doc = minimal_lesson();
+  doc["beats"].push_back(json::parse(R"({"title": "c", "at": {"stage": "front", "end": true},
+                                         "layers": {"hide": ["sample"]}, "view": [0, 0, 2, 1]})"));
+  doc["beats"].push_back(json::parse(R"({"title": "d", "at": {"step": 5}})"));
+  doc["beats"].push_back(json::parse(R"({"title": "e", "at": {"end": true}})"));
+  Lesson l = parse_lesson(doc, "l.json", kDomains);
+  REQUIRE(l.beats.size() == 4);
+  CHECK(l.beats[1].hidden == std::set<Role>{Role::Sample});
+  REQUIRE(l.beats[1].view);
+  CHECK(l.beats[1].view->hi.x == 2);
+  CHECK(l.beats[0].domain == l.domain);
+
+  Pipeline p(l.domain);
+  p.run_to_end();
+  auto steps = resolve_beat_steps(l);
+  const auto& front = p.stages()[2];
+  REQUIRE(front.name == "front");
+  CHECK(steps[0] == 3);  // the sample stage starts at global step 0
+  CHECK(steps[1] == front.first_step + front.steps);
+  CHECK(steps[2] == 5);
+  CHECK(steps[3] == p.step_count());
+}
+
+TEST_CASE("lesson errors name the file, the JSON path and the reason", "[lesson]") {
+  json doc = minimal_lesson();
+  doc["beats"][0]["at"]["stage"] = "triangulate";
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].at.stage: unknown stage 'triangulate'"));
+
+  doc = minimal_lesson();
+  doc["domain"] = "no-such-domain.json";
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: domain: no such domain file"));
+
+  doc = minimal_lesson();
+  doc.erase("domain");
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: missing \"domain\""));
+
+  doc = minimal_lesson();
+  doc["beats"][0]["layers"] = json::parse(R"({"show": ["boundary", "grid"]})");
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].layers.show[1]: unknown layer 'grid'"));
+
+  doc = minimal_lesson();
+  doc["beats"][0]["at"] = json::parse(R"({"stage": "sample", "step": 2, "end": true})");
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].at: give either"));
+
+  doc = minimal_lesson();
+  doc["beats"][0]["view"] = json::parse("[1, 0, 0, 1]");
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].view: expected x0 < x1"));
+
+  doc = minimal_lesson();
+  doc["beats"][0]["colour"] = "red";
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].colour: unknown key"));
+
+  doc = minimal_lesson();
+  doc["overrides"] = json::parse(R"({"zones[3].layers": 2})");
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: overrides.zones[3].layers: "));
+}
+
+TEST_CASE("a step beyond the end of its stage is an error naming the stage length", "[lesson]") {
+  json doc = minimal_lesson();
+  doc["beats"][0]["at"]["step"] = 100000;
+  Lesson l = parse_lesson(doc, "l.json", kDomains);
+  Pipeline p(l.domain);
+  p.run_to_end();
+  const std::uint64_t sample_steps = p.stages()[0].steps;
+  try {
+    resolve_beat_steps(l);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "l.json: beats[0].at.step: step 100000 is beyond the end of stage 'sample' (" +
+                                       std::to_string(sample_steps) + " steps)");
+  }
+  LessonPosition global;
+  global.step = p.step_count() + 1;
+  CHECK_THROWS_AS(resolve_position(global, p.stages(), p.step_count(), false, "x"), InputError);
+  global.step = p.step_count();
+  CHECK(resolve_position(global, p.stages(), p.step_count(), false, "x") == p.step_count());
+}
+
+TEST_CASE("beat overrides give a variant domain, shared by beats with the same overrides", "[lesson]") {
+  json doc = json::parse(R"({"title": "t", "domain": "naca0012-8-layers.json", "beats": [
+      {"title": "a", "at": {"stage": "structured", "end": true}},
+      {"title": "b", "at": {"stage": "structured", "end": true}, "overrides": {"zones[0].layers": 3}},
+      {"title": "c", "at": {"end": true}, "overrides": {"zones[0].layers": 3}}]})");
+  Lesson l = parse_lesson(doc, "l.json", kDomains);
+  CHECK(l.beats[0].domain == l.domain);
+  CHECK(l.beats[1].domain != l.domain);
+  CHECK(l.beats[1].domain == l.beats[2].domain);
+  CHECK(l.domain->zones.at(0).layers == 8);
+  CHECK(l.beats[1].domain->zones.at(0).layers == 3);
+  auto steps = resolve_beat_steps(l);
+  CHECK(steps[0] != steps[1]);  // 8 layers map more nodes than 3
+}
+
+TEST_CASE("filter_scene drops exactly the hidden roles", "[lesson]") {
+  SceneBuilder b;
+  b.title("t");
+  b.point({0, 0}, Role::Sample);
+  b.point({1, 0}, Role::Corner);
+  b.segment({0, 0}, {1, 1}, Role::Boundary);
+  b.triangle({0, 0}, {1, 0}, {0, 1}, Role::Triangle);
+  b.label({0, 0}, "0");
+  Scene s = std::move(b).build();
+  Scene f = filter_scene(s, {Role::Sample, Role::Triangle});
+  CHECK(f.title == "t");
+  REQUIRE(f.points.size() == 1);
+  CHECK(f.points[0].role == Role::Corner);
+  CHECK(f.segments.size() == 1);
+  CHECK(f.triangles.empty());
+  CHECK(f.labels.size() == 1);
+  CHECK(to_text(filter_scene(s, {})) == to_text(s));
+}
+
+TEST_CASE("role names round-trip and positions parse from text", "[lesson]") {
+  for (int k = 0; k < int(Role::Count); ++k) CHECK(role_from_name(role_name(Role(k))) == Role(k));
+  CHECK(!role_from_name("nonsense"));
+  LessonPosition a = parse_position("delaunay:40", "--from");
+  CHECK((a.stage == std::string("delaunay") && a.step == 40 && !a.end));
+  LessonPosition b = parse_position("smooth:end", "--to");
+  CHECK((b.stage == std::string("smooth") && b.end));
+  LessonPosition c = parse_position("123", "--to");
+  CHECK((!c.stage && c.step == 123));
+  CHECK_THROWS_WITH(parse_position("mesh:3", "--from"), Catch::StartsWith("--from: unknown stage 'mesh'"));
+  CHECK_THROWS_AS(parse_position("front:x", "--from"), InputError);
+}
+
+TEST_CASE("Markdown-lite: paragraphs, lists, emphasis, code, escaping", "[lesson]") {
+  CHECK(markdown_lite_to_html("one\ntwo\n\n*three*  `a<b`") ==
+        "<p>one two</p>\n<p><em>three</em>  <code>a&lt;b</code></p>\n");
+  CHECK(markdown_lite_to_html("- a\n- **b**") == "<ul>\n<li>a</li>\n<li><strong>b</strong></li>\n</ul>\n");
+  CHECK(markdown_lite_to_html("a * b and c*") == "<p>a * b and c*</p>\n");
+  CHECK(markdown_lite_paragraphs("x\n  \ny\nz\n\n\n") == std::vector<std::string>{"x", "y z"});
+}
+
+TEST_CASE("every shipped lesson parses and reaches every beat", "[lesson]") {
+  int count = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HYMESH_SOURCE_DIR) + "/lessons")) {
+    if (e.path().extension() != ".json") continue;
+    INFO(e.path().string());
+    Lesson l = read_lesson_file(e.path().string());
+    CHECK(l.beats.size() >= 3);
+    CHECK(l.beats.size() <= 6);
+    CHECK_NOTHROW(resolve_beat_steps(l));
+    ++count;
+  }
+  CHECK(count == 10);
+}
