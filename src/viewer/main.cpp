@@ -27,17 +27,21 @@ using hymesh::viewer::ScriptOp;
 using hymesh::viewer::ViewerApp;
 
 constexpr const char* kUsage =
-    "usage: hymesh-view [DOMAIN.json] [--size WxH] [--script SCRIPT] [--screenshot OUT.png]\n"
+    "usage: hymesh-view [DOMAIN.json | --lesson LESSON.json] [--size WxH] [--script SCRIPT]\n"
+    "                   [--screenshot OUT.png]\n"
     "Steps through the mesh generation of a domain in a window. With --script, runs the script's\n"
     "commands (step N, back N, seek N, play FRAMES, speed S|max, stage NAME, layer NAME on|off,\n"
     "zoom F, pan DX DY, click X Y, key NAME, frames N, open PATH, reload, palette dark|light,\n"
-    "export OUT.png|OUT.svg), saves the window to --screenshot and exits. Keys: Right/Left step\n"
-    "(Shift x10, Ctrl x100), Space play/pause, Home reset, End run all, PageDown end of stage,\n"
+    "export OUT.png|.svg|.msh|.vtu, set NAME VALUE, reset-parameters, histogram min-angle|jacobian\n"
+    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev), saves the window to --screenshot and exits. Keys: Right/Left\n"
+    "step (Shift x10, Ctrl x100), Space play/pause, Home reset, End run all, PageDown end of stage\n"
+    "(in a lesson: PageDown/PageUp next/previous beat),\n"
     "F fit, R reload, P palette, +/- zoom, Esc unpin/dismiss. Mouse: wheel zoom, drag pan,\n"
     "double-click fit, click pins a point.";
 
 struct Options {
   std::string file;
+  std::optional<std::string> lesson;
   int width = 1400, height = 900;
   std::optional<std::string> script, screenshot;
 };
@@ -66,6 +70,8 @@ Options parse_args(int argc, char** argv) {
         throw UsageError{"--size expects WxH with W >= 320, H >= 240, got '" + s + "'"};
       o.width = w;
       o.height = h;
+    } else if (a == "--lesson") {
+      o.lesson = value();
     } else if (a == "--script") {
       o.script = value();
     } else if (a == "--screenshot") {
@@ -79,6 +85,7 @@ Options parse_args(int argc, char** argv) {
       throw UsageError{"unexpected argument '" + a + "'"};
     }
   }
+  if (o.lesson && !o.file.empty()) throw UsageError{"give a domain file or --lesson, not both"};
   return o;
 }
 
@@ -145,6 +152,16 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::Reload: app.reload(); return 1;
     case ScriptOp::Palette: app.set_palette(c.text == "dark"); return 1;
     case ScriptOp::Export: app.export_view(c.text); return 1;
+    case ScriptOp::Set: app.set_parameter(c.text, c.value); return 1;
+    case ScriptOp::ResetParameters: app.reset_parameters(); return 1;
+    case ScriptOp::Histogram: app.select_histogram_bin(hymesh::viewer::MeshInspector::find_histogram(c.text), int(c.a)); return 1;
+    case ScriptOp::ClickBar:
+      if (!app.click_histogram_bar(hymesh::viewer::MeshInspector::find_histogram(c.text), int(c.a)))
+        throw std::runtime_error("line " + std::to_string(c.line) + ": click-bar: that bar is not on screen");
+      return 3;
+    case ScriptOp::Beat: app.go_to_beat(int(c.a) - 1); return 1;
+    case ScriptOp::NextBeat: app.next_beat(); return 1;
+    case ScriptOp::PreviousBeat: app.previous_beat(); return 1;
   }
   return 1;
 }
@@ -192,7 +209,8 @@ int main(int argc, char** argv) {
       ViewerApp app(window, scripted, ui_scale);
       g_app = &app;
       glfwSetDropCallback(window, on_drop);
-      if (!opt.file.empty()) app.open(opt.file);
+      if (opt.lesson) app.open_lesson(*opt.lesson);
+      else if (!opt.file.empty()) app.open(opt.file);
       if (scripted) {
         for (int i = 0; i < 2; ++i) app.frame(), glfwSwapBuffers(window), glfwPollEvents();  // settle the layout
         for (const ScriptCommand& c : script) {
@@ -203,7 +221,8 @@ int main(int argc, char** argv) {
             glfwSwapBuffers(window);
           }
           if (c.op == ScriptOp::Play) app.set_playing(false);
-          if (c.op == ScriptOp::Export && app.status().rfind("export failed", 0) == 0)
+          if ((c.op == ScriptOp::Export && app.status().rfind("export failed", 0) == 0) ||
+              (c.op == ScriptOp::Set && app.status().rfind("set failed", 0) == 0))
             throw std::runtime_error(*opt.script + ":" + std::to_string(c.line) + ": " + app.status());
         }
         app.frame();  // the final frame is read back before it is swapped

@@ -2,6 +2,7 @@
 // Pipeline::stage_names() and the layer groups here, so a typo fails before any frame is drawn.
 // No paper equation.
 #include "viewer/script.hpp"
+#include "viewer/inspector.hpp"
 #include "viewer/layers.hpp"
 #include "stages/pipeline.hpp"
 
@@ -20,6 +21,7 @@ struct NamedKey { const char* name; int key; };
 const NamedKey kKeys[] = {
     {"Right", GLFW_KEY_RIGHT}, {"Left", GLFW_KEY_LEFT}, {"Space", GLFW_KEY_SPACE},
     {"Home", GLFW_KEY_HOME},   {"End", GLFW_KEY_END},   {"PageDown", GLFW_KEY_PAGE_DOWN},
+    {"PageUp", GLFW_KEY_PAGE_UP},
     {"F", GLFW_KEY_F},         {"R", GLFW_KEY_R},       {"P", GLFW_KEY_P},
     {"Plus", GLFW_KEY_EQUAL},  {"Minus", GLFW_KEY_MINUS}, {"Escape", GLFW_KEY_ESCAPE},
 };
@@ -128,8 +130,34 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       want_args(1, 1, (op + " PATH").c_str());
       c.op = op == "open" ? ScriptOp::Open : ScriptOp::Export;
       c.text = w[1];
-      if (op == "export" && !(c.text.ends_with(".png") || c.text.ends_with(".svg")))
-        throw fail("export: the file must end in .png or .svg, got '" + c.text + "'");
+      if (op == "export" && !(c.text.ends_with(".png") || c.text.ends_with(".svg") || c.text.ends_with(".msh") ||
+                              c.text.ends_with(".vtu")))
+        throw fail("export: the file must end in .png, .svg, .msh or .vtu, got '" + c.text + "'");
+    } else if (op == "set") {
+      want_args(2, 2, "set NAME VALUE");
+      c.op = ScriptOp::Set;
+      c.text = w[1];
+      c.value = w[2];
+    } else if (op == "reset-parameters") {
+      want_args(0, 0, "reset-parameters");
+      c.op = ScriptOp::ResetParameters;
+    } else if (op == "histogram" || op == "click-bar") {
+      const bool click = op == "click-bar";
+      want_args(2, 2, click ? "click-bar min-angle|jacobian BIN" : "histogram min-angle|jacobian BIN|off");
+      c.op = click ? ScriptOp::ClickBar : ScriptOp::Histogram;
+      c.text = w[1];
+      if (MeshInspector::find_histogram(c.text) < 0)
+        throw fail(op + ": expected min-angle or jacobian, got '" + c.text + "'");
+      c.a = -1;
+      if ((click || w[2] != "off") && !parse_count(w[2], c.a))
+        throw fail(op + ": expected a bar number >= 0" + (click ? "" : " or off") + ", got '" + w[2] + "'");
+    } else if (op == "beat") {
+      want_args(1, 1, "beat N");
+      c.op = ScriptOp::Beat;
+      if (!parse_count(w[1], c.a) || c.a < 1) throw fail("beat: expected a beat number >= 1, got '" + w[1] + "'");
+    } else if (op == "next" || op == "prev") {
+      want_args(0, 0, op.c_str());
+      c.op = op == "next" ? ScriptOp::NextBeat : ScriptOp::PreviousBeat;
     } else if (op == "reload") {
       want_args(0, 0, "reload");
       c.op = ScriptOp::Reload;

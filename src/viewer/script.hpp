@@ -12,7 +12,14 @@
 //   frames N                        just render N frames
 //   open PATH | reload              open a domain file / reload the current one
 //   palette dark|light              on-screen palette
-//   export OUT.png|OUT.svg          export the current view through the Export panel's code
+//   export OUT.png|.svg|.msh|.vtu   export the current view, or the assembled mesh, as the Export
+//                                   panel does
+//   set NAME VALUE                  a parameter (JSON path of the domain, e.g. zones[0].layers, or
+//                                   a pipeline option, e.g. smoothing_sweeps); re-runs to the step
+//   reset-parameters                back to the file's values
+//   histogram min-angle|jacobian BIN|off   highlight the elements of a Quality histogram bar
+//   click-bar min-angle|jacobian BIN   a real click on that bar of the Quality panel
+//   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
 // No paper equation.
 #pragma once
 #include <stdexcept>
@@ -25,12 +32,14 @@ struct ScriptError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export };
+enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat };
 
 struct ScriptCommand {
   int line = 0;
   ScriptOp op = ScriptOp::Frames;
-  std::string text;            // stage, layer, key, path, palette name; "max" for speed
+  std::string text;            // stage, layer, key, path, palette name, parameter; "max" for speed
+  std::string value;           // set: the value
   double a = 0, b = 0;         // numbers: counts, factor, offsets, coordinates, speed
   bool on = true;              // layer on|off
 };

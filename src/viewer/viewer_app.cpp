@@ -10,6 +10,8 @@
 
 #include "io/atomic_file.hpp"
 #include "io/domain_json.hpp"
+#include "io/input_error.hpp"
+#include "io/mesh_writers.hpp"
 #include "io/svg.hpp"
 
 #include <imgui.h>
@@ -90,22 +92,53 @@ ViewerApp::~ViewerApp() {
 
 // ---------------------------------------------------------------- files
 
+std::unique_ptr<Pipeline> ViewerApp::make_pipeline(const std::map<std::string, std::string>& overrides,
+                                                   const PipelineOptions& options, std::uint64_t step) const {
+  nlohmann::json doc = doc_;
+  for (const std::string& o : base_overrides_) apply_override(doc, o, path_);
+  for (const auto& [name, value] : overrides) apply_override(doc, name + "=" + value, path_);
+  auto domain = std::make_shared<const Domain>(parse_domain(doc, path_, base_dir_));
+  auto p = std::make_unique<Pipeline>(domain, options);
+  if (step > 0) p->seek(step);
+  return p;
+}
+
 void ViewerApp::open(const std::string& path, bool keep_step) {
+  const bool lesson_domain = lesson_ && keep_step && path == path_;
+  if (!lesson_domain && lesson_) {
+    lesson_.reset();  // another file: the lesson ends
+    beat_hidden_.clear();
+  }
+  load(path, keep_step, lesson_domain ? base_overrides_ : std::vector<std::string>{});
+}
+
+void ViewerApp::load(const std::string& path, bool keep_step, std::vector<std::string> base_overrides) {
   const std::uint64_t old_step = pipeline_ ? pipeline_->step_count() : 0;
   auto time = modification_time(path);
+  const bool same_file = path == path_;
+  // Built on copies: nothing of the current state changes unless the new one is good.
+  const std::string old_path = path_, old_base = base_dir_;
+  nlohmann::json old_doc = doc_;
+  std::vector<std::string> old_base_overrides = std::move(base_overrides_);
   try {
-    auto domain = std::make_shared<const Domain>(read_domain_file(path));
-    auto p = std::make_unique<Pipeline>(domain);
-    const bool same_file = path == path_;
-    if (keep_step) p->seek(old_step);
-    pipeline_ = std::move(p);
-    domain_name_ = domain->name;
+    doc_ = read_json_file(path);
     path_ = path;
+    const std::string base = fs::path(path).parent_path().string();
+    base_dir_ = base.empty() ? "." : base;
+    base_overrides_ = std::move(base_overrides);
+    const std::map<std::string, std::string> overrides = same_file && keep_step ? overrides_ : std::map<std::string, std::string>{};
+    auto p = make_pipeline(overrides, options_, keep_step ? old_step : 0);
+    overrides_ = overrides;
+    pipeline_ = std::move(p);
+    ++pipeline_serial_;
+    parameters_ = domain_parameters(*pipeline_->state().domain);
+    editing_.clear();
+    domain_name_ = pipeline_->state().domain->name;
     error_.clear();
     status_ = (keep_step ? "reloaded " : "opened ") + path;
     narration_.clear();
     if (pipeline_->step_count() > 0) record_step();
-    if (!same_file) need_fit_ = true;
+    if (!same_file) need_fit_ = true, select_histogram_bin(-1, -1);
     playing_ = false;
     scene_dirty_ = true;
     std::snprintf(open_field_, sizeof open_field_, "%s", path.c_str());
@@ -113,7 +146,13 @@ void ViewerApp::open(const std::string& path, bool keep_step) {
     glfwSetWindowTitle(window_, title.c_str());
   } catch (const std::exception& e) {
     error_ = e.what();
-    if (!pipeline_) path_ = path;  // nothing good yet: watch this file for a fix
+    error_is_parameter_ = false;
+    if (pipeline_) {  // keep the last good state and the file it came from
+      path_ = old_path;
+      base_dir_ = old_base;
+      doc_ = std::move(old_doc);
+      base_overrides_ = std::move(old_base_overrides);
+    }
     std::snprintf(open_field_, sizeof open_field_, "%s", path.c_str());
   }
   if (path == path_) mtime_ = time;
@@ -122,6 +161,176 @@ void ViewerApp::open(const std::string& path, bool keep_step) {
 
 void ViewerApp::reload() {
   if (!path_.empty()) open(path_, true);
+}
+
+// ---------------------------------------------------------------- parameters
+
+bool ViewerApp::set_parameter(const std::string& name, const std::string& value) {
+  if (!pipeline_) {
+    status_ = "set failed: no domain loaded";
+    return false;
+  }
+  std::map<std::string, std::string> overrides = overrides_;
+  PipelineOptions options = options_;
+  const std::uint64_t step = pipeline_->step_count();
+  try {
+    if (is_pipeline_option(name)) set_pipeline_option(options, name, value);
+    else overrides[name] = value;
+    auto p = make_pipeline(overrides, options, step);
+    if (p->failed() && !pipeline_->failed()) {
+      const size_t index = size_t(p->current_stage_index());
+      const std::string stage = index < p->stages().size() ? p->stages()[index].name : std::string("last");
+      throw InputError(name + "=" + value + ": the " + stage + " stage stops at step " + std::to_string(p->step_count()) +
+                       ": " + p->state().error);
+    }
+    const std::uint64_t from = pipeline_->step_count();
+    pipeline_ = std::move(p);
+    ++pipeline_serial_;
+    overrides_ = std::move(overrides);
+    options_ = options;
+    parameters_ = domain_parameters(*pipeline_->state().domain);
+    error_.clear();
+    status_ = "set " + name + " = " + value + ", re-ran to step " + std::to_string(pipeline_->step_count());
+    narration_.clear();
+    after_move(from);
+    if (lesson_) resolve_beats();
+    return true;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    error_is_parameter_ = true;
+    return false;
+  }
+}
+
+void ViewerApp::reset_parameters() {
+  auto option_values = [](const PipelineOptions& o) {
+    std::vector<std::string> v;
+    for (const Parameter& p : option_parameters(o)) v.push_back(p.value_text());
+    return v;
+  };
+  if (!pipeline_ || (overrides_.empty() && option_values(options_) == option_values(PipelineOptions{}))) return;
+  const std::uint64_t from = pipeline_->step_count();
+  try {
+    auto p = make_pipeline({}, PipelineOptions{}, from);
+    pipeline_ = std::move(p);
+    ++pipeline_serial_;
+    overrides_.clear();
+    options_ = PipelineOptions{};
+    parameters_ = domain_parameters(*pipeline_->state().domain);
+    error_.clear();
+    status_ = "parameters reset to the file's values";
+    narration_.clear();
+    after_move(from);
+    if (lesson_) resolve_beats();
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    error_is_parameter_ = true;
+  }
+}
+
+// ---------------------------------------------------------------- lessons
+
+void ViewerApp::open_lesson(const std::string& path) {
+  try {
+    Lesson lesson = read_lesson_file(path);
+    std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+    lesson_.reset();
+    overrides_.clear();
+    options_ = PipelineOptions{};
+    load(lesson.domain_file, false, lesson.overrides);
+    if (!pipeline_ || path_ != lesson.domain_file) return;  // load() shows why
+    lesson_ = std::move(lesson);
+    beat_steps_ = std::move(steps);
+    status_ = "lesson " + path;
+    go_to_beat(0);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void ViewerApp::resolve_beats() {
+  // The beats name stage-relative positions: find their global steps for the current parameters.
+  PipelineOptions batch = options_;
+  batch.narrate = false;
+  Pipeline full(pipeline_->state().domain, batch);
+  full.run_to_end();
+  try {
+    for (size_t i = 0; i < lesson_->beats.size(); ++i)
+      beat_steps_[i] = resolve_position(lesson_->beats[i].at, full.stages(), full.step_count(), full.failed(),
+                                        lesson_->file + ": beats[" + std::to_string(i) + "].at");
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void ViewerApp::go_to_beat(int index) {
+  if (!lesson_ || !pipeline_) return;
+  beat_ = std::clamp(index, 0, int(lesson_->beats.size()) - 1);
+  const LessonBeat& beat = lesson_->beats[size_t(beat_)];
+  seek(beat_steps_[size_t(beat_)]);
+  beat_hidden_ = beat.hidden;
+  const auto& groups = layer_groups();
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const bool all_hidden = std::all_of(groups[g].roles.begin(), groups[g].roles.end(),
+                                        [&](Role r) { return beat.hidden.count(r) > 0; });
+    layers_.set(int(g), !all_hidden);
+  }
+  layers_.set(find_layer("labels"), beat.labels && !beat.hidden.count(Role::Label));
+  playing_ = false;
+  if (beat.view) {
+    camera_ = Camera::fit(*beat.view, camera_.width, camera_.height, 0.0);
+    need_fit_ = false;
+  } else {
+    need_fit_ = true;
+  }
+  scene_dirty_ = true;
+  view_dirty_ = true;
+}
+
+// ---------------------------------------------------------------- quality
+
+const MeshInspector& ViewerApp::inspector() {
+  if (!pipeline_) {
+    if (inspected_serial_ != 0) inspector_.clear(), inspected_serial_ = 0;
+    return inspector_;
+  }
+  const std::uint64_t step = pipeline_->step_count();
+  if (inspected_serial_ == pipeline_serial_ && inspected_step_ == step) return inspector_;
+  // While playing interactively, rebuild a few times a second at most: assembly is O(mesh).
+  const double now = glfwGetTime();
+  if (!scripted_ && playing_ && inspected_serial_ == pipeline_serial_ && now - inspected_time_ < 0.25) return inspector_;
+  inspector_.build(pipeline_->state());
+  inspected_serial_ = pipeline_serial_;
+  inspected_step_ = step;
+  inspected_time_ = now;
+  if (selected_histogram_ >= 0) selected_elements_ = inspector_.elements_in_bin(selected_histogram_, selected_bin_);
+  scene_dirty_ = true;
+  return inspector_;
+}
+
+void ViewerApp::select_histogram_bin(int which, int bin) {
+  if (which < 0 || bin < 0) {
+    selected_histogram_ = selected_bin_ = -1;
+    selected_elements_.clear();
+  } else {
+    selected_histogram_ = which;
+    selected_bin_ = std::clamp(bin, 0, int(inspector().histogram(which).counts.size()) - 1);
+    selected_elements_ = inspector().elements_in_bin(which, selected_bin_);
+  }
+  scene_dirty_ = true;
+}
+
+bool ViewerApp::click_histogram_bar(int which, int bin) {
+  const std::vector<Rect>& bars = bar_rects_[size_t(which)];
+  if (bin < 0 || bin >= int(bars.size())) return false;
+  const Rect& r = bars[size_t(bin)];
+  inject_click(double(r.x + 0.5f * r.w), double(r.y + 0.5f * r.h));
+  return true;
+}
+
+std::optional<ElementRef> ViewerApp::pinned_element() {
+  if (!pinned_) return std::nullopt;
+  return inspector().element_at(*pinned_);
 }
 
 void ViewerApp::poll_file() {
@@ -273,6 +482,7 @@ void ViewerApp::advance_play() {
 
 void ViewerApp::set_layer(int group, bool on) {
   layers_.set(group, on);
+  for (Role r : layer_groups()[size_t(group)].roles) beat_hidden_.erase(r);
   scene_dirty_ = true;
 }
 
@@ -308,7 +518,19 @@ void ViewerApp::rebuild_scene() {
     scene_ = Scene{};
   }
   shown_ = filter_scene(scene_, layers_);
-  if (pinned_) shown_.points.push_back({*pinned_, Role::Highlight});
+  if (!beat_hidden_.empty()) shown_ = hymesh::filter_scene(shown_, beat_hidden_);
+  // Highlights: the elements of the selected histogram bar, then the pinned element and point.
+  auto highlight = [&](ElementRef e) {
+    const std::vector<Vec2> c = inspector_.corners(e);
+    if (c.size() == 4) shown_.quads.push_back({{c[0], c[1], c[2], c[3]}, Role::Highlight});
+    else shown_.triangles.push_back({{c[0], c[1], c[2]}, Role::Highlight});
+  };
+  if (pipeline_ && (selected_histogram_ >= 0 || pinned_)) inspector();  // current for this step
+  for (const ElementRef& e : selected_elements_) highlight(e);
+  if (pinned_) {
+    if (auto e = inspector_.element_at(*pinned_)) highlight(*e);
+    shown_.points.push_back({*pinned_, Role::Highlight});
+  }
   scene_dirty_ = false;
   view_dirty_ = true;
 }
@@ -359,8 +581,18 @@ bool ViewerApp::export_view(const std::string& path) {
     } else if (ext == ".svg") {
       if (scene_dirty_) rebuild_scene();
       write_file_atomically(path, scene_to_svg(shown_, camera_, palette_));
+    } else if (ext == ".msh" || ext == ".vtu") {
+      const HybridMesh& m = inspector().mesh();
+      if (m.element_count() == 0)
+        throw std::runtime_error("no elements at step " + std::to_string(pipeline_->step_count()) + " yet, nothing to export");
+      const std::string problem = check_mesh(m);
+      if (!problem.empty()) throw std::runtime_error("the mesh at this step is not valid: " + problem);
+      write_mesh_file(m, path);
+      status_ = "wrote " + path + " (" + std::to_string(m.nodes.size()) + " nodes, " + std::to_string(m.quads.size()) +
+                " quads, " + std::to_string(m.triangles.size()) + " triangles)";
+      return true;
     } else {
-      throw std::runtime_error(path + ": the file name must end in .png or .svg");
+      throw std::runtime_error(path + ": the file name must end in .png, .svg, .msh or .vtu");
     }
     status_ = "wrote " + path + " (" + std::to_string(camera_.width) + "x" + std::to_string(camera_.height) + ")";
     return true;
@@ -392,7 +624,13 @@ std::string ViewerApp::summary() const {
     char buf[96];
     std::snprintf(buf, sizeof buf, "; pinned (%.6g, %.6g)", pinned_->x, pinned_->y);
     out += buf;
+    if (pipeline_ && inspected_serial_ == pipeline_serial_ && inspected_step_ == pipeline_->step_count())
+      if (auto e = inspector_.element_at(*pinned_)) out += " in " + inspector_.describe(*e);
   }
+  if (lesson_) out += "; beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size());
+  if (selected_histogram_ >= 0)
+    out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
+           inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);
   if (!error_.empty()) out += "; error: " + error_;
   else if (pipeline_ && pipeline_->failed()) out += "; stage error: " + pipeline_->state().error;
   return out;
@@ -408,7 +646,13 @@ void ViewerApp::press_key(const KeyChord& key) {
     case GLFW_KEY_SPACE: set_playing(!playing_); break;
     case GLFW_KEY_HOME: seek(0); break;
     case GLFW_KEY_END: run_all(); break;
-    case GLFW_KEY_PAGE_DOWN: run_to_stage_end(); break;
+    case GLFW_KEY_PAGE_DOWN:
+      if (lesson_) next_beat();
+      else run_to_stage_end();
+      break;
+    case GLFW_KEY_PAGE_UP:
+      if (lesson_) previous_beat();
+      break;
     case GLFW_KEY_F: fit_view(); break;
     case GLFW_KEY_R: reload(); break;
     case GLFW_KEY_P: set_palette(!dark_); break;
@@ -416,6 +660,7 @@ void ViewerApp::press_key(const KeyChord& key) {
     case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: zoom(0.8); break;
     case GLFW_KEY_ESCAPE:
       pinned_.reset();
+      select_histogram_bin(-1, -1);
       error_.clear();
       scene_dirty_ = true;
       break;
@@ -434,7 +679,7 @@ void ViewerApp::handle_keys() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
   static const int keys[] = {GLFW_KEY_RIGHT, GLFW_KEY_LEFT, GLFW_KEY_SPACE, GLFW_KEY_HOME, GLFW_KEY_END,
-                             GLFW_KEY_PAGE_DOWN, GLFW_KEY_F, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_EQUAL,
+                             GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_F, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_EQUAL,
                              GLFW_KEY_MINUS, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT, GLFW_KEY_ESCAPE};
   for (int k : keys) {
     const bool repeat = k == GLFW_KEY_RIGHT || k == GLFW_KEY_LEFT;
@@ -456,6 +701,7 @@ void ViewerApp::handle_view_mouse() {
   }
   hover_world_.reset();
   hover_item_.clear();
+  hover_element_.clear();
   if (!inside || io.WantCaptureMouse) return;
   if (io.MouseWheel != 0) {
     camera_.zoom_about(px, std::pow(1.2, double(io.MouseWheel)));
@@ -472,6 +718,10 @@ void ViewerApp::handle_view_mouse() {
     scene_dirty_ = true;
   }
   hover_world_ = camera_.to_world(px);
+  if (pipeline_) {
+    const MeshInspector& mi = inspector();
+    if (auto e = mi.element_at(*hover_world_)) hover_element_ = mi.describe(*e);
+  }
   // The nearest drawn point within 8 pixels, for the hover readout.
   double best = 64.0;
   for (const ScenePoint& p : shown_.points) {
@@ -497,10 +747,11 @@ void ViewerApp::layout() {
   win_h_ = float(std::max(wh, 1));
   fb_sx_ = float(fb_w_) / win_w_;
   fb_sy_ = float(fb_h_) / win_h_;
-  const float left = std::min(330.0f * ui_scale_, win_w_ * 0.4f);
+  const float left = std::min(330.0f * ui_scale_, win_w_ * 0.3f);
+  right_w_ = std::min(340.0f * ui_scale_, win_w_ * 0.3f);
   const float bottom = std::min(250.0f * ui_scale_, win_h_ * 0.45f);
-  view_ = {left, 0, std::max(1.0f, win_w_ - left), std::max(1.0f, win_h_ - bottom)};
-  const int vw = std::max(1, fb_w_ - int(std::lround(left * fb_sx_)));
+  view_ = {left, 0, std::max(1.0f, win_w_ - left - right_w_), std::max(1.0f, win_h_ - bottom)};
+  const int vw = std::max(1, fb_w_ - int(std::lround(left * fb_sx_)) - int(std::lround(right_w_ * fb_sx_)));
   const int vh = std::max(1, fb_h_ - int(std::lround(bottom * fb_sy_)));
   if (vw != camera_.width || vh != camera_.height) {
     camera_.width = vw;
@@ -531,6 +782,7 @@ void ViewerApp::frame() {
   advance_play();
   draw_left_panel();
   draw_bottom_panel();
+  draw_right_panel();
   draw_error_panel();
   handle_view_mouse();
   draw_view_overlay();
@@ -543,7 +795,7 @@ void ViewerApp::frame() {
   const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
   glClearColor(bg.x, bg.y, bg.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  const int x0 = fb_w_ - target_w_, y0 = fb_h_ - target_h_;  // the view is the top-right block
+  const int x0 = int(std::lround(view_.x * fb_sx_)), y0 = fb_h_ - target_h_;  // the view's block, at the top
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, target_w_, target_h_, x0, y0, x0 + target_w_, y0 + target_h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -633,6 +885,14 @@ void ViewerApp::draw_left_panel() {
     if (ImGui::Button("PNG of the view")) export_view(stem + suffix + ".png");
     ImGui::SameLine();
     if (ImGui::Button("SVG")) export_view(stem + suffix + ".svg");
+    ImGui::SameLine();
+    ImGui::TextDisabled("mesh");
+    ImGui::SameLine();
+    if (ImGui::Button(".msh")) export_view(stem + suffix + ".msh");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the assembled mesh of this step, Gmsh MSH 4.1 (as hymesh mesh)");
+    ImGui::SameLine();
+    if (ImGui::Button(".vtu")) export_view(stem + suffix + ".vtu");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the assembled mesh of this step, VTK XML with zone and quality");
   }
   if (!status_.empty()) {
     ImGui::Separator();
@@ -683,7 +943,7 @@ void ViewerApp::draw_bottom_panel() {
                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
                                      ImGuiWindowFlags_NoTitleBar;
   ImGui::SetNextWindowPos(ImVec2(view_.x, view_.h));
-  ImGui::SetNextWindowSize(ImVec2(view_.w, win_h_ - view_.h));
+  ImGui::SetNextWindowSize(ImVec2(win_w_ - view_.x, win_h_ - view_.h));
   ImGui::Begin("Timeline", nullptr, fixed);
   if (!pipeline_) {
     ImGui::TextDisabled("No domain loaded: pick one on the left or type a path.");
@@ -758,6 +1018,168 @@ void ViewerApp::draw_bottom_panel() {
   if (target) seek(*target);
 }
 
+void ViewerApp::draw_right_panel() {
+  constexpr ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                     ImGuiWindowFlags_NoTitleBar;
+  ImGui::SetNextWindowPos(ImVec2(win_w_ - right_w_, 0));
+  ImGui::SetNextWindowSize(ImVec2(right_w_, view_.h));
+  ImGui::Begin("Inspector", nullptr, fixed);
+  if (lesson_) draw_lesson_section();
+  if (pipeline_) {
+    draw_quality_section();
+    ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    if (ImGui::CollapsingHeader("Element")) {
+      ImGui::PushTextWrapPos(0);
+      if (!hover_element_.empty()) ImGui::Text("hover: %s", hover_element_.c_str());
+      else ImGui::TextDisabled("hover an element of the assembled mesh");
+      if (auto e = pinned_element()) ImGui::Text("pinned: %s", inspector().describe(*e).c_str());
+      else if (pinned_) ImGui::TextDisabled("the pinned point is in no element yet");
+      else ImGui::TextDisabled("click to pin the element under the cursor");
+      ImGui::PopTextWrapPos();
+    }
+    draw_parameters_section();
+  }
+  ImGui::End();
+}
+
+void ViewerApp::draw_lesson_section() {
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("Lesson")) return;
+  const LessonBeat& beat = lesson_->beats[size_t(beat_)];
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("%s", lesson_->title.c_str());
+  ImGui::TextColored(ImVec4(0.35f, 0.71f, 0.91f, 1), "%d/%zu  %s", beat_ + 1, lesson_->beats.size(), beat.title.c_str());
+  // Markdown-lite paragraphs; the emphasis and code marks are dropped (one font).
+  for (const std::string& para : markdown_lite_paragraphs(beat.text)) {
+    std::string plain;
+    for (char c : para)
+      if (c != '*' && c != '`') plain += c;
+    ImGui::TextUnformatted(plain.c_str());
+  }
+  ImGui::PopTextWrapPos();
+  ImGui::BeginDisabled(beat_ == 0);
+  if (ImGui::Button("< Previous (PgUp)")) previous_beat();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(beat_ + 1 >= int(lesson_->beats.size()));
+  if (ImGui::Button("Next (PgDn) >")) next_beat();
+  ImGui::EndDisabled();
+  const std::uint64_t at = beat_steps_[size_t(beat_)];
+  if (pipeline_ && pipeline_->step_count() != at) {
+    if (ImGui::Button(("Back to the beat (step " + std::to_string(at) + ")").c_str())) go_to_beat(beat_);
+  } else {
+    ImGui::TextDisabled("at the beat's step %llu", static_cast<unsigned long long>(at));
+  }
+}
+
+void ViewerApp::draw_parameters_section() {
+  ImGui::SetNextItemOpen(!lesson_, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("Parameters")) return;
+  std::vector<Parameter> all = parameters_;
+  for (Parameter& p : option_parameters(options_)) all.push_back(std::move(p));
+  std::optional<std::pair<std::string, std::string>> change;
+  std::string group;
+  const float field_w = 0.5f * ImGui::GetContentRegionAvail().x;
+  for (const Parameter& p : all) {
+    if (p.group != group) {
+      group = p.group;
+      ImGui::TextDisabled("%s", group.c_str());
+    }
+    ImGui::PushID(p.name.c_str());
+    ImGui::SetNextItemWidth(field_w);
+    if (p.kind == Parameter::Kind::Choice) {
+      int c = p.choice;
+      if (ImGui::BeginCombo("##v", p.value_text().c_str())) {
+        for (int i = 0; i < int(p.choices.size()); ++i)
+          if (ImGui::Selectable(p.choices[size_t(i)].c_str(), i == c) && i != c) change = {{p.name, p.choices[size_t(i)]}};
+        ImGui::EndCombo();
+      }
+    } else {
+      // Applied when the field is left or Enter pressed (not on every keystroke: each is a re-run).
+      auto it = editing_.find(p.name);
+      double v = it != editing_.end() ? it->second : p.value;
+      const bool integer = p.kind == Parameter::Kind::Integer;
+      const bool changed = ImGui::InputDouble("##v", &v, integer ? 1.0 : 0.0, 0.0, integer ? "%.0f" : "%.6g");
+      if (changed) editing_[p.name] = v;
+      const bool stepped = integer && changed && !ImGui::IsItemActive();  // a -/+ button, not typing
+      if ((ImGui::IsItemDeactivatedAfterEdit() || stepped) && editing_.count(p.name)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, integer ? "%.0f" : "%.10g", editing_[p.name]);
+        editing_.erase(p.name);
+        change = {{p.name, buf}};
+      }
+    }
+    ImGui::SameLine();
+    ImGui::TextUnformatted(p.label.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", p.name.c_str(), p.help.c_str());
+    ImGui::PopID();
+  }
+  if (parameters_.empty()) ImGui::TextDisabled("the domain has no density terms or zones");
+  if (ImGui::Button("Reset to the file's values")) reset_parameters();
+  if (!overrides_.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%zu changed)", overrides_.size());
+  }
+  if (change) set_parameter(change->first, change->second);
+}
+
+void ViewerApp::draw_histogram(int which) {
+  const QualityHistogram& h = inspector().histogram(which);
+  bar_rects_[size_t(which)].clear();
+  ImGui::TextUnformatted(h.title.c_str());
+  if (h.total == 0) {
+    ImGui::TextDisabled(which == 0 ? "no triangles in the mesh yet" : "no quadrilaterals in the mesh yet");
+    return;
+  }
+  ImGui::TextDisabled("%d elements, min %.3g, max %.3g", h.total, h.min, h.max);
+  const int bins = int(h.counts.size());
+  const float w = ImGui::GetContentRegionAvail().x, bar_h = 70.0f * ui_scale_;
+  const float bar_w = w / float(bins);
+  const int peak = std::max(1, *std::max_element(h.counts.begin(), h.counts.end()));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  std::optional<int> clicked;
+  for (int b = 0; b < bins; ++b) {
+    const ImVec2 a(origin.x + float(b) * bar_w, origin.y);
+    const bool selected = selected_histogram_ == which && selected_bin_ == b;
+    const float fill = h.counts[size_t(b)] > 0 ? std::max(2.0f, bar_h * float(h.counts[size_t(b)]) / float(peak)) : 0.0f;
+    dl->AddRectFilled(a, ImVec2(a.x + bar_w - 1, a.y + bar_h), IM_COL32(40, 43, 50, 255));
+    dl->AddRectFilled(ImVec2(a.x, a.y + bar_h - fill), ImVec2(a.x + bar_w - 1, a.y + bar_h),
+                      selected ? IM_COL32(204, 121, 167, 255) : IM_COL32(86, 180, 233, 255));
+    ImGui::SetCursorScreenPos(a);
+    if (ImGui::InvisibleButton(("bin" + std::to_string(b)).c_str(), ImVec2(std::max(1.0f, bar_w - 1), bar_h))) clicked = b;
+    bar_rects_[size_t(which)].push_back({a.x, a.y, bar_w - 1, bar_h});
+    if (ImGui::IsItemHovered()) {
+      const double lo = h.lo + (h.hi - h.lo) * b / bins, hi = h.lo + (h.hi - h.lo) * (b + 1) / bins;
+      ImGui::SetTooltip("%s%.3g to %.3g: %d elements\nclick: highlight them", b == 0 ? "below " : "", b == 0 ? hi : lo, hi,
+                        h.counts[size_t(b)]);
+    }
+  }
+  ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + bar_h + 2));
+  ImGui::TextDisabled("%.3g", h.lo);
+  ImGui::SameLine(w - ImGui::CalcTextSize("0000").x);
+  ImGui::TextDisabled("%.3g", h.hi);
+  if (clicked) {
+    if (selected_histogram_ == which && selected_bin_ == *clicked) select_histogram_bin(-1, -1);
+    else select_histogram_bin(which, *clicked);
+  }
+}
+
+void ViewerApp::draw_quality_section() {
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("Quality")) return;
+  const MeshInspector& mi = inspector();
+  ImGui::TextDisabled("assembled mesh: %zu nodes, %zu quads, %zu triangles", mi.mesh().nodes.size(), mi.mesh().quads.size(),
+                      mi.mesh().triangles.size());
+  for (int k = 0; k < MeshInspector::kHistogramCount; ++k) draw_histogram(k);
+  if (selected_histogram_ >= 0) {
+    ImGui::Text("%zu highlighted", selected_elements_.size());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear")) select_histogram_bin(-1, -1);
+  }
+}
+
 void ViewerApp::draw_error_panel() {
   std::string message = error_;
   if (message.empty() && pipeline_ && pipeline_->failed()) message = "stage stopped: " + pipeline_->state().error;
@@ -773,8 +1195,9 @@ void ViewerApp::draw_error_panel() {
   ImGui::TextUnformatted(message.c_str());
   ImGui::PopTextWrapPos();
   if (!error_.empty()) {
-    ImGui::TextDisabled(pipeline_ ? "The last good state is still shown; fix the file (it is reloaded on save) or open another."
-                                  : "Nothing loaded yet; fix the file (it is reloaded on save) or open another.");
+    ImGui::TextDisabled(error_is_parameter_ ? "The last good state is still shown; change the value or reset the parameters."
+                        : pipeline_         ? "The last good state is still shown; fix the file (it is reloaded on save) or open another."
+                                            : "Nothing loaded yet; fix the file (it is reloaded on save) or open another.");
     if (ImGui::Button("Dismiss (Esc)")) error_.clear();
   }
   ImGui::End();
@@ -782,13 +1205,14 @@ void ViewerApp::draw_error_panel() {
 }
 
 void ViewerApp::draw_view_overlay() {
-  if (!hover_world_ && hover_item_.empty()) return;
+  if (!hover_world_ && hover_item_.empty() && hover_element_.empty()) return;
   const float pad = 8.0f * ui_scale_;
   ImGui::SetNextWindowPos(ImVec2(view_.x + view_.w - pad, view_.y + view_.h - pad), 0, ImVec2(1, 1));
   ImGui::SetNextWindowBgAlpha(0.7f);
   ImGui::Begin("##hover", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
                                        ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   if (hover_world_) ImGui::Text("(%.6g, %.6g)", hover_world_->x, hover_world_->y);
+  if (!hover_element_.empty()) ImGui::TextUnformatted(hover_element_.c_str());
   if (!hover_item_.empty()) ImGui::TextUnformatted(hover_item_.c_str());
   ImGui::End();
 }

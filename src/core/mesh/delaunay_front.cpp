@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -76,37 +77,15 @@ DelaunayFront::DelaunayFront(std::vector<Vec2> points, std::size_t boundary_coun
   }
   const std::size_t loops = loop_offsets_.size() - 1;
 
-  // Bucket grid, about two points a cell.
   if (box.empty()) box.add(Vec2{0, 0});
-  origin_ = box.lo;
-  const Vec2 size = box.size();
-  const double extent = std::max({size.x, size.y, 1e-300});
-  const double area = size.x * size.y;
-  cell_ = area > 0 ? std::sqrt(2 * area / double(std::max<std::size_t>(n, 1)))
-                   : extent / double(std::max<std::size_t>(n, 1));
-  const double max_cells = 4.0 * double(n) + 64;
-  for (;;) {
-    const double cols = std::max(1.0, std::ceil(size.x / cell_));
-    const double rows = std::max(1.0, std::ceil(size.y / cell_));
-    if (cols * rows <= max_cells) {
-      nx_ = int(cols), ny_ = int(rows);
-      break;
-    }
-    cell_ *= 1.25;
-  }
-  const std::size_t cells = std::size_t(nx_) * std::size_t(ny_);
-  cell_begin_.assign(cells + 1, 0);
-  for (const Vec2& p : points_) ++cell_begin_[cell_of(p) + 1];
-  for (std::size_t k = 0; k < cells; ++k) cell_begin_[k + 1] += cell_begin_[k];
-  cell_points_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(cell_begin_.begin(), cell_begin_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_points_[fill[cell_of(points_[i])]++] = std::uint32_t(i);
-  }
-  cell_edge_head_.assign(cells, -1);
+  nodes_.emplace_back();
+  nodes_[0].box = box;
+  nodes_[0].end = nodes_[0].live_end = nodes_[0].live = std::uint32_t(n);
+  leaf_points_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) leaf_points_[i] = std::uint32_t(i);
+  build_tree();
 
   front_degree_.assign(n, 0);
-  touched_.assign(n, 0);
   for (std::size_t l = 0; l < loops; ++l) {
     const std::uint32_t begin = loop_offsets_[l], end = loop_offsets_[l + 1];
     for (std::uint32_t i = begin; i < end; ++i) add_edge(i, i + 1 < end ? i + 1 : begin);
@@ -119,14 +98,69 @@ DelaunayFront::DelaunayFront(std::vector<Vec2> points, std::size_t boundary_coun
   if (live_edges_ == 0) status_ = DelaunayFrontStatus::Done;
 }
 
-int DelaunayFront::column_of(double x) const {
-  const double c = std::floor((x - origin_.x) / cell_);
-  return c <= 0 ? 0 : c >= double(nx_ - 1) ? nx_ - 1 : int(c);
+// Quadrants split at the box centre until a node holds at most kLeafSize points (or the depth
+// limit stops coincident or extremely clustered points). Each node's points are the contiguous
+// range [begin, end) of leaf_points_.
+void DelaunayFront::build_tree() {
+  constexpr std::uint32_t kLeafSize = 16;
+  constexpr int kMaxDepth = 40;
+  std::vector<std::pair<std::uint32_t, int>> todo{{0u, 0}};
+  std::vector<std::uint32_t> scratch;
+  while (!todo.empty()) {
+    const auto [k, depth] = todo.back();
+    todo.pop_back();
+    const std::uint32_t begin = nodes_[k].begin, end = nodes_[k].end;
+    if (end - begin <= kLeafSize || depth >= kMaxDepth) continue;
+    const BBox box = nodes_[k].box;
+    const Vec2 c = box.center();
+    auto quadrant = [&](std::uint32_t p) { return int(points_[p].x >= c.x) + 2 * int(points_[p].y >= c.y); };
+    std::uint32_t count[5] = {0, 0, 0, 0, 0};
+    for (std::uint32_t i = begin; i < end; ++i) ++count[quadrant(leaf_points_[i]) + 1];
+    for (int q = 0; q < 4; ++q) count[q + 1] += count[q];
+    scratch.assign(end - begin, 0);
+    std::uint32_t fill[4] = {count[0], count[1], count[2], count[3]};
+    for (std::uint32_t i = begin; i < end; ++i) scratch[fill[quadrant(leaf_points_[i])]++] = leaf_points_[i];
+    std::copy(scratch.begin(), scratch.end(), leaf_points_.begin() + begin);
+    for (int q = 0; q < 4; ++q) {
+      Node child;
+      child.box.lo = {q & 1 ? c.x : box.lo.x, q & 2 ? c.y : box.lo.y};
+      child.box.hi = {q & 1 ? box.hi.x : c.x, q & 2 ? box.hi.y : c.y};
+      child.parent = std::int32_t(k);
+      child.begin = begin + count[q];
+      child.end = child.live_end = begin + count[q + 1];
+      child.live = child.end - child.begin;
+      nodes_[k].child[q] = std::int32_t(nodes_.size());
+      todo.push_back({std::uint32_t(nodes_.size()), depth + 1});
+      nodes_.push_back(child);
+    }
+  }
+  const std::size_t n = points_.size();
+  leaf_coords_.resize(n);
+  slot_of_.resize(n);
+  leaf_of_.resize(n);
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    if (!nodes_[k].is_leaf()) continue;
+    for (std::uint32_t slot = nodes_[k].begin; slot < nodes_[k].end; ++slot) {
+      const std::uint32_t p = leaf_points_[slot];
+      leaf_coords_[slot] = points_[p];
+      slot_of_[p] = slot;
+      leaf_of_[p] = std::uint32_t(k);
+    }
+  }
 }
 
-int DelaunayFront::row_of(double y) const {
-  const double r = std::floor((y - origin_.y) / cell_);
-  return r <= 0 ? 0 : r >= double(ny_ - 1) ? ny_ - 1 : int(r);
+void DelaunayFront::collect_leaves(const BBox& box) {
+  leaves_scratch_.clear();
+  stack_.assign(1, 0);
+  while (!stack_.empty()) {
+    const Node& node = nodes_[stack_.back()];
+    const std::uint32_t k = stack_.back();
+    stack_.pop_back();
+    if (!node.box.overlaps(box)) continue;
+    if (node.is_leaf()) leaves_scratch_.push_back(k);
+    else
+      for (std::int32_t c : node.child) stack_.push_back(std::uint32_t(c));
+  }
 }
 
 void DelaunayFront::add_edge(std::uint32_t a, std::uint32_t b) {
@@ -135,26 +169,37 @@ void DelaunayFront::add_edge(std::uint32_t a, std::uint32_t b) {
   edge_stamp_.push_back(0);
   live_by_key_[key(a, b)] = id;
   ++front_degree_[a], ++front_degree_[b];
-  touched_[a] = touched_[b] = 1;
   ++live_edges_;
-  const Vec2 pa = points_[a], pb = points_[b];
-  const int ix0 = column_of(std::min(pa.x, pb.x)), ix1 = column_of(std::max(pa.x, pb.x));
-  const int iy0 = row_of(std::min(pa.y, pb.y)), iy1 = row_of(std::max(pa.y, pb.y));
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const std::size_t cell = std::size_t(iy) * std::size_t(nx_) + std::size_t(ix);
-      entry_edge_.push_back(id);
-      entry_next_.push_back(cell_edge_head_[cell]);
-      cell_edge_head_[cell] = std::int32_t(entry_edge_.size() - 1);
-    }
+  BBox box;
+  box.add(points_[a]);
+  box.add(points_[b]);
+  collect_leaves(box);
+  for (std::uint32_t leaf : leaves_scratch_) {
+    entry_edge_.push_back(id);
+    entry_next_.push_back(nodes_[leaf].edge_head);
+    nodes_[leaf].edge_head = std::int32_t(entry_edge_.size() - 1);
+  }
 }
 
 void DelaunayFront::kill_edge(std::uint32_t id) {
   Edge& e = edges_[id];
   e.alive = false;
   live_by_key_.erase(key(e.a, e.b));
-  --front_degree_[e.a], --front_degree_[e.b];
   --live_edges_;
+  // A point loses its last front edge only when the triangles around it close up.
+  if (--front_degree_[e.a] == 0) retire_enclosed_point(e.a);
+  if (--front_degree_[e.b] == 0) retire_enclosed_point(e.b);
+}
+
+void DelaunayFront::retire_enclosed_point(std::uint32_t p) {
+  const std::uint32_t leaf = leaf_of_[p];
+  const std::uint32_t slot = slot_of_[p], last = --nodes_[leaf].live_end;
+  const std::uint32_t q = leaf_points_[last];
+  std::swap(leaf_points_[slot], leaf_points_[last]);
+  std::swap(leaf_coords_[slot], leaf_coords_[last]);
+  slot_of_[q] = slot;
+  slot_of_[p] = last;
+  for (std::int32_t k = std::int32_t(leaf); k >= 0; k = nodes_[std::size_t(k)].parent) --nodes_[std::size_t(k)].live;
 }
 
 std::int64_t DelaunayFront::find_live_edge(std::uint32_t a, std::uint32_t b) const {
@@ -167,29 +212,29 @@ std::int64_t DelaunayFront::crossing_front_edge(Vec2 p, Vec2 q) {
     std::fill(edge_stamp_.begin(), edge_stamp_.end(), 0);
     stamp_ = 1;
   }
-  const int ix0 = column_of(std::min(p.x, q.x)), ix1 = column_of(std::max(p.x, q.x));
-  const int iy0 = row_of(std::min(p.y, q.y)), iy1 = row_of(std::max(p.y, q.y));
-  for (int iy = iy0; iy <= iy1; ++iy)
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      const std::size_t cell = std::size_t(iy) * std::size_t(nx_) + std::size_t(ix);
-      std::int32_t prev = -1;
-      for (std::int32_t k = cell_edge_head_[cell]; k >= 0;) {
-        const std::int32_t next = entry_next_[std::size_t(k)];
-        const std::uint32_t id = entry_edge_[std::size_t(k)];
-        const Edge& e = edges_[id];
-        if (!e.alive) {  // unlink: dead edges never come back
-          if (prev < 0) cell_edge_head_[cell] = next;
-          else entry_next_[std::size_t(prev)] = next;
-          k = next;
-          continue;
-        }
-        prev = k;
+  BBox box;
+  box.add(p);
+  box.add(q);
+  collect_leaves(box);
+  for (std::uint32_t leaf : leaves_scratch_) {
+    std::int32_t prev = -1;
+    for (std::int32_t k = nodes_[leaf].edge_head; k >= 0;) {
+      const std::int32_t next = entry_next_[std::size_t(k)];
+      const std::uint32_t id = entry_edge_[std::size_t(k)];
+      const Edge& e = edges_[id];
+      if (!e.alive) {  // unlink: dead edges never come back
+        if (prev < 0) nodes_[leaf].edge_head = next;
+        else entry_next_[std::size_t(prev)] = next;
         k = next;
-        if (edge_stamp_[id] == stamp_) continue;
-        edge_stamp_[id] = stamp_;
-        if (segments_cross_properly(p, q, points_[e.a], points_[e.b])) return id;
+        continue;
       }
+      prev = k;
+      k = next;
+      if (edge_stamp_[id] == stamp_) continue;
+      edge_stamp_[id] = stamp_;
+      if (segments_cross_properly(p, q, points_[e.a], points_[e.b])) return id;
     }
+  }
   return -1;
 }
 
@@ -221,68 +266,91 @@ void DelaunayFront::process_next_edge(bool record) {
   std::size_t best_record = 0;
   double bound = kInfinity;  // every point that could beat `best` is closer than this to mid
   Circle best_circle;
-  // Strictly inside the circle through a, b, best; on it, the smaller index wins.
-  auto beats_best = [&](std::uint32_t p, Vec2 pp) {
-    const double s = incircle(pa, pb, points_[std::size_t(best)], pp);
-    return s > 0 || (s == 0 && std::int64_t(p) < best);
+  // p beats q: p is strictly inside the circle through a, b, q; on it, the smaller index wins.
+  auto beats = [&](std::uint32_t p, std::uint32_t q) {
+    const double s = incircle(pa, pb, points_[q], points_[p]);
+    return s > 0 || (s == 0 && p < q);
   };
-  auto examine = [&](std::uint32_t p) {
-    if (p == a || p == b || enclosed(p)) return;
-    const Vec2 pp = points_[p];
+  auto note = [&](std::uint32_t p, DelaunayFrontOutcome outcome, std::int64_t blocker) {
+    if (!record) return;
     DelaunayFrontCandidate cand;
     cand.point = p;
-    if (orient2d(pa, pb, pp) <= 0) {
-      cand.outcome = DelaunayFrontOutcome::NotLeft;
-    } else if (best >= 0 && !beats_best(p, pp)) {
-      cand.outcome = DelaunayFrontOutcome::OutsideCircle;
-    } else {
+    cand.outcome = outcome;
+    if (blocker >= 0) {
+      cand.blocking_edge = blocker;
+      cand.blocking_segment = {edges_[std::size_t(blocker)].a, edges_[std::size_t(blocker)].b};
+    }
+    rec.candidates.push_back(cand);
+  };
+  // Points that beat the best so far wait in pending_ until their leaf is done.
+  pending_.clear();
+  auto examine = [&](std::uint32_t p, Vec2 pp) {
+    if (p == a || p == b) return;
+    if (orient2d(pa, pb, pp) <= 0) note(p, DelaunayFrontOutcome::NotLeft, -1);
+    else if (best >= 0 && !beats(p, std::uint32_t(best))) note(p, DelaunayFrontOutcome::OutsideCircle, -1);
+    else pending_.push_back(p);
+  };
+  // The visibility test (the expensive one) goes to the best pending point first: once one is
+  // visible, every other pending point is worse than it.
+  auto resolve_pending = [&] {
+    while (!pending_.empty()) {
+      std::size_t m = 0;
+      for (std::size_t i = 1; i < pending_.size(); ++i)
+        if (beats(pending_[i], pending_[m])) m = i;
+      const std::uint32_t p = pending_[m];
+      pending_[m] = pending_.back();
+      pending_.pop_back();
+      const Vec2 pp = points_[p];
       std::int64_t blocker = crossing_front_edge(pa, pp);
       if (blocker < 0) blocker = crossing_front_edge(pb, pp);
       if (blocker >= 0) {
-        cand.outcome = DelaunayFrontOutcome::NotVisible;
-        cand.blocking_edge = blocker;
-        cand.blocking_segment = {edges_[std::size_t(blocker)].a, edges_[std::size_t(blocker)].b};
-      } else {
-        cand.outcome = DelaunayFrontOutcome::Chosen;
-        if (record && best >= 0) rec.candidates[best_record].outcome = DelaunayFrontOutcome::OutsideCircle;
-        best = p;
-        best_record = rec.candidates.size();
-        bool well_conditioned = false;
-        best_circle = circle_through(pa, pb, pp, &well_conditioned);
-        bound = well_conditioned ? (dist(best_circle.center, mid) + best_circle.radius) * (1 + 1e-6)
-                                 : kInfinity;
+        note(p, DelaunayFrontOutcome::NotVisible, blocker);
+        continue;
       }
+      if (record && best >= 0) rec.candidates[best_record].outcome = DelaunayFrontOutcome::OutsideCircle;
+      best = p;
+      best_record = rec.candidates.size();
+      note(p, DelaunayFrontOutcome::Chosen, -1);
+      bool well_conditioned = false;
+      best_circle = circle_through(pa, pb, pp, &well_conditioned);
+      bound = well_conditioned ? (dist(best_circle.center, mid) + best_circle.radius) * (1 + 1e-6) : kInfinity;
+      for (std::uint32_t q : pending_) note(q, DelaunayFrontOutcome::OutsideCircle, -1);
+      pending_.clear();
     }
-    if (record) rec.candidates.push_back(cand);
   };
 
-  const int cx = column_of(mid.x), cy = row_of(mid.y);
-  const int kmax = std::max({cx, nx_ - 1 - cx, cy, ny_ - 1 - cy});
-  auto visit_cell = [&](int ix, int iy) {
-    const std::size_t cell = std::size_t(iy) * std::size_t(nx_) + std::size_t(ix);
-    for (std::uint32_t k = cell_begin_[cell]; k < cell_begin_[cell + 1]; ++k) examine(cell_points_[k]);
+  // Leaves nearest to the midpoint first (ties by node index); a node farther than the bound
+  // holds nothing that could beat the best point.
+  auto box_distance_squared = [&](const BBox& box) {
+    const double dx = std::max({box.lo.x - mid.x, 0.0, mid.x - box.hi.x});
+    const double dy = std::max({box.lo.y - mid.y, 0.0, mid.y - box.hi.y});
+    return dx * dx + dy * dy;
   };
-  int k = 0;
-  double covered = 0;
-  for (; k <= kmax; ++k) {
-    const int iy0 = std::max(cy - k, 0), iy1 = std::min(cy + k, ny_ - 1);
-    for (int iy = iy0; iy <= iy1; ++iy) {
-      if (iy == cy - k || iy == cy + k) {
-        const int ix0 = std::max(cx - k, 0), ix1 = std::min(cx + k, nx_ - 1);
-        for (int ix = ix0; ix <= ix1; ++ix) visit_cell(ix, iy);
-      } else {
-        if (cx - k >= 0) visit_cell(cx - k, iy);
-        if (cx + k < nx_) visit_cell(cx + k, iy);
-      }
+  heap_.clear();
+  auto push_node = [&](std::uint32_t k) {
+    if (nodes_[k].live == 0) return;
+    heap_.push_back({box_distance_squared(nodes_[k].box), k});
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  };
+  push_node(0);
+  std::uint32_t leaves = 0;
+  while (!heap_.empty()) {
+    const auto [distance_squared, k] = heap_.front();
+    if (best >= 0 && distance_squared > bound * bound) break;
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    heap_.pop_back();
+    const Node& node = nodes_[k];
+    if (node.is_leaf()) {
+      ++leaves;
+      for (std::uint32_t slot = node.begin; slot < node.live_end; ++slot) examine(leaf_points_[slot], leaf_coords_[slot]);
+      resolve_pending();
+    } else {
+      for (std::int32_t c : node.child) push_node(std::uint32_t(c));
     }
-    // Rings 0..k hold every point within k cells of mid (the margin absorbs the rounding of
-    // the cell index computation).
-    covered = (double(k) - 1e-3) * cell_;
-    if (best >= 0 && covered >= bound) break;
   }
   if (record) {
-    rec.rings_searched = std::uint32_t(std::min(k, kmax) + 1);
-    rec.search_radius = k > kmax ? kInfinity : std::max(covered, 0.0);
+    rec.leaves_searched = leaves;
+    rec.search_radius = heap_.empty() ? kInfinity : std::sqrt(heap_.front().first);
   }
 
   if (best < 0) {
@@ -312,7 +380,6 @@ void DelaunayFront::process_next_edge(bool record) {
       ++added;
     }
   }
-  touched_[c] = 1;
   triangles_.push_back({a, b, c});
   if (live_edges_ == 0) status_ = DelaunayFrontStatus::Done;
 

@@ -17,11 +17,13 @@
 //   inside the circle through a, b, c); cocircular ties go to the smaller point index, a total
 //   order, so the choice does not depend on the search order. Any tied point gives an empty
 //   triangle, so ties never break validity.
-// - The search visits the cells of a bucket grid in square rings around the edge's midpoint and
-//   stops once the rings cover the left part of the best circle found so far (its farthest point
-//   from the midpoint is at most |centre - midpoint| + radius). Points already enclosed by
-//   triangles (touched by the front, no front edge left) are skipped. Front edges are kept in
-//   the same grid (every cell their bounding box meets) for the visibility test.
+// - The points are kept in a quadtree (leaves of at most 16 points, so graded point sets cost the
+//   same per point as uniform ones). The search visits the leaves nearest to the edge's midpoint
+//   first and stops once a leaf is farther than the left part of the best circle found so far
+//   (whose farthest point from the midpoint is at most |centre - midpoint| + radius). After each
+//   leaf the points that beat the best so far are tested for visibility best first, so usually
+//   one test decides. Points enclosed by triangles (their last front edge gone) leave the tree.
+//   Front edges are registered in the leaves their bounding box meets, for the visibility test.
 // - A step creates exactly one triangle, so a run takes at most 2n + 2 loops steps; beyond that,
 //   or when an edge finds no point (an invalid input, e.g. a loop with the zone on its right),
 //   the run stops with a status naming the edge. It never loops forever.
@@ -31,6 +33,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "geometry/vec.hpp"
@@ -80,8 +83,8 @@ struct DelaunayFrontStep {
   std::vector<DelaunayFrontCandidate> candidates;  // in the order examined
   std::uint32_t edges_added = 0;      // of (a, c), (c, b): those that joined the front
   std::uint32_t edges_cancelled = 0;  // those that met their reverse (both left the front)
-  std::uint32_t rings_searched = 0;   // grid rings visited around the edge midpoint
-  double search_radius = 0;           // every point closer than this to the midpoint was seen
+  std::uint32_t leaves_searched = 0;  // quadtree leaves visited, nearest to the midpoint first
+  double search_radius = 0;  // every point closer than this to the midpoint was seen
 };
 
 class DelaunayFront {
@@ -126,38 +129,45 @@ class DelaunayFront {
     std::uint32_t a, b;
     bool alive;
   };
+  // Quadtree node: a quadrant of its parent's box. A leaf holds the points
+  // leaf_points_[begin, end) (coordinates alongside in leaf_coords_), the not yet enclosed ones
+  // first, up to live_end; `live` counts the not yet enclosed points of the whole subtree.
+  struct Node {
+    BBox box;
+    std::int32_t child[4] = {-1, -1, -1, -1};
+    std::int32_t parent = -1;
+    std::uint32_t begin = 0, end = 0, live_end = 0, live = 0;
+    std::int32_t edge_head = -1;  // leaf: linked list of the front edges registered here
+    bool is_leaf() const { return child[0] < 0; }
+  };
 
+  void build_tree();
   void process_next_edge(bool record);
   void add_edge(std::uint32_t a, std::uint32_t b);
   void kill_edge(std::uint32_t id);
   std::int64_t find_live_edge(std::uint32_t a, std::uint32_t b) const;
   // Id of a front edge crossing segment p-q properly, -1 if none.
   std::int64_t crossing_front_edge(Vec2 p, Vec2 q);
-  bool enclosed(std::uint32_t p) const { return touched_[p] && front_degree_[p] == 0; }
-  int column_of(double x) const;
-  int row_of(double y) const;
-  std::size_t cell_of(Vec2 p) const {
-    return std::size_t(row_of(p.y)) * std::size_t(nx_) + std::size_t(column_of(p.x));
-  }
+  void retire_enclosed_point(std::uint32_t p);
+  // Appends to leaves_scratch_ the leaves whose box meets `box`.
+  void collect_leaves(const BBox& box);
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
 
   std::vector<Vec2> points_;
   std::size_t boundary_count_ = 0;
   std::vector<std::uint32_t> loop_offsets_;
 
-  // Point buckets (compressed rows: the points of cell k are cell_points_[cell_begin_[k] ..
-  // cell_begin_[k+1]), by increasing index).
-  Vec2 origin_{0, 0};
-  double cell_ = 1;
-  int nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> cell_begin_;
-  std::vector<std::uint32_t> cell_points_;
+  std::vector<Node> nodes_;  // nodes_[0] is the root (the bounding box of the points)
+  std::vector<std::uint32_t> leaf_points_;
+  std::vector<Vec2> leaf_coords_;
+  std::vector<std::uint32_t> slot_of_;  // position of each point in leaf_points_
+  std::vector<std::uint32_t> leaf_of_;  // its leaf
 
-  // Front edges: every edge ever created (dead ones kept, ids stable); per cell a linked list of
-  // the edges registered there (entry_edge_/entry_next_, head per cell, dead ones skipped).
+  // Front edges: every edge ever created (dead ones kept, ids stable); per leaf a linked list of
+  // the edges whose bounding box meets the leaf (entry_edge_/entry_next_; dead ones unlinked
+  // when met).
   std::vector<Edge> edges_;
   std::unordered_map<std::uint64_t, std::uint32_t> live_by_key_;
-  std::vector<std::int32_t> cell_edge_head_;
   std::vector<std::uint32_t> entry_edge_;
   std::vector<std::int32_t> entry_next_;
   std::vector<std::uint32_t> edge_stamp_;  // visibility-query dedupe
@@ -166,7 +176,12 @@ class DelaunayFront {
   std::size_t live_edges_ = 0;
 
   std::vector<std::uint32_t> front_degree_;  // live front edges at each point
-  std::vector<std::uint8_t> touched_;        // on the front now or before
+
+  // Scratch of the searches (contents irrelevant between calls).
+  std::vector<std::uint32_t> pending_;
+  std::vector<std::pair<double, std::uint32_t>> heap_;
+  std::vector<std::uint32_t> leaves_scratch_;
+  std::vector<std::uint32_t> stack_;
 
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::size_t expected_triangles_ = 0;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <unordered_map>
 
 namespace hymesh {
@@ -91,7 +92,17 @@ TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
   double area = 0.5 * std::abs(cross(b - a, c - a));
   double s = 0.5 * (la + lb + lc);
   double r_in = area / s, r_circ = la * lb * lc / (4 * area);
-  double m = std::min({angle_deg(b - a, c - a), angle_deg(a - b, c - b), angle_deg(a - c, b - c)});
+  // The smallest angle is opposite the shortest side. Unless the triangle is nearly degenerate
+  // (where rounding could reorder tiny angles), only the angles opposite sides within 1e-9 of the
+  // shortest are computed: the others are larger by far more than atan2's rounding, so the
+  // minimum is bit for bit that of all three.
+  const double shortest = std::min({la, lb, lc}), longest = std::max({la, lb, lc});
+  const bool well_shaped = 2 * area > 1e-6 * longest * longest;
+  const double near = shortest * (1 + 1e-9);
+  double m = std::numeric_limits<double>::infinity();
+  if (!well_shaped || la <= near) m = std::min(m, angle_deg(b - a, c - a));
+  if (!well_shaped || lb <= near) m = std::min(m, angle_deg(a - b, c - b));
+  if (!well_shaped || lc <= near) m = std::min(m, angle_deg(a - c, b - c));
   return {m, 2 * r_in / r_circ};
 }
 

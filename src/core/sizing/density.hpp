@@ -5,12 +5,55 @@
 //  - distance:  h = clamp(h0 + growth * d, hmin, hmax), d the distance to a set of points and/or
 //               loops (the paper's "affine function of the distance from the heads and tails").
 // Construction validates that h is positive and finite everywhere (see validate()).
+// The distance to many source segments is answered by a bounding-volume tree over them (built on
+// the first evaluation; branches are skipped when their box is farther than the nearest segment
+// found so far, or so far that h reaches hmax anyway): the result is bit for bit that of a scan
+// over every segment. The sources must not change after the first evaluation (copies of a term
+// build their own tree).
 #pragma once
 #include "geometry/vec.hpp"
+#include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace hymesh {
+
+// A bounding-volume hierarchy over source segments: a binary tree of boxes, each node covering
+// a contiguous range of `order` (segments sorted by a median split of their midpoints along the
+// longer box side), leaves of at most a few segments.
+struct SegmentTree {
+  struct Node {
+    Vec2 lo, hi;                    // box of its segments (slightly inflated)
+    std::uint32_t begin = 0, end = 0;  // range in order
+    std::int32_t left = -1, right = -1;  // children, -1 for a leaf
+  };
+  std::vector<Node> nodes;  // nodes[0] is the root
+  std::vector<std::uint32_t> order;
+};
+
+// Holds the lazily built tree of one term. Copying gives an empty holder: the copy's sources may
+// be edited before its first evaluation, so it builds its own tree.
+class LazySegmentTree {
+ public:
+  LazySegmentTree() : state_(std::make_unique<State>()) {}
+  LazySegmentTree(const LazySegmentTree&) : LazySegmentTree() {}
+  LazySegmentTree& operator=(const LazySegmentTree&) {
+    state_ = std::make_unique<State>();
+    return *this;
+  }
+  LazySegmentTree(LazySegmentTree&&) noexcept = default;
+  LazySegmentTree& operator=(LazySegmentTree&&) noexcept = default;
+  const SegmentTree& get(const std::vector<std::pair<Vec2, Vec2>>& segments) const;
+
+ private:
+  struct State {
+    std::once_flag once;
+    SegmentTree tree;
+  };
+  std::unique_ptr<State> state_;
+};
 
 struct DensityTerm {
   enum class Kind { Constant, Distance };
@@ -25,6 +68,14 @@ struct DensityTerm {
 
   double distance_to_sources(Vec2 p) const;
   double evaluate(Vec2 p) const;
+
+  // The tree over `segments` (internal; built on first use).
+  LazySegmentTree segment_index;
+
+ private:
+  // The distance to the sources, or, when every source is at least `cap` away, some value of
+  // at least `cap` (the caller clamps h there anyway).
+  double distance_to_sources_capped(Vec2 p, double cap) const;
 };
 
 struct DensityFunction {

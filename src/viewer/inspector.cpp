@@ -1,0 +1,183 @@
+// The mesh inspector of the viewer (see inspector.hpp): assembly, per-element quality, histograms
+// and the element locator. No paper equation.
+#include "viewer/inspector.hpp"
+
+#include "stages/assemble.hpp"
+#include "stages/structured_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hymesh::viewer {
+
+namespace {
+
+constexpr int kMinAngleBins = 12;  // 5 degrees each over [0, 60]
+constexpr int kJacobianBins = 10;  // 0.1 each over [0, 1]; folded quads (< 0) fall in the first
+
+double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// p inside or on the polygon (any orientation), with a tolerance relative to its size.
+bool polygon_holds(const std::vector<Vec2>& poly, Vec2 p) {
+  double area2 = 0;
+  for (size_t i = 0; i < poly.size(); ++i) area2 += cross(poly[i], poly[(i + 1) % poly.size()]);
+  const double sign = area2 >= 0 ? 1.0 : -1.0;
+  const double tol = -1e-12 * std::abs(area2);
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    if (sign * cross(b - a, p - a) < tol) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int QualityHistogram::bin_of(double value) const {
+  const int n = int(counts.size());
+  const int b = int(std::floor((value - lo) / (hi - lo) * n));
+  return std::clamp(b, 0, n - 1);
+}
+
+MeshInspector::MeshInspector() { clear(); }
+
+void MeshInspector::clear() {
+  mesh_ = HybridMesh{};
+  quad_jacobian_.clear();
+  tri_min_angle_.clear();
+  tri_radius_ratio_.clear();
+  histograms_.assign(kHistogramCount, QualityHistogram{});
+  histograms_[0] = {"min-angle", "Triangle minimum angle (degrees)", 0, 60, std::vector<int>(kMinAngleBins, 0)};
+  histograms_[1] = {"jacobian", "Quad scaled Jacobian", 0, 1, std::vector<int>(kJacobianBins, 0)};
+  box_ = BBox{};
+  grid_nx_ = grid_ny_ = 0;
+  cell_start_.clear();
+  cell_items_.clear();
+}
+
+int MeshInspector::find_histogram(const std::string& name) {
+  if (name == "min-angle") return 0;
+  if (name == "jacobian") return 1;
+  return -1;
+}
+
+void MeshInspector::build(const PipelineState& state) {
+  clear();
+  mesh_ = assemble_mesh(state);
+  const auto& n = mesh_.nodes;
+  for (const auto& q : mesh_.quads)
+    quad_jacobian_.push_back(quad_quality(n[size_t(q[0])], n[size_t(q[1])], n[size_t(q[2])], n[size_t(q[3])], 1).scaled_jacobian);
+  for (const auto& t : mesh_.triangles) {
+    const TriangleQuality tq = triangle_quality(n[size_t(t[0])], n[size_t(t[1])], n[size_t(t[2])]);
+    tri_min_angle_.push_back(tq.min_angle_deg);
+    tri_radius_ratio_.push_back(tq.radius_ratio);
+  }
+  auto fill = [](QualityHistogram& h, const std::vector<double>& values) {
+    for (double v : values) {
+      if (h.total == 0) h.min = h.max = v;
+      h.min = std::min(h.min, v);
+      h.max = std::max(h.max, v);
+      ++h.total;
+      ++h.counts[size_t(h.bin_of(v))];
+    }
+  };
+  fill(histograms_[0], tri_min_angle_);
+  fill(histograms_[1], quad_jacobian_);
+  build_locator();
+}
+
+double MeshInspector::quality_value(ElementRef e) const {
+  return e.kind == ElementRef::Kind::Quad ? quad_jacobian_[size_t(e.index)] : tri_min_angle_[size_t(e.index)];
+}
+
+std::vector<ElementRef> MeshInspector::elements_in_bin(int which, int bin) const {
+  std::vector<ElementRef> out;
+  const QualityHistogram& h = histograms_[size_t(which)];
+  const bool quads = which == 1;
+  const size_t count = quads ? mesh_.quads.size() : mesh_.triangles.size();
+  for (size_t i = 0; i < count; ++i) {
+    const ElementRef e{quads ? ElementRef::Kind::Quad : ElementRef::Kind::Triangle, int(i)};
+    if (h.bin_of(quality_value(e)) == bin) out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<Vec2> MeshInspector::corners(ElementRef e) const {
+  std::vector<Vec2> out;
+  if (e.kind == ElementRef::Kind::Quad)
+    for (int v : mesh_.quads[size_t(e.index)]) out.push_back(mesh_.nodes[size_t(v)]);
+  else
+    for (int v : mesh_.triangles[size_t(e.index)]) out.push_back(mesh_.nodes[size_t(v)]);
+  return out;
+}
+
+void MeshInspector::build_locator() {
+  const size_t total = mesh_.element_count();
+  if (total == 0) return;
+  for (const Vec2& p : mesh_.nodes) box_.add(p);
+  const Vec2 size = box_.size();
+  // About two elements a cell, in cells as square as the box allows.
+  const double cells = std::max(1.0, double(total) / 2.0);
+  const double aspect = size.y > 0 && size.x > 0 ? size.x / size.y : 1.0;
+  grid_nx_ = std::clamp(int(std::ceil(std::sqrt(cells * aspect))), 1, 4096);
+  grid_ny_ = std::clamp(int(std::ceil(cells / grid_nx_)), 1, 4096);
+  cell_w_ = size.x > 0 ? size.x / grid_nx_ : 1.0;
+  cell_h_ = size.y > 0 ? size.y / grid_ny_ : 1.0;
+  auto cell_range = [&](ElementRef e, int& i0, int& i1, int& j0, int& j1) {
+    BBox b;
+    for (Vec2 c : corners(e)) b.add(c);
+    i0 = std::clamp(int((b.lo.x - box_.lo.x) / cell_w_), 0, grid_nx_ - 1);
+    i1 = std::clamp(int((b.hi.x - box_.lo.x) / cell_w_), 0, grid_nx_ - 1);
+    j0 = std::clamp(int((b.lo.y - box_.lo.y) / cell_h_), 0, grid_ny_ - 1);
+    j1 = std::clamp(int((b.hi.y - box_.lo.y) / cell_h_), 0, grid_ny_ - 1);
+  };
+  std::vector<ElementRef> all;
+  all.reserve(total);
+  for (size_t q = 0; q < mesh_.quads.size(); ++q) all.push_back({ElementRef::Kind::Quad, int(q)});
+  for (size_t t = 0; t < mesh_.triangles.size(); ++t) all.push_back({ElementRef::Kind::Triangle, int(t)});
+  // Two passes (count, then fill) into one flat array.
+  cell_start_.assign(size_t(grid_nx_) * size_t(grid_ny_) + 1, 0);
+  for (const ElementRef& e : all) {
+    int i0, i1, j0, j1;
+    cell_range(e, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) ++cell_start_[size_t(j) * size_t(grid_nx_) + size_t(i) + 1];
+  }
+  for (size_t k = 1; k < cell_start_.size(); ++k) cell_start_[k] += cell_start_[k - 1];
+  cell_items_.resize(size_t(cell_start_.back()));
+  std::vector<int> next(cell_start_.begin(), cell_start_.end() - 1);
+  for (const ElementRef& e : all) {
+    int i0, i1, j0, j1;
+    cell_range(e, i0, i1, j0, j1);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) cell_items_[size_t(next[size_t(j) * size_t(grid_nx_) + size_t(i)]++)] = e;
+  }
+}
+
+std::optional<ElementRef> MeshInspector::element_at(Vec2 p) const {
+  if (grid_nx_ == 0 || p.x < box_.lo.x || p.y < box_.lo.y || p.x > box_.hi.x || p.y > box_.hi.y) return std::nullopt;
+  const int i = std::clamp(int((p.x - box_.lo.x) / cell_w_), 0, grid_nx_ - 1);
+  const int j = std::clamp(int((p.y - box_.lo.y) / cell_h_), 0, grid_ny_ - 1);
+  const size_t cell = size_t(j) * size_t(grid_nx_) + size_t(i);
+  for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+    if (polygon_holds(corners(cell_items_[size_t(k)]), p)) return cell_items_[size_t(k)];
+  return std::nullopt;
+}
+
+std::string MeshInspector::describe(ElementRef e) const {
+  char buf[256];
+  const std::string& zone =
+      mesh_.zone_names[size_t(e.kind == ElementRef::Kind::Quad ? mesh_.quad_zone[size_t(e.index)] : mesh_.triangle_zone[size_t(e.index)])];
+  if (e.kind == ElementRef::Kind::Quad) {
+    const auto& q = mesh_.quads[size_t(e.index)];
+    std::snprintf(buf, sizeof buf, "quad %d of %s (nodes %d %d %d %d): scaled Jacobian %.3f", e.index, zone.c_str(), q[0], q[1],
+                  q[2], q[3], quad_jacobian_[size_t(e.index)]);
+  } else {
+    const auto& t = mesh_.triangles[size_t(e.index)];
+    std::snprintf(buf, sizeof buf, "triangle %d of %s (nodes %d %d %d): min angle %.1f deg, radius ratio %.3f", e.index,
+                  zone.c_str(), t[0], t[1], t[2], tri_min_angle_[size_t(e.index)], tri_radius_ratio_[size_t(e.index)]);
+  }
+  return buf;
+}
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,69 @@
+// The viewer's mesh inspector: the hybrid mesh of the current state (stages/assemble.hpp, paper
+// §3 step 6) with each element's quality, the two histograms of the Quality panel (triangle
+// minimum angle; quadrilateral scaled Jacobian, the min over corners of cross(e1, e2)/(|e1||e2|)),
+// the elements of a histogram bar (to highlight them) and the element under a world point (for
+// hover and pin), found through a uniform grid of element boxes. Built once per pipeline step.
+// No paper equation of its own.
+#pragma once
+#include "mesh/hybrid_mesh.hpp"
+#include "stages/pipeline_state.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hymesh::viewer {
+
+struct ElementRef {
+  enum class Kind { Quad, Triangle };
+  Kind kind = Kind::Quad;
+  int index = 0;  // into HybridMesh::quads or ::triangles
+  bool operator==(const ElementRef&) const = default;
+};
+
+struct QualityHistogram {
+  std::string name;   // script name: "min-angle", "jacobian"
+  std::string title;  // "Triangle minimum angle (degrees)"
+  double lo = 0, hi = 1;
+  std::vector<int> counts;  // equal-width bins over [lo, hi]; values outside go to the end bins
+  double min = 0, max = 0;  // of the values (valid when total > 0)
+  int total = 0;
+  int bin_of(double value) const;
+};
+
+class MeshInspector {
+ public:
+  static constexpr int kHistogramCount = 2;  // 0: triangle min angle, 1: quad scaled Jacobian
+
+  MeshInspector();
+  void build(const PipelineState& state);
+  void clear();
+
+  const HybridMesh& mesh() const { return mesh_; }
+  const QualityHistogram& histogram(int which) const { return histograms_[size_t(which)]; }
+  // Index of the histogram with that script name, or -1.
+  static int find_histogram(const std::string& name);
+  std::vector<ElementRef> elements_in_bin(int which, int bin) const;
+  // The element whose closed area holds p (the first by index when several touch it).
+  std::optional<ElementRef> element_at(Vec2 p) const;
+  std::vector<Vec2> corners(ElementRef e) const;
+  // "triangle 12 of unstructured (nodes 4 9 10): min angle 31.2 deg, radius ratio 0.874".
+  std::string describe(ElementRef e) const;
+
+ private:
+  double quality_value(ElementRef e) const;  // the histogram's value for the element
+  void build_locator();
+
+  HybridMesh mesh_;
+  std::vector<double> quad_jacobian_;
+  std::vector<double> tri_min_angle_, tri_radius_ratio_;
+  std::vector<QualityHistogram> histograms_;
+  // Locator: grid of cells over the mesh box; each cell lists the elements whose box meets it.
+  BBox box_;
+  int grid_nx_ = 0, grid_ny_ = 0;
+  double cell_w_ = 1, cell_h_ = 1;
+  std::vector<int> cell_start_;
+  std::vector<ElementRef> cell_items_;
+};
+
+}  // namespace hymesh::viewer
