@@ -1,6 +1,7 @@
 // Argument parsing shared by the subcommands, and the domain loading they all start with.
 #include "cli/commands.hpp"
 #include "io/domain_json.hpp"
+#include "stages/pipeline_state.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -69,6 +70,18 @@ std::string Args::one_positional(const char* what) const {
   if (positional_.empty()) throw UsageError(std::string("missing ") + what);
   if (positional_.size() > 1) throw UsageError("unexpected argument '" + positional_[1] + "'");
   return positional_[0];
+}
+
+PipelineOptions pipeline_options(const Args& args, bool narrate) {
+  PipelineOptions o;
+  o.narrate = narrate;
+  if (auto t = args.value("--triangulator")) {
+    if (*t == "bowyer-watson") o.triangulator = PipelineOptions::Triangulator::BowyerWatson;
+    else if (*t == "delaunay-front") o.triangulator = PipelineOptions::Triangulator::DelaunayFront;
+    else throw UsageError("--triangulator expects bowyer-watson or delaunay-front, got '" + *t + "'");
+  }
+  o.smoothing_sweeps = int(args.integer("--smoothing-sweeps", o.smoothing_sweeps, 0, 1000));
+  return o;
 }
 
 std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides) {

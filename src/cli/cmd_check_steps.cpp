@@ -34,12 +34,15 @@ int cmd_check(const std::vector<std::string>& argv) {
 }
 
 int cmd_steps(const std::vector<std::string>& argv) {
-  Args args(argv, {"--stage", "--from", "--count"}, {"--help"}, {"--set"});
+  std::vector<std::string> value_options = {"--stage", "--from", "--count"};
+  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
+  Args args(argv, value_options, {"--help"}, {"--set"});
   if (args.flag("--help")) {
     std::puts("usage: hymesh steps DOMAIN.json [--stage NAME] [--from N] [--count K] [--set PATH=VALUE ...]\n"
               "Prints the narration of each step, numbered by the global step counter.\n"
               "--stage limits the listing to one stage; --from starts at global step N (1 = first);\n"
               "--count prints at most K lines.");
+    std::fputs(kPipelineOptionsHelp, stdout);
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -56,7 +59,7 @@ int cmd_steps(const std::vector<std::string>& argv) {
   }
   long from = args.integer("--from", 1, 1, 1L << 60);
   long count = args.integer("--count", 1L << 60, 0, 1L << 60);
-  Pipeline p(d);
+  Pipeline p(d, pipeline_options(args, true));
   long printed = 0;
   while (printed < count && !p.finished()) {
     std::string name(p.current_stage()->name());

@@ -58,7 +58,9 @@ void position(Pipeline& p, const std::optional<std::string>& stage, std::optiona
 }  // namespace
 
 int cmd_render(const std::vector<std::string>& argv) {
-  Args args(argv, {"-o", "--stage", "--step", "--size", "--palette", "--view"}, {"--help", "--labels", "--quality"}, {"--set"});
+  std::vector<std::string> value_options = {"-o", "--stage", "--step", "--size", "--palette", "--view"};
+  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
+  Args args(argv, value_options, {"--help", "--labels", "--quality"}, {"--set"});
   if (args.flag("--help")) {
     std::puts("usage: hymesh render DOMAIN.json -o OUT.png|OUT.svg [--stage NAME] [--step N]\n"
               "                     [--size WxH] [--palette light|dark] [--view X0,Y0,X1,Y1] [--labels] [--quality]\n"
@@ -70,6 +72,7 @@ int cmd_render(const std::vector<std::string>& argv) {
               "--labels numbers the boundary points (their index in their loop).\n"
               "--quality colours the elements by quality: triangles by their smallest angle (green >= 30,\n"
               "yellow >= 20 degrees, red below), quads by their scaled Jacobian (0.7, 0.4).");
+    std::fputs(kPipelineOptionsHelp, stdout);
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -92,7 +95,7 @@ int cmd_render(const std::vector<std::string>& argv) {
   if (stage) check_stage_name(*stage);
 
   auto d = load_domain(file, args.values("--set"));
-  Pipeline p(d);
+  Pipeline p(d, pipeline_options(args, true));
   position(p, stage, step);
   Pipeline::DrawOptions draw_options;
   draw_options.labels = args.flag("--labels");

@@ -36,6 +36,16 @@ class Args {
   std::vector<std::string> flags_, positional_;
 };
 
+// Pipeline options from --triangulator bowyer-watson|delaunay-front and --smoothing-sweeps N.
+struct PipelineOptions;
+PipelineOptions pipeline_options(const Args& args, bool narrate);
+// The option names pipeline_options reads, for Args' list of value options.
+inline const std::vector<std::string> kPipelineOptionNames = {"--triangulator", "--smoothing-sweeps"};
+inline const char* kPipelineOptionsHelp =
+    "  --triangulator bowyer-watson|delaunay-front   Delaunay insertion then boundary recovery (default), or\n"
+    "                   Lo's Delaunay advancing front, the paper's own triangulator\n"
+    "  --smoothing-sweeps N   Laplacian sweeps over the triangles (default 5, 0 for none)\n";
+
 // Reads a domain file, applying --set overrides; prints warnings to stderr.
 std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides);
 

@@ -103,3 +103,28 @@ TEST_CASE("the unstructured stages step, seek and batch to identical states", "[
   CHECK(fingerprint(stepper.state()) == fingerprint(batch.state()));
   CHECK(stepper.step_count() == n);
 }
+
+TEST_CASE("Lo's Delaunay front and Bowyer-Watson with recovery give the same triangles", "[unstructured][delaunay-front]") {
+  auto sorted_triangles = [](const UnstructuredZone& u) {
+    std::vector<std::array<int, 3>> t = u.triangles;
+    for (auto& v : t) {
+      std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());  // keeps the orientation
+    }
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  for (const char* name : {"square-hole", "naca0012-8-layers", "binaca0012-2-2", "e211"}) {
+    INFO(name);
+    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/" + name + ".json"));
+    PipelineOptions bw{false}, lo{false};
+    lo.triangulator = PipelineOptions::Triangulator::DelaunayFront;
+    Pipeline a(d, bw), b(d, lo);
+    a.run_to_stage_end("recover");
+    b.run_to_stage_end("recover");
+    REQUIRE_FALSE(b.failed());
+    CHECK(b.stages()[4].steps == 0);  // nothing to recover
+    CHECK(sorted_triangles(a.state().unstructured) == sorted_triangles(b.state().unstructured));
+    b.run_to_end();
+    CHECK(check_mesh(assemble_mesh(b.state())) == "");
+  }
+}

@@ -5,6 +5,7 @@
 #pragma once
 #include "domain/domain.hpp"
 #include "mesh/delaunay.hpp"
+#include "mesh/delaunay_front.hpp"
 #include "stages/advancing_front.hpp"
 #include "stages/structured_map.hpp"
 #include <optional>
@@ -29,6 +30,11 @@ struct PipelineOptions {
   bool narrate = true;  // batch mode sets false: no narration strings are built
   int smoothing_sweeps = 5;  // Laplacian smoothing sweeps over the unstructured zone
   std::uint64_t seed = 1;    // of the randomised (BRIO) insertion order
+  // bowyer-watson: incremental insertion, then boundary recovery (the standard alternative);
+  // delaunay-front: Lo's Delaunay advancing-front triangulation, the paper's own (§3.2), which
+  // is constrained to the zone from the start, so the recovery stage has nothing to do.
+  enum class Triangulator { BowyerWatson, DelaunayFront };
+  Triangulator triangulator = Triangulator::BowyerWatson;
 };
 
 // The unstructured zone (paper §3.2): the domain minus the rings. Its boundary points come first
@@ -46,6 +52,7 @@ struct UnstructuredZone {
   std::vector<int> insert_order;
   std::size_t inserted = 0;
   InsertResult last_insert;
+  std::optional<DelaunayFront> delaunay_front;  // with Triangulator::DelaunayFront
   // Boundary recovery and hole removal
   std::vector<std::array<int, 2>> segments;  // oriented, the zone on their left
   std::size_t segments_done = 0;

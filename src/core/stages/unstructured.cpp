@@ -8,6 +8,7 @@
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/structured_zones.hpp"
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace hymesh {
@@ -134,10 +135,14 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
 }
 
 // ---------------------------------------------------------------- delaunay
-DelaunayStage::DelaunayStage(const PipelineState& state) { done_ = !state.unstructured.exists; }
+DelaunayStage::DelaunayStage(const PipelineState& state)
+    : lo_front_(state.options.triangulator == PipelineOptions::Triangulator::DelaunayFront) {
+  done_ = !state.unstructured.exists;
+}
 
 void DelaunayStage::step(PipelineState& state) {
   UnstructuredZone& u = state.unstructured;
+  if (lo_front_) return step_delaunay_front(state);
   if (!set_up_) {
     set_up_ = true;
     u.triangulation = Triangulation(u.front->points());
@@ -173,6 +178,49 @@ void DelaunayStage::step(PipelineState& state) {
   narration_ = buf;
 }
 
+// Lo's Delaunay advancing front (paper §3.2): for each front edge, the visible point on its left
+// whose circle through the edge holds no other visible point; one step makes one triangle.
+void DelaunayStage::step_delaunay_front(PipelineState& state) {
+  UnstructuredZone& u = state.unstructured;
+  char buf[320];
+  if (!set_up_) {
+    set_up_ = true;
+    const AdvancingFront& f = *u.front;
+    u.delaunay_front.emplace(f.points(), f.boundary_point_count(), f.loop_offsets());
+    if (state.options.narrate) {
+      std::snprintf(buf, sizeof buf, "Delaunay front set up: %zu points, %zu front edges (the zone's boundary), about %zu triangles to make",
+                    f.points().size(), u.delaunay_front->front_size(), u.delaunay_front->expected_triangle_count());
+      narration_ = buf;
+    }
+    done_ = u.delaunay_front->done();
+    return;
+  }
+  DelaunayFront& df = *u.delaunay_front;
+  df.step();  // one triangle per step in batch mode too, so step counts agree in both modes
+  progress_ = df.progress();
+  done_ = df.done();
+  if (done_) {
+    if (df.status() != DelaunayFrontStatus::Done) {
+      std::snprintf(buf, sizeof buf, "the Delaunay front stopped at edge %u-%u: %s", df.failed_edge().a, df.failed_edge().b,
+                    delaunay_front_status_name(df.status()));
+      state.error = state.domain->source_file + ": " + buf;
+      narration_ = state.error;
+      return;
+    }
+    // Constrained to the zone by construction: the result goes straight to smoothing.
+    u.points = df.points();
+    u.triangles.clear();
+    for (const auto& t : df.triangles()) u.triangles.push_back({int(t[0]), int(t[1]), int(t[2])});
+    u.outside_removed = true;
+  }
+  if (!state.options.narrate) return;
+  const DelaunayFrontStep& r = df.last_step();
+  std::snprintf(buf, sizeof buf, "front edge %u (%u-%u): %zu candidate%s examined; point %u makes the empty-circle triangle (%u, %u, %u); %u edge%s joined the front, %u cancelled",
+                r.edge.id, r.edge.a, r.edge.b, r.candidates.size(), r.candidates.size() == 1 ? "" : "s", r.chosen,
+                r.triangle[0], r.triangle[1], r.triangle[2], r.edges_added, r.edges_added == 1 ? "" : "s", r.edges_cancelled);
+  narration_ = buf;
+}
+
 static void draw_triangulation(const Triangulation& t, SceneBuilder& out, Role role) {
   const auto& pts = t.points();
   for (const Tri& tri : t.raw_triangles())
@@ -182,6 +230,22 @@ static void draw_triangulation(const Triangulation& t, SceneBuilder& out, Role r
 void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const UnstructuredZone& u = state.unstructured;
   draw_rings(state, out);
+  if (u.delaunay_front) {
+    const DelaunayFront& df = *u.delaunay_front;
+    const auto& pts = df.points();
+    for (const auto& t : df.triangles()) out.triangle(pts[t[0]], pts[t[1]], pts[t[2]], Role::Triangle);
+    for (const DelaunayFrontEdge& e : df.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
+    const DelaunayFrontStep& r = df.last_step();
+    if (r.valid && r.found && !done_) {
+      out.triangle(pts[r.triangle[0]], pts[r.triangle[1]], pts[r.triangle[2]], Role::NewTriangle);
+      out.circle(r.circle.center, r.circle.radius, Role::Circumcircle);
+      out.segment(pts[r.edge.a], pts[r.edge.b], Role::ActiveEdge);
+      for (const DelaunayFrontCandidate& c : r.candidates)
+        out.point(pts[c.point], c.outcome == DelaunayFrontOutcome::Chosen ? Role::NewPoint : Role::Rejected);
+    }
+    draw_boundary(state, out);
+    return;
+  }
   if (u.exists) {
     const auto& pts = u.triangulation.points();
     draw_triangulation(u.triangulation, out, Role::Triangle);
@@ -199,7 +263,8 @@ void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
 
 // ---------------------------------------------------------------- recover
 RecoveryStage::RecoveryStage(const PipelineState& state) {
-  done_ = !state.unstructured.exists;
+  // The Delaunay front triangulates the zone itself: nothing to recover or remove.
+  done_ = !state.unstructured.exists || state.unstructured.outside_removed;
 }
 
 void RecoveryStage::step(PipelineState& state) {
@@ -318,14 +383,20 @@ void SmoothStage::step(PipelineState& state) {
   // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
   // neighbours, unless that would turn one of its triangles over, or would make the smallest
   // angle round it both smaller than before and smaller than kAngleBound degrees.
+  // Angles are compared through their sines (the smallest angle of a triangle is at most 60
+  // degrees, where the sine grows with the angle): sin = 2 area / (product of the two longer edges).
   constexpr double kAngleBound = 15.0;
-  auto worst_angle_round = [&](size_t i) {
-    double worst = 180;
+  const double sine_bound = std::sin(kAngleBound * M_PI / 180.0);
+  auto worst_sine_round = [&](size_t i) {
+    double worst = 1;
     for (int t : incident_[i]) {
       const auto& v = u.triangles[size_t(t)];
       const Vec2 a = u.points[size_t(v[0])], b = u.points[size_t(v[1])], c = u.points[size_t(v[2])];
       if (orient2d(a, b, c) <= 0) return -1.0;  // inverted
-      worst = std::min(worst, triangle_quality(a, b, c).min_angle_deg);
+      double e0 = dot2(b - c, b - c), e1 = dot2(c - a, c - a), e2 = dot2(a - b, a - b);
+      double shortest = std::min({e0, e1, e2});
+      double longer_product = e0 * e1 * e2 / shortest;
+      worst = std::min(worst, std::abs(cross(b - a, c - a)) / std::sqrt(longer_product));
     }
     return worst;
   };
@@ -349,10 +420,16 @@ void SmoothStage::step(PipelineState& state) {
     for (int j : neighbours_[i]) mean += u.points[size_t(j)];
     mean /= double(neighbours_[i].size());
     Vec2 old = u.points[i];
-    double old_worst = worst_angle_round(i);
     u.points[i] = mean;
-    double new_worst = worst_angle_round(i);
-    if (new_worst < 0 || (new_worst < old_worst && new_worst < kAngleBound)) {
+    double new_worst = worst_sine_round(i);
+    bool refuse = new_worst < 0;
+    if (!refuse && new_worst < sine_bound) {  // only then does the old worst angle matter
+      u.points[i] = old;
+      double old_worst = worst_sine_round(i);
+      u.points[i] = mean;
+      refuse = new_worst < old_worst;
+    }
+    if (refuse) {
       u.points[i] = old;
       ++refused;
       continue;

@@ -1,7 +1,8 @@
 // Stages 3-6 of the pipeline (paper §3.2): the unstructured zone, i.e. the domain minus the
 // structured rings, filled with triangles.
 //  3. "front"     advancing-front point generation with the density h (one step: one front edge);
-//  4. "delaunay"  Bowyer-Watson insertion of all the zone's points (one step: one point);
+//  4. "delaunay"  Bowyer-Watson insertion of all the zone's points (one step: one point), or with
+//                 Triangulator::DelaunayFront Lo's Delaunay advancing front (one step: one triangle);
 //  5. "recover"   boundary recovery by flips (one step: one flip or one segment found present),
 //                 then Lawson flips back to constrained Delaunay and removal of the triangles
 //                 outside the zone, inside holes and rings (one step each);
@@ -36,7 +37,7 @@ class DelaunayStage final : public Stage {
  public:
   explicit DelaunayStage(const PipelineState& state);
   std::string_view name() const override { return "delaunay"; }
-  std::string_view title() const override { return "Delaunay insertion"; }
+  std::string_view title() const override { return lo_front_ ? "Delaunay front (Lo)" : "Delaunay insertion"; }
   void step(PipelineState& state) override;
   bool done() const override { return done_; }
   double progress() const override { return progress_; }
@@ -45,6 +46,8 @@ class DelaunayStage final : public Stage {
   std::unique_ptr<Stage> clone() const override { return std::make_unique<DelaunayStage>(*this); }
 
  private:
+  void step_delaunay_front(PipelineState& state);
+  bool lo_front_ = false;  // Lo's Delaunay advancing front instead of Bowyer-Watson
   bool done_ = false, set_up_ = false;
   double progress_ = 0;
   std::string narration_;
