@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, and shows hymesh at work. With a display and
-# the viewer built it opens the viewer on the NACA0012 example; without one it runs the pipeline
-# on NACA0012 headlessly and renders its figures, printing where they are.
+# The main job: installs what is missing, builds, and shows hymesh at work. With a display it
+# opens the viewer on the first lesson; without one it meshes NACA0012 headlessly, writes the
+# meshes and renders the figures and a lesson, printing where they are.
 # Usage: scripts/run.sh [OUT_DIR]   (default OUT_DIR: out/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,7 +13,7 @@ out="${1:-$root/out}"
 mkdir -p "$out"
 cd "$root"
 if [[ -n "${DISPLAY:-}" && -x "$build/hymesh-view" ]]; then
-  exec "$build/hymesh-view" lessons/domains/naca0012.json
+  exec "$build/hymesh-view" --lesson lessons/01-domains-loops-curves.json
 fi
 echo "No display: meshing NACA0012 headlessly."
 "$build/hymesh" check lessons/domains/naca0012.json
@@ -25,4 +25,5 @@ echo "No display: meshing NACA0012 headlessly."
 "$build/hymesh" mesh lessons/domains/naca0012-8-layers.json -o "$out/naca0012-8-layers.vtu"
 "$build/hymesh" render lessons/domains/naca0012-8-layers.json --view -0.3,-0.45,1.45,0.45 -o "$out/naca0012-8-layers.png"
 "$build/hymesh" figures --out "$out/figures"
+"$build/hymesh" lesson lessons/04-the-h-mapping.json --out "$out/lesson-04"
 echo "Figures written to $out"
