@@ -42,6 +42,13 @@ const std::vector<OptionField>& option_fields() {
        4294967295.0, {},
        [](const PipelineOptions& o) { return double(o.seed); },
        [](PipelineOptions& o, double v) { o.seed = static_cast<std::uint64_t>(v); }},
+      {"triangulator", "triangulator",
+       "bowyer-watson: insertion, then boundary recovery; delaunay-front: Lo's Delaunay advancing front (the paper's)",
+       Parameter::Kind::Choice, 0, 1, {"bowyer-watson", "delaunay-front"},
+       [](const PipelineOptions& o) { return double(o.triangulator == PipelineOptions::Triangulator::DelaunayFront); },
+       [](PipelineOptions& o, double v) {
+         o.triangulator = v >= 0.5 ? PipelineOptions::Triangulator::DelaunayFront : PipelineOptions::Triangulator::BowyerWatson;
+       }},
   };
   return fields;
 }

@@ -96,6 +96,7 @@ void Pipeline::enter_stage(int index) {
   for (stage_index_ = index; stage_index_ < int(kinds.size()); ++stage_index_) {
     current_ = kinds[size_t(stage_index_)].make(state_);
     StageInfo& inf = info_[size_t(stage_index_)];
+    inf.title = std::string(current_->title());  // e.g. "Delaunay front (Lo)" with that triangulator
     inf.started = true;
     inf.first_step = step_;
     if (!current_->done()) return;
