@@ -4,9 +4,11 @@
 #include "cli/commands.hpp"
 #include "headless/headless.hpp"
 #include "io/input_error.hpp"
+#include "io/lesson.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <functional>
 
 namespace hymesh {
@@ -89,6 +91,22 @@ int cmd_figures(const std::vector<std::string>& argv) {
     Pipeline::DrawOptions options;
     options.quality = f.quality;
     headless::render_scene_to_file(p.draw(options), path, 1200, 900, light, f.view);
+    std::printf("%s\n", path.c_str());
+  }
+  // One thumbnail per lesson (its second beat, where the lesson's subject first shows).
+  std::filesystem::path lessons_dir = domains.parent_path();
+  std::vector<std::filesystem::path> lesson_files;
+  for (const auto& entry : std::filesystem::directory_iterator(lessons_dir))
+    if (entry.path().extension() == ".json") lesson_files.push_back(entry.path());
+  std::sort(lesson_files.begin(), lesson_files.end());
+  for (const auto& file : lesson_files) {
+    Lesson lesson = read_lesson_file(file.string());
+    std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+    const size_t k = std::min<size_t>(1, lesson.beats.size() - 1);
+    Pipeline p(lesson.beats[k].domain);
+    p.seek(steps[k]);
+    std::string path = (out / ("lesson-" + file.stem().string().substr(0, 2) + ".png")).string();
+    headless::render_scene_to_file(beat_scene(p, lesson.beats[k]), path, 480, 360, light, lesson.beats[k].view);
     std::printf("%s\n", path.c_str());
   }
   return 0;
