@@ -1,11 +1,53 @@
 #!/usr/bin/env bash
-# Builds hymesh and runs every test (unit, snapshot, command line), installing any missing Debian
-# package first. Ends with CTest's summary line. Usage: scripts/test.sh   (from anywhere)
+# Builds hymesh and runs every test (unit, property, snapshot, command line), installing any
+# missing Debian package first; then the hardening runs (README "Robustness"): the unit and
+# property tests built with AddressSanitizer + UndefinedBehaviorSanitizer in a separate build
+# directory, and each libFuzzer target (clang) for a bounded time on its committed seed corpus.
+# Ends with CTest's summary line of the main build. Usage: scripts/test.sh   (from anywhere)
+# Environment: HYMESH_BUILD_DIR (main build), HYMESH_HARDENING=0 skips the sanitizer and fuzz
+# runs, HYMESH_FUZZ_SECONDS (default 60) per fuzz target.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" --all
 build="${HYMESH_BUILD_DIR:-$root/build}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DHYMESH_WERROR=ON >/dev/null
 cmake --build "$build" -j"$(nproc)"
+
+if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
+  # ---- sanitizers: unit and property tests under ASan + UBSan (any report fails the run) ----
+  asan="$build-asan"
+  cmake -S "$root" -B "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYMESH_SANITIZE=ON >/dev/null
+  cmake --build "$asan" -j"$(nproc)" --target hymesh_unit_tests hymesh_property_tests
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  echo "sanitizers: unit tests and property tests under ASan + UBSan"
+  (cd "$asan" && ./hymesh_unit_tests > unit-asan.log 2>&1) & unit_pid=$!
+  (cd "$asan" && ./hymesh_property_tests > property-asan.log 2>&1) & property_pid=$!
+  sanitizer_fail=0
+  wait $unit_pid || { tail -40 "$asan/unit-asan.log"; sanitizer_fail=1; }
+  wait $property_pid || { tail -40 "$asan/property-asan.log"; sanitizer_fail=1; }
+  tail -n 2 "$asan/unit-asan.log" "$asan/property-asan.log"
+  [[ $sanitizer_fail == 0 ]] || { echo "sanitizer run failed"; exit 1; }
+
+  # ---- libFuzzer: each target for a bounded time on a copy of its committed corpus ----
+  fuzz="$build-fuzz"
+  cmake -S "$root" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DHYMESH_FUZZ=ON \
+        -DBUILD_TESTING=OFF >/dev/null
+  cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline
+  seconds="${HYMESH_FUZZ_SECONDS:-60}"
+  for target in domain_json airfoil pipeline; do
+    work="$fuzz/run-$target"
+    rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
+    cp "$root/tests/fuzz/corpus/$target/"* "$work/corpus/"
+    echo "fuzz: $target for $seconds s"
+    if ! "$fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
+         -artifact_prefix="$work/artifacts/" "$work/corpus" > "$work/fuzz.log" 2>&1; then
+      tail -60 "$work/fuzz.log"
+      echo "fuzz: $target found a problem; the input is in $work/artifacts/"
+      exit 1
+    fi
+    grep -E '^Done [0-9]+ runs' "$work/fuzz.log" || tail -n 1 "$work/fuzz.log"
+  done
+fi
+
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" --timeout 600

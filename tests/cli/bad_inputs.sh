@@ -1,16 +1,41 @@
 #!/usr/bin/env bash
-# Every broken file of tests/data/bad/ makes `hymesh check` print one line naming the file and
-# the reason, exit with status 2, and write nothing. Usage: bad_inputs.sh HYMESH SOURCE_DIR
+# Every broken file of tests/data/bad/ is answered with one line naming the file and the reason,
+# exit status 2, no output file, and no crash or hang (each run under `timeout`).
+#  - expected.txt: `hymesh check FILE`; the message starts with the file's name.
+#  - expected-mesh.txt: `hymesh mesh FILE -o OUT.msh` (errors only meshing finds: the structured
+#    stage, the element budget; and airfoil files, whose messages name the .dat file); OUT.msh
+#    must not be left behind, and `hymesh check FILE` must accept the file or say the same.
+# Warning lines ("hymesh: warning: ...") may come before the error. Usage: bad_inputs.sh HYMESH SOURCE_DIR
 set -u
-hymesh=$1; src=$2; fails=0; n=0
+hymesh=$1; src=$2; bad="$src/tests/data/bad"; fails=0; n=0; m=0
+out_dir=$(mktemp -d); trap 'rm -rf "$out_dir"' EXIT
+# run CMD...: sets rc and err (stderr without warning lines)
+run() { timeout 60 "$@" 2>"$out_dir/stderr" >/dev/null; rc=$?; err=$(grep -av '^hymesh: warning: ' "$out_dir/stderr"); rm -f "$out_dir/stderr"; }
 while IFS=$'\t' read -r file fragment; do
   [[ -z "$file" || "$file" == \#* ]] && continue
   n=$((n + 1))
-  err=$("$hymesh" check "$src/tests/data/bad/$file" 2>&1 >/dev/null); rc=$?
+  run "$hymesh" check "$bad/$file"
   lines=$(printf '%s\n' "$err" | wc -l)
-  if [[ $rc -ne 2 || $lines -ne 1 || "$err" != *"$fragment"* || "$err" != "hymesh: $src/tests/data/bad/$file"* ]]; then
-    echo "FAIL $file: rc=$rc lines=$lines: $err (expected: $fragment)"; fails=$((fails + 1))
+  if [[ $rc -ne 2 || $lines -ne 1 || "$err" != *"$fragment"* || "$err" != "hymesh: $bad/$file"* ]]; then
+    echo "FAIL check $file: rc=$rc lines=$lines: $err (expected: $fragment)"; fails=$((fails + 1))
   fi
-done < "$src/tests/data/bad/expected.txt"
-echo "$n bad files checked, $fails failed"
-[[ $n -ge 20 && $fails -eq 0 ]]
+done < "$bad/expected.txt"
+while IFS=$'\t' read -r file fragment; do
+  [[ -z "$file" || "$file" == \#* ]] && continue
+  m=$((m + 1))
+  run "$hymesh" mesh "$bad/$file" -o "$out_dir/${file%.json}.msh"
+  lines=$(printf '%s\n' "$err" | wc -l)
+  if [[ $rc -ne 2 || $lines -ne 1 || "$err" != *"$fragment"* || "$err" != "hymesh: $bad/"* ]]; then
+    echo "FAIL mesh $file: rc=$rc lines=$lines: $err (expected: $fragment)"; fails=$((fails + 1))
+  fi
+  if [[ -n "$(ls -A "$out_dir")" ]]; then
+    echo "FAIL mesh $file: left output behind: $(ls -A "$out_dir")"; fails=$((fails + 1)); rm -rf "${out_dir:?}"/*
+  fi
+  mesh_err=$err
+  run "$hymesh" check "$bad/$file"
+  if [[ !( $rc -eq 0 || ( $rc -eq 2 && "$err" == "$mesh_err" ) ) ]]; then
+    echo "FAIL check $file: rc=$rc: $err (mesh said: $mesh_err)"; fails=$((fails + 1))
+  fi
+done < "$bad/expected-mesh.txt"
+echo "$n bad files checked, $m meshed, $fails failed"
+[[ $n -ge 20 && $m -ge 10 && $fails -eq 0 ]]

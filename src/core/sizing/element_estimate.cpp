@@ -40,15 +40,17 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
   const double width = box.hi.x - box.lo.x, height = box.hi.y - box.lo.y;
   if (!(width > 0) || !(height > 0)) return est;
   const double lipschitz = lipschitz_constant(d.density);
-  const int base = 32;  // cells along the longer side
-  const double side = std::max(width, height) / base;
-  const int nx = std::max(1, int(std::ceil(width / side))), ny = std::max(1, int(std::ceil(height / side)));
+  // About 32 cells along the longer side, fitted to the box exactly.
+  const int base = 32;
+  const int nx = std::max(1, int(std::lround(base * std::min(1.0, width / height))));
+  const int ny = std::max(1, int(std::lround(base * std::min(1.0, height / width))));
+  const double cw = width / nx, ch = height / ny;
 
   std::vector<Cell> level, next;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      Vec2 c{box.lo.x + (i + 0.5) * side, box.lo.y + (j + 0.5) * side};
-      level.push_back({c, 0.5 * side, 0.5 * side, d.density(c)});
+      Vec2 c{box.lo.x + (i + 0.5) * cw, box.lo.y + (j + 0.5) * ch};
+      level.push_back({c, 0.5 * cw, 0.5 * ch, d.density(c)});
     }
   est.evaluations = level.size();
   const double per_area = 4.0 / std::sqrt(3.0);
