@@ -176,25 +176,39 @@ TEST_CASE("element estimate: a tiny h near a point source is found by refinement
   CHECK(e.evaluations < 100000);
 }
 
-// Domains the random test found that a stage refuses although they are valid (reported; see
-// tests/property/regressions/). They stay under the property (a clear error or a valid mesh), and
-// the [!mayfail] case below turns green once they mesh, so the fix shows without failing CI now.
-static const char* kRegressions[] = {"recover-small-hole-seed-51", "recover-seed-27", "ring-coarse-circle-seed-4"};
+// Domains the random test found (tests/property/regressions/). The two boundary-recovery cases
+// were a sampling bug (a loop whose last curve had no point of its own placed its first point
+// twice) and must mesh now. The coarse-circle ring is still reported as folding: a circle sampled
+// with 4 points gives an offset ring whose cells fold at the corners; it stays a clear error, and
+// the [!mayfail] case turns green once the ring stage handles it.
+static const char* kFixedRegressions[] = {"recover-small-hole-seed-51", "recover-seed-27"};
+static const char* kOpenRegressions[] = {"ring-coarse-circle-seed-4"};
 
-TEST_CASE("random-domain regressions: a clear error or a valid mesh", "[property][regression]") {
-  for (const char* name : kRegressions) {
+static Result run_regression(const char* name) {
+  nlohmann::json doc = read_json_file(std::string(HYMESH_SOURCE_DIR) + "/tests/property/regressions/" + name + ".json");
+  return run_document(doc);
+}
+
+TEST_CASE("random-domain regressions that were bugs now mesh", "[property][regression]") {
+  for (const char* name : kFixedRegressions) {
     INFO(name);
-    nlohmann::json doc = read_json_file(std::string(HYMESH_SOURCE_DIR) + "/tests/property/regressions/" + name + ".json");
-    Result r = run_document(doc);
-    CHECK(r.outcome != Outcome::Rejected);  // they are valid domains
+    Result r = run_regression(name);
+    INFO(r.message);
+    CHECK(r.outcome == Outcome::Meshed);
   }
 }
 
-TEST_CASE("random-domain regressions: valid domains that should mesh", "[property][regression][!mayfail]") {
-  for (const char* name : kRegressions) {
+TEST_CASE("open random-domain regressions: a clear error, not a rejection of a valid domain", "[property][regression]") {
+  for (const char* name : kOpenRegressions) {
     INFO(name);
-    nlohmann::json doc = read_json_file(std::string(HYMESH_SOURCE_DIR) + "/tests/property/regressions/" + name + ".json");
-    Result r = run_document(doc);
+    CHECK(run_regression(name).outcome != Outcome::Rejected);
+  }
+}
+
+TEST_CASE("open random-domain regressions: valid domains that should mesh", "[property][regression][!mayfail]") {
+  for (const char* name : kOpenRegressions) {
+    INFO(name);
+    Result r = run_regression(name);
     INFO(r.message);
     CHECK(r.outcome == Outcome::Meshed);
   }

@@ -130,3 +130,25 @@ TEST_CASE("checkpoints stay bounded and seeking back in a 100 000-step run is ch
   p.seek(total);
   CHECK(fingerprint(p.state()) == end_print);
 }
+
+TEST_CASE("a loop whose last curve has no point of its own places no point twice", "[sampling]") {
+  // A square hole smaller than h: every side is one segment, and the last side's two ends are
+  // both placed already (regression: random domain seed 51 placed the first corner twice).
+  nlohmann::json doc = nlohmann::json::parse(R"({
+    "loops": [
+      {"name": "outer", "kind": "outer", "curves": [{"type": "circle", "center": [0, 0], "radius": 1}]},
+      {"name": "hole", "kind": "hole", "curves": [
+        {"type": "segment", "from": [0, 0], "to": [0, 0.05]},
+        {"type": "segment", "from": [0, 0.05], "to": [0.05, 0.05]},
+        {"type": "segment", "from": [0.05, 0.05], "to": [0.05, 0]},
+        {"type": "segment", "from": [0.05, 0], "to": [0, 0]}]}],
+    "density": {"h": 0.2}})");
+  auto d = std::make_shared<Domain>(parse_domain(doc, "tiny-hole.json", "."));
+  Pipeline p(d, PipelineOptions{false});
+  p.run_to_stage_end("sample");
+  const LoopSamples& hole = p.state().samples[1];
+  CHECK(hole.points.size() == 4);
+  CHECK(hole.edge_curve == std::vector<int>{0, 1, 2, 3});
+  p.run_to_end();
+  CHECK_FALSE(p.failed());
+}

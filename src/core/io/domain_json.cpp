@@ -3,6 +3,7 @@
 #include "io/domain_json.hpp"
 #include "io/airfoil.hpp"
 #include "io/input_error.hpp"
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,17 @@ namespace hymesh {
 using nlohmann::json;
 
 namespace {
+
+// The reason of a std::invalid_argument from the geometry code, without the "function_name: "
+// prefix it carries for programmers.
+std::string reason(const std::invalid_argument& e) {
+  std::string what = e.what();
+  size_t colon = what.find(": ");
+  bool prefixed = colon != std::string::npos && colon > 0;
+  for (size_t i = 0; prefixed && i < colon; ++i)
+    prefixed = std::isalnum(static_cast<unsigned char>(what[i])) || what[i] == '_';
+  return prefixed ? what.substr(colon + 2) : what;
+}
 
 class Reader {
  public:
@@ -143,7 +155,7 @@ class Reader {
         for (size_t i = 0; i < k.size(); ++i) knots.push_back(number(k[i], path + ".knots[" + std::to_string(i) + "]"));
         return make_bspline(ctrl, knots, degree);
       } catch (const std::invalid_argument& e) {
-        fail(path, e.what());
+        fail(path, reason(e));
       }
     }
     fail(path + ".type", "unknown curve type '" + type + "' (expected segment, arc, circle, bspline or interpolate)");
@@ -158,7 +170,7 @@ class Reader {
       try {
         af = naca4(digits, n, boolean_or(a, path, "closed_te", true), boolean_or(a, path, "cosine_spacing", true));
       } catch (const std::invalid_argument& e) {
-        fail(path + ".naca", e.what());
+        fail(path + ".naca", reason(e));
       }
     } else if (a.contains("file")) {
       std::filesystem::path f = string(a, path, "file");

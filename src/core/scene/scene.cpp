@@ -176,7 +176,6 @@ constexpr Rgba rgb(int r, int g, int b, float a = 1.0f) {
 }
 constexpr Rgba with_alpha(Rgba c, float a) { return {c.r, c.g, c.b, a}; }
 // Okabe-Ito colours.
-constexpr Rgba kBlack = rgb(0, 0, 0);
 constexpr Rgba kOrange = rgb(230, 159, 0);
 constexpr Rgba kSkyBlue = rgb(86, 180, 233);
 constexpr Rgba kBluishGreen = rgb(0, 158, 115);

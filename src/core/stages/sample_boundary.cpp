@@ -128,9 +128,13 @@ void SampleBoundaryStage::step(PipelineState& state) {
     narration_ = buf;
   }
   ++next_;
-  if (next_ >= last_index_) {
-    bool loop_ends = size_t(curve_) + 1 == loop.curves.size();
-    if (loop_ends) out.edge_curve.push_back(curve_);  // closing edge back to the first point
+  // Past the curve's last point to place: on to the next curve. The last curve of a loop may
+  // have no point of its own (one segment whose ends are both placed already): it is skipped,
+  // but the loop's closing edge still lies on it.
+  while (!done_ && next_ >= last_index_) {
+    const LoopSamples& here = state.samples[size_t(loop_)];
+    if (size_t(curve_) + 1 == state.domain->loops[size_t(loop_)].curves.size() && here.edge_curve.size() < here.points.size())
+      state.samples[size_t(loop_)].edge_curve.push_back(curve_);  // closing edge back to the first point
     advance_to_next_curve(state);
   }
 }

@@ -303,8 +303,12 @@ void RecoveryStage::step(PipelineState& state) {
       const RecoverResult& r = u.recovery->result();
       if (r.status != RecoverStatus::Recovered) {
         // Cannot happen for our zones (front points keep clear of boundary segments); reported, not hidden.
-        std::snprintf(buf, sizeof buf, "boundary segment %d-%d of the unstructured zone could not be recovered (%s %d)", a, b,
-                      r.status == RecoverStatus::VertexOnSegment ? "a point lies on it:" : "status", r.vertex);
+        const char* why = r.status == RecoverStatus::VertexOnSegment     ? "a point lies on it"
+                          : r.status == RecoverStatus::CrossesConstraint ? "it crosses another boundary segment"
+                          : r.status == RecoverStatus::NotInserted       ? "an end point is not a vertex"
+                                                                         : "no flip was possible";
+        std::snprintf(buf, sizeof buf, "boundary segment %d-%d of the unstructured zone could not be recovered: %s (point %d, edge %d-%d)",
+                      a, b, why, r.vertex, r.blocking_edge[0], r.blocking_edge[1]);
         state.error = state.domain->source_file + ": " + buf;
         narration_ = state.error;
         return;
