@@ -16,16 +16,21 @@
 namespace hymesh {
 
 int cmd_mesh(const std::vector<std::string>& argv) {
-  Args args(argv, {"-o", "--stats", "--max-elements"}, {"--help"}, {"--set"});
+  std::vector<std::string> value_options = {"-o", "--stats", "--max-elements"};
+  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
+  Args args(argv, value_options, {"--help"}, {"--set"});
   if (args.flag("--help")) {
     std::puts("usage: hymesh mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg [--stats FILE|-] [--set PATH=VALUE ...]\n"
               "                   [--max-elements N]\n"
               "Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical\n"
               "group per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.\n"
               "--stats writes JSON: nodes, quads, triangles, min_scaled_jacobian, max_aspect_ratio,\n"
-              "conforming, and per stage its steps and seconds.\n"
+              "max_skewness, min_angle_deg, max_angle_deg, mean_radius_ratio, min_angle_histogram (triangles\n"
+              "by smallest angle in bins of 10 degrees), conforming, area, the quality of each structured\n"
+              "zone, and per stage its steps and seconds.\n"
               "--max-elements N (default 20000000): refuse, before meshing, a density whose estimated\n"
               "element count (the integral of 4 / (sqrt(3) h^2) over the domain) exceeds N.");
+    std::fputs(kPipelineOptionsHelp, stdout);
     return 0;
   }
   std::string file = args.one_positional("DOMAIN.json");
@@ -37,7 +42,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   auto d = load_domain(file, args.values("--set"));
   enforce_element_budget(*d, double(max_elements));
 
-  Pipeline p(d, PipelineOptions{false});
+  Pipeline p(d, pipeline_options(args, false));
   nlohmann::json stages = nlohmann::json::array();
   const bool show_progress = ::isatty(2);
   for (const std::string& name : Pipeline::stage_names()) {
@@ -57,6 +62,19 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   if (!s.conforming) throw std::runtime_error("internal error: the assembled mesh is not valid: " + s.problem);
   write_mesh_file(m, *out);
   if (auto st = args.value("--stats")) {
+    nlohmann::json zones = nlohmann::json::array();
+    for (const RingZone& r : p.state().rings) {
+      const GridQuality& q = r.quality;
+      zones.push_back({{"name", "ring" + std::to_string(r.zone)},
+                       {"quads", r.grid.cell_count()},
+                       {"layers", r.grid.nk},
+                       {"min_scaled_jacobian", q.scaled_jacobian.min},
+                       {"mean_scaled_jacobian", q.scaled_jacobian.mean},
+                       {"max_edge_ratio", q.edge_ratio.max},
+                       {"max_skewness", q.skewness.max},
+                       {"min_growth_ratio", q.growth_ratio.min},
+                       {"max_growth_ratio", q.growth_ratio.max}});
+    }
     nlohmann::json j = {{"nodes", s.nodes},
                         {"quads", s.quads},
                         {"triangles", s.triangles},
@@ -64,9 +82,12 @@ int cmd_mesh(const std::vector<std::string>& argv) {
                         {"max_aspect_ratio", s.max_aspect_ratio},
                         {"max_skewness", s.max_skewness},
                         {"min_angle_deg", s.triangles ? s.min_angle_deg : 0.0},
+                        {"max_angle_deg", s.max_angle_deg},
+                        {"min_angle_histogram", s.min_angle_histogram},
                         {"mean_radius_ratio", s.mean_radius_ratio},
                         {"conforming", s.conforming},
                         {"area", mesh_area(m)},
+                        {"zones", zones},
                         {"stages", stages}};
     std::string text = j.dump(2) + "\n";
     if (*st == "-") std::fputs(text.c_str(), stdout);

@@ -23,6 +23,10 @@ for ext in ("msh", "vtu"):
     assert cells.get("quad", 0) == stats["quads"], (ext, cells, stats["quads"])
     assert cells.get("triangle", 0) == stats["triangles"], (ext, cells)
     assert stats["conforming"] is True and stats["min_scaled_jacobian"] > 0
+assert sum(stats["min_angle_histogram"]) == stats["triangles"], stats["min_angle_histogram"]
+assert len(stats["zones"]) == 1 and stats["zones"][0]["quads"] == stats["quads"], stats["zones"]
+assert 0 < stats["zones"][0]["min_scaled_jacobian"] <= stats["zones"][0]["mean_scaled_jacobian"] <= 1
+assert stats["triangles"] == 0 or stats["min_angle_deg"] <= 60 <= stats["max_angle_deg"] < 180
 # gmsh's own re-export has the same elements
 g = meshio.read(f"{tmp}/{dom}-gmsh.msh")
 assert sum(len(b.data) for b in g.cells if b.type == "quad") == stats["quads"]

@@ -103,7 +103,9 @@ TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
   if (!well_shaped || la <= near) m = std::min(m, angle_deg(b - a, c - a));
   if (!well_shaped || lb <= near) m = std::min(m, angle_deg(a - b, c - b));
   if (!well_shaped || lc <= near) m = std::min(m, angle_deg(a - c, b - c));
-  return {m, 2 * r_in / r_circ};
+  // The largest angle is opposite the longest side.
+  const double largest = longest == la ? angle_deg(b - a, c - a) : longest == lb ? angle_deg(a - b, c - b) : angle_deg(a - c, b - c);
+  return {m, largest, 2 * r_in / r_circ};
 }
 
 MeshStats mesh_stats(const HybridMesh& m) {
@@ -119,6 +121,8 @@ MeshStats mesh_stats(const HybridMesh& m) {
   for (const auto& t : m.triangles) {
     TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
     s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
+    s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
+    ++s.min_angle_histogram[std::min<size_t>(5, size_t(std::max(0.0, tq.min_angle_deg) / 10.0))];
     rr += tq.radius_ratio;
   }
   if (!m.triangles.empty()) s.mean_radius_ratio = rr / double(m.triangles.size());

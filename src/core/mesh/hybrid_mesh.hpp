@@ -41,6 +41,7 @@ double mesh_area(const HybridMesh& m);
 
 struct TriangleQuality {
   double min_angle_deg;
+  double max_angle_deg;
   double radius_ratio;  // 2 r_in / r_circ; 1 for equilateral
 };
 TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c);
@@ -48,7 +49,8 @@ TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c);
 struct MeshStats {
   std::size_t nodes = 0, quads = 0, triangles = 0;
   double min_scaled_jacobian = 1, max_aspect_ratio = 1, max_skewness = 0;
-  double min_angle_deg = 180, mean_radius_ratio = 1;
+  double min_angle_deg = 180, max_angle_deg = 0, mean_radius_ratio = 1;
+  std::array<std::size_t, 6> min_angle_histogram{};  // triangles by smallest angle: [0,10), [10,20), ... [50,60] degrees
   bool conforming = false;
   std::string problem;  // check_mesh's message when not conforming
 };
