@@ -7,6 +7,7 @@
 //   animate DOMAIN       a GIF or MP4 of the steps between two positions
 // Bad input: one line "hymesh: FILE: PLACE: reason" on stderr, exit status 2, no output file.
 #include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include <cstdio>
 #include <cstring>
@@ -35,6 +36,7 @@ static const char* kUsage =
     "  hymesh --version         print the version\n";
 
 int main(int argc, char** argv) {
+  install_output_cleanup_on_signals();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

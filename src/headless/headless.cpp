@@ -7,6 +7,7 @@
 #include <GL/osmesa.h>
 
 #include "headless/headless.hpp"
+#include "io/atomic_file.hpp"
 #include "io/svg.hpp"
 
 #include <stb/stb_image.h>
@@ -178,6 +179,7 @@ void render_scene_to_file(const Scene& scene, const std::string& path, int width
   temp_name += ".tmp";
   temp_name += std::to_string(getpid());
   const fs::path temp = target.parent_path() / temp_name;
+  PendingOutput pending(temp.string());
   try {
     if (ext == ".png") {
       write_png(temp.string(), shared_context().render_rgba(scene, camera, palette), width, height);

@@ -9,4 +9,16 @@ namespace hymesh {
 // Throws std::runtime_error "PATH: cannot write (reason)" on failure; the temporary is removed.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
+// While alive, `temp` is the output being written: if the program is interrupted (SIGINT,
+// SIGTERM, SIGHUP, with install_output_cleanup_on_signals()), the handler removes it before
+// the program dies, so Ctrl-C leaves no partial file and no temporary behind.
+class PendingOutput {
+ public:
+  explicit PendingOutput(const std::string& temp);
+  ~PendingOutput();
+  PendingOutput(const PendingOutput&) = delete;
+  PendingOutput& operator=(const PendingOutput&) = delete;
+};
+void install_output_cleanup_on_signals();
+
 }  // namespace hymesh
