@@ -48,6 +48,7 @@ class Reader {
   }
 
   void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> keys) const {
+    if (!obj.is_object()) fail(path, std::string("expected an object, got ") + type_of(obj));
     std::set<std::string> allowed(keys.begin(), keys.end());
     for (auto it = obj.begin(); it != obj.end(); ++it)
       if (!allowed.count(it.key())) {
@@ -374,7 +375,13 @@ json read_json_file(const std::string& path) {
 }
 
 Domain parse_domain(const json& doc, const std::string& file_name, const std::string& base_dir) {
-  return Reader(file_name, base_dir).domain(doc);
+  try {
+    return Reader(file_name, base_dir).domain(doc);
+  } catch (const json::exception& e) {
+    // A safety net: every shape the reader expects is checked first, so this means a check is
+    // missing; the user still gets one line instead of a crash.
+    throw InputError(file_name + ": unexpected document structure (" + std::string(e.what()) + ")");
+  }
 }
 
 Domain read_domain_file(const std::string& path) {
