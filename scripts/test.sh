@@ -28,7 +28,9 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
   tail -n 2 "$asan/unit-asan.log" "$asan/property-asan.log"
   [[ $sanitizer_fail == 0 ]] || { echo "sanitizer run failed"; exit 1; }
 
-  # ---- libFuzzer: each target for a bounded time on a copy of its committed corpus ----
+  # ---- libFuzzer: each target for a bounded time on a copy of its committed corpus. A fixed
+  # seed makes a run explore the same inputs each time (a finding is then reproducible, and CI
+  # does not fail at random); fuzz longer and with other seeds by hand (README "Robustness"). ----
   fuzz="$build-fuzz"
   cmake -S "$root" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DHYMESH_FUZZ=ON \
         -DBUILD_TESTING=OFF >/dev/null
@@ -39,7 +41,7 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
     rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
     cp "$root/tests/fuzz/corpus/$target/"* "$work/corpus/"
     echo "fuzz: $target for $seconds s"
-    if ! "$fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
+    if ! "$fuzz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
          -artifact_prefix="$work/artifacts/" "$work/corpus" > "$work/fuzz.log" 2>&1; then
       tail -60 "$work/fuzz.log"
       echo "fuzz: $target found a problem; the input is in $work/artifacts/"
