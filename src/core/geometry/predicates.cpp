@@ -2,9 +2,12 @@
 // crossing checks depend on their signs). The scheme follows Shewchuk, "Adaptive precision
 // floating-point arithmetic and fast robust geometric predicates" (1997):
 //  1. a floating-point filter: the plain formula plus Shewchuk's a-priori error bound
-//     (ccwerrboundA, iccerrboundA); if |det| exceeds the bound its sign is certain;
+//     (ccwerrboundA, iccerrboundA); if |det| exceeds the bound its sign is certain (inline, in
+//     predicates.hpp; defined here only where it cannot be inlined safely);
 //  2. if the coordinate differences were computed without rounding (the usual case for lattice
-//     and mesh input), the translated determinant is evaluated exactly as an expansion;
+//     and mesh input), the translated determinant is evaluated exactly: in plain doubles when the
+//     differences are small integers up to a common power of two (lattices), otherwise as an
+//     expansion;
 //  3. otherwise the determinant of the untranslated coordinates is evaluated exactly.
 // Expansions are sums of non-overlapping doubles in increasing magnitude built from the error-free
 // transformations two-sum (Knuth) and two-product (Dekker splitting, no FMA; this file is compiled
@@ -14,15 +17,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace hymesh {
 namespace {
 
-constexpr double kEpsilon = 0x1p-53;                // half an ulp of 1.0
 constexpr double kSplitter = 134217729.0;           // 2^27 + 1
-constexpr double kCcwErrBoundA = (3.0 + 16.0 * kEpsilon) * kEpsilon;
-constexpr double kIccErrBoundA = (10.0 + 96.0 * kEpsilon) * kEpsilon;
 
 // x + y == a + b exactly, x = fl(a + b).
 inline void two_sum(double a, double b, double& x, double& y) {
@@ -144,7 +146,7 @@ int scale_by_lift(int elen, const double* e, double x, double y, double* h) {
   return expansion_sum(nxx, exx.data(), nyy, eyy.data(), h);
 }
 
-double orient2d_exact(Vec2 a, Vec2 b, Vec2 c) {
+double orient2d_exact_impl(Vec2 a, Vec2 b, Vec2 c) {
   double acx, acx_tail, bcx, bcx_tail, acy, acy_tail, bcy, bcy_tail;
   two_diff(a.x, c.x, acx, acx_tail);
   two_diff(b.x, c.x, bcx, bcx_tail);
@@ -226,7 +228,39 @@ double incircle_exact_general(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   return det[n - 1];
 }
 
-double incircle_exact(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+// The determinant of exactly translated coordinates when they are small integers up to a common
+// power of two (lattice and grid input: the filter fails on every cocircular square there). Let m
+// be the largest |difference| and 2^k the power of two taking m into [2^11, 2^12); if every
+// difference times 2^k is an integer, all are integers of magnitude below 2^12, so every product
+// and sum of the plain formula is an integer below 2^52 and exact: its sign is the sign sought.
+// The value is scaled back by 2^-4k (exact here). Returns false when the test does not apply.
+bool incircle_small_integers(const double (&v)[6], double& det) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  if (m == 0.0) {
+    det = 0.0;
+    return true;
+  }
+  const int exponent = static_cast<int>((std::bit_cast<uint64_t>(m) >> 52) & 0x7ff) - 1023;
+  if (exponent < -180 || exponent > 180) return false;  // keep 2^(4k) far from under/overflow
+  const int k = 11 - exponent;
+  const double scale = std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52);
+  double w[6];
+  for (int i = 0; i < 6; ++i) {
+    w[i] = v[i] * scale;  // exact when the result is an integer >= 1 (a normal double)
+    if (w[i] != static_cast<double>(static_cast<int32_t>(w[i])) || ((w[i] == 0.0) != (v[i] == 0.0)))
+      return false;  // not an integer, or a tiny difference that underflowed to zero
+  }
+  const double adx = w[0], ady = w[1], bdx = w[2], bdy = w[3], cdx = w[4], cdy = w[5];
+  const double scaled = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                        (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                        (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+  const double unscale = std::bit_cast<double>(static_cast<uint64_t>(1023 - 4 * k) << 52);
+  det = scaled * unscale;  // a nonzero integer times 2^-4k, |4k| <= 764: a normal double
+  return true;
+}
+
+double incircle_exact_impl(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   double adx, adx_tail, ady, ady_tail, bdx, bdx_tail, bdy, bdy_tail, cdx, cdx_tail, cdy, cdy_tail;
   two_diff(a.x, d.x, adx, adx_tail);
   two_diff(a.y, d.y, ady, ady_tail);
@@ -235,8 +269,11 @@ double incircle_exact(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   two_diff(c.x, d.x, cdx, cdx_tail);
   two_diff(c.y, d.y, cdy, cdy_tail);
   if (adx_tail == 0.0 && ady_tail == 0.0 && bdx_tail == 0.0 && bdy_tail == 0.0 &&
-      cdx_tail == 0.0 && cdy_tail == 0.0)
+      cdx_tail == 0.0 && cdy_tail == 0.0) {
+    double det;
+    if (incircle_small_integers({adx, ady, bdx, bdy, cdx, cdy}, det)) return det;
     return incircle_exact_translated(adx, ady, bdx, bdy, cdx, cdy);
+  }
   return incircle_exact_general(a, b, c, d);
 }
 
@@ -248,46 +285,15 @@ bool on_collinear_segment(Vec2 s1, Vec2 s2, Vec2 p) {
 
 }  // namespace
 
-double orient2d(Vec2 a, Vec2 b, Vec2 c) {
-  const double det_left = (a.x - c.x) * (b.y - c.y);
-  const double det_right = (a.y - c.y) * (b.x - c.x);
-  const double det = det_left - det_right;
-  double det_sum;
-  if (det_left > 0.0) {
-    if (det_right <= 0.0) return det;
-    det_sum = det_left + det_right;
-  } else if (det_left < 0.0) {
-    if (det_right >= 0.0) return det;
-    det_sum = -det_left - det_right;
-  } else {
-    return det;
-  }
-  const double err_bound = kCcwErrBoundA * det_sum;
-  if (det >= err_bound || -det >= err_bound) return det;
-  return orient2d_exact(a, b, c);
-}
+namespace predicates_detail {
+double orient2d_exact(Vec2 a, Vec2 b, Vec2 c) { return orient2d_exact_impl(a, b, c); }
+double incircle_exact(Vec2 a, Vec2 b, Vec2 c, Vec2 d) { return incircle_exact_impl(a, b, c, d); }
+}  // namespace predicates_detail
 
-double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
-  const double adx = a.x - d.x, ady = a.y - d.y;
-  const double bdx = b.x - d.x, bdy = b.y - d.y;
-  const double cdx = c.x - d.x, cdy = c.y - d.y;
-
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double alift = adx * adx + ady * ady;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double clift = cdx * cdx + cdy * cdy;
-
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) +
-                     clift * (adxbdy - bdxady);
-  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
-                           (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
-                           (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
-  const double err_bound = kIccErrBoundA * permanent;
-  if (det > err_bound || -det > err_bound) return det;
-  return incircle_exact(a, b, c, d);
-}
+#if !HYMESH_INLINE_PREDICATES
+double orient2d(Vec2 a, Vec2 b, Vec2 c) { return predicates_detail::orient2d_filtered(a, b, c); }
+double incircle(Vec2 a, Vec2 b, Vec2 c, Vec2 d) { return predicates_detail::incircle_filtered(a, b, c, d); }
+#endif
 
 bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
   const int o1 = orient_sign(p1, p2, q1);

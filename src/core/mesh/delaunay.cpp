@@ -16,6 +16,13 @@ namespace hymesh {
 
 namespace {
 
+// A hint to start loading a cache line (a no-op where the compiler has no such builtin).
+#if defined(__GNUC__) || defined(__clang__)
+#define HYMESH_PREFETCH(address) __builtin_prefetch(address)
+#else
+#define HYMESH_PREFETCH(address) ((void)(address))
+#endif
+
 inline int next3(int k) { return k == 2 ? 0 : k + 1; }
 inline int prev3(int k) { return k == 0 ? 2 : k - 1; }
 
@@ -39,6 +46,8 @@ inline int slot_pointing_to(const Tri& t, int neighbour) {
 Triangulation::Triangulation(std::vector<Vec2> points) : points_(std::move(points)) {
   point_state_.assign(points_.size(), kNotInserted);
   vertex_tri_.assign(points_.size(), -1);
+  // n vertices make 2n - 2 triangles with the ghosts (a sphere): no reallocation while inserting.
+  tris_.reserve(2 * points_.size());
 }
 
 int Triangulation::add_point(Vec2 p) {
@@ -68,7 +77,22 @@ Circle Triangulation::circumcircle(const Tri& t) const {
 void Triangulation::insert_all(const std::vector<int>& order) {
   const bool was_batch = batch_;
   batch_ = true;
-  for (int i : order) insert(i);
+  // The next points' coordinates and states are fetched ahead: in an insertion order that jumps
+  // around the input (BRIO over unsorted points), reading them missed the cache on every insert.
+  constexpr size_t kAhead = 8;
+  const size_t n = order.size();
+  const int n_points = static_cast<int>(points_.size());
+  for (size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      const int ahead = order[i + kAhead];
+      if (ahead >= 0 && ahead < n_points) {
+        HYMESH_PREFETCH(&points_[static_cast<size_t>(ahead)]);
+        HYMESH_PREFETCH(&point_state_[static_cast<size_t>(ahead)]);
+        HYMESH_PREFETCH(&vertex_tri_[static_cast<size_t>(ahead)]);
+      }
+    }
+    insert(order[i]);
+  }
   batch_ = was_batch;
 }
 
@@ -151,28 +175,66 @@ void Triangulation::build_initial(int apex) {
 // Visibility walk: leave the triangle through the first edge (in slot order, never the one just
 // crossed) that has p strictly on its outer side. In a Delaunay triangulation this walk cannot
 // cycle (Edelsbrunner 1990); in a constrained one it might, so a step cap falls back to a scan.
-int Triangulation::locate(Vec2 p) const {
+int Triangulation::locate(Vec2 p) const { return walk(p, nullptr); }
+
+// The walk of locate(). With on_edge, *on_edge is also set for a finite result: the last slot k
+// whose edge (opposite v[k]) has p exactly on its line, -1 if none. The walk has evaluated
+// orient2d for every edge of the last triangle but the one it entered through, and p is strictly
+// inside that one (it was strictly outside of it seen from the other side), so no test is
+// repeated; only a triangle entered through two edges at once (not in a valid triangulation) or
+// the scan fallback test the edges again.
+int Triangulation::walk(Vec2 p, int* on_edge) const {
+  const Tri* tris = tris_.data();
+  const Vec2* pts = points_.data();
+  const int n_tris = static_cast<int>(tris_.size());
+  auto edge_orient = [&](const Tri& tri, int k) {
+    return orient2d(pts[static_cast<size_t>(tri.v[next3(k)])], pts[static_cast<size_t>(tri.v[prev3(k)])], p);
+  };
+  auto last_zero_edge = [&](int t) {
+    int zero = -1;
+    if (!tris[t].is_ghost())
+      for (int k = 0; k < 3; ++k)
+        if (edge_orient(tris[t], k) == 0) zero = k;
+    return zero;
+  };
   int t = last_;
-  if (t < 0 || t >= static_cast<int>(tris_.size())) t = 0;
-  if (tris_[t].is_ghost()) t = tris_[t].nb[2];
+  if (t < 0 || t >= n_tris) t = 0;
+  if (tris[t].is_ghost()) t = tris[t].nb[2];
   int came_from = -1;
   const size_t limit = tris_.size() + 16;
   for (size_t steps = 0; steps < limit; ++steps) {
-    const Tri& tri = tris_[t];
-    if (tri.is_ghost()) return t;
-    int next = -1;
+    const Tri& tri = tris[t];
+    if (tri.is_ghost()) {
+      if (on_edge) *on_edge = -1;
+      return t;
+    }
+    // The walk goes on into one of the neighbours, or the cavity search starts with all of
+    // them: start loading them now.
+    for (int n : tri.nb)
+      if (n >= 0) HYMESH_PREFETCH(&tris[n]);
+    int next = -1, zero = -1, skipped = 0;
     for (int k = 0; k < 3; ++k) {
-      if (tri.nb[k] == came_from) continue;
-      if (orient2d(points_[static_cast<size_t>(tri.v[next3(k)])], points_[static_cast<size_t>(tri.v[prev3(k)])], p) < 0) {
+      if (tri.nb[k] == came_from) {
+        ++skipped;
+        continue;
+      }
+      const double o = edge_orient(tri, k);
+      if (o < 0) {
         next = tri.nb[k];
         break;
       }
+      if (o == 0) zero = k;
     }
-    if (next < 0) return t;
+    if (next < 0) {
+      if (on_edge) *on_edge = skipped > 1 ? last_zero_edge(t) : zero;
+      return t;
+    }
     came_from = t;
     t = next;
   }
-  return locate_by_scan(p);
+  t = locate_by_scan(p);
+  if (on_edge) *on_edge = last_zero_edge(t);
+  return t;
 }
 
 int Triangulation::locate_by_scan(Vec2 p) const {
@@ -191,7 +253,7 @@ int Triangulation::locate_by_scan(Vec2 p) const {
   throw std::logic_error("Triangulation::locate: point not found");
 }
 
-bool Triangulation::in_conflict(int t, Vec2 p) const {
+inline bool Triangulation::in_conflict(int t, Vec2 p) const {
   const Tri& tri = tris_[t];
   const Vec2 a = points_[static_cast<size_t>(tri.v[0])];
   const Vec2 b = points_[static_cast<size_t>(tri.v[1])];
@@ -202,6 +264,19 @@ bool Triangulation::in_conflict(int t, Vec2 p) const {
     return o > 0 || (o == 0 && strictly_between(a, b, p));
   }
   return incircle(a, b, points_[static_cast<size_t>(tri.v[2])], p) > 0;
+}
+
+// A fresh pair of stamps for mark_ (in, in + 1 == out): a triangle t is marked when mark_[t] holds
+// one of them, so nothing needs clearing between insertions. mark_ covers every triangle slot;
+// it follows the capacity of tris_ and is allocated only once a search needs it.
+uint32_t Triangulation::new_stamp() {
+  if (mark_.size() < tris_.size()) mark_.resize(std::max(tris_.capacity(), tris_.size() + 8), 0);
+  if (stamp_ >= 0xfffffff0u) {
+    std::fill(mark_.begin(), mark_.end(), 0);
+    stamp_ = 0;
+  }
+  stamp_ += 2;
+  return stamp_;
 }
 
 // Breadth-first growth of the cavity from cavity_[from..] through unconstrained edges.
@@ -222,67 +297,70 @@ void Triangulation::grow_cavity(size_t from, Vec2 p) {
   }
 }
 
-InsertResult Triangulation::insert(int index) {
-  if (index < 0 || index >= static_cast<int>(points_.size()))
-    throw std::logic_error("Triangulation::insert: index out of range");
-  if (outside_removed_) throw std::logic_error("Triangulation::insert: called after remove_outside");
-  if (point_state_[static_cast<size_t>(index)] == kVertex || point_state_[static_cast<size_t>(index)] == kPending) {
-    InsertResult again;
-    again.status = InsertStatus::Duplicate;
-    again.duplicate_of = index;
-    return again;
-  }
-  if (tris_.empty()) return insert_collinear_phase(index);
-
-  InsertResult result;
-  const Vec2 p = points_[static_cast<size_t>(index)];
-  const int located = locate(p);
-  const Tri loc = tris_[located];  // a copy: tris_ grows below
-  int split_slot = -1;  // p on the open edge opposite loc.v[split_slot]
-  if (!loc.is_ghost()) {
+// The cavity and its boundary in one breadth-first pass, for a triangulation that is known to be
+// Delaunay without constraints (plain_delaunay_). A neighbour's conflict status is final once
+// tested (nothing can enlarge the cavity later), so an edge can be classified as inner or
+// boundary when it is first seen, in exactly the order the general two-pass code lists them.
+// The general code's visibility check is not needed: for a boundary edge between a conflicting
+// triangle t and a non-conflicting t', a point strictly inside circle(t) but not strictly inside
+// circle(t') lies strictly on t's side of the edge, because on t''s side circle(t) lies inside
+// circle(t') and on the edge's line both circles only meet the edge's endpoints (the ghost
+// conflict rule keeps this true at the hull).
+void Triangulation::collect_cavity_delaunay(Vec2 p) {
+  uint32_t in = 0, out = 0;  // the stamps, once mark_ is in use
+  // Which neighbours are known to be in or out: while the cavity is small (nearly always: 4 to
+  // 8 triangles) by scanning the lists of them, which are in cache; reading mark_ instead cost a
+  // cache miss per neighbour. A large cavity switches to mark_ (stamping what is known so far).
+  rejected_.clear();
+  bool use_marks = false;
+  uint32_t* mark = nullptr;
+  const Tri* tris = tris_.data();
+  // The neighbours' records are fetched as soon as a triangle joins the cavity, so the (usually
+  // three) cache misses overlap instead of coming one after the other in the tests below.
+  auto prefetch_neighbours = [tris](const Tri& tri) {
+    for (int n : tri.nb) HYMESH_PREFETCH(&tris[n]);
+  };
+  for (int t : cavity_) prefetch_neighbours(tris[t]);
+  for (size_t i = 0; i < cavity_.size(); ++i) {
+    const int t = cavity_[i];
+    const Tri& tri = tris[t];
     for (int k = 0; k < 3; ++k) {
-      if (points_[static_cast<size_t>(loc.v[k])] == p) {
-        result.status = InsertStatus::Duplicate;
-        result.duplicate_of = loc.v[k];
-        point_state_[static_cast<size_t>(index)] = kSkipped;
-        return result;
+      const int n = tri.nb[k];
+      bool known_out;
+      if (use_marks) {
+        if (mark[n] == in) continue;
+        known_out = mark[n] == out;
+      } else {
+        if (std::find(cavity_.begin(), cavity_.end(), n) != cavity_.end()) continue;
+        known_out = std::find(rejected_.begin(), rejected_.end(), n) != rejected_.end();
       }
+      if (!known_out) {
+        if (in_conflict(n, p)) {
+          cavity_.push_back(n);
+          prefetch_neighbours(tris[n]);
+          if (use_marks) mark[n] = in;
+          continue;
+        }
+        if (use_marks) mark[n] = out;
+        else rejected_.push_back(n);
+      }
+      boundary_.push_back({tri.v[next3(k)], tri.v[prev3(k)], n, slot_pointing_to(tris[n], t), tri.edge[k]});
     }
-    for (int k = 0; k < 3; ++k)
-      if (orient2d(points_[static_cast<size_t>(loc.v[next3(k)])], points_[static_cast<size_t>(loc.v[prev3(k)])], p) == 0) split_slot = k;
+    if (!use_marks && cavity_.size() + rejected_.size() > 24) {
+      use_marks = true;
+      in = new_stamp();
+      out = in + 1;
+      mark = mark_.data();
+      for (int c : cavity_) mark[c] = in;
+      for (int r : rejected_) mark[r] = out;
+    }
   }
-  if (!batch_) {
-    result.located = loc.v;
-  }
+}
 
-  if (mark_.size() < tris_.size() + 8) mark_.resize(2 * tris_.size() + 8, 0);
-  if (stamp_ >= 0xfffffff0u) {
-    std::fill(mark_.begin(), mark_.end(), 0);
-    stamp_ = 0;
-  }
-  stamp_ += 2;
+// The general cavity search (constrained edges, or flips that may have left non-Delaunay edges).
+void Triangulation::collect_cavity_general(Vec2 p, int located, int split_other) {
   const uint32_t in = stamp_;
-  cavity_.clear();
-  cavity_.push_back(located);
-  mark_[located] = in;
-  // A point on an edge conflicts with both triangles of that edge; add the other one explicitly
-  // because the edge may be constrained (then the two halves stay constrained).
-  int split_u = -1, split_w = -1, split_other = -1;
-  uint8_t split_flags_here = 0, split_flags_there = 0;
-  if (split_slot >= 0) {
-    const int n = loc.nb[split_slot];
-    mark_[n] = in;
-    cavity_.push_back(n);
-    split_other = n;
-    if (loc.edge[split_slot] & kEdgeConstrained) {
-      split_u = loc.v[next3(split_slot)];
-      split_w = loc.v[prev3(split_slot)];
-      split_flags_here = loc.edge[split_slot];
-      split_flags_there = tris_[n].edge[slot_pointing_to(tris_[n], located)];
-    }
-  }
   grow_cavity(0, p);
-
   // Collect the cavity boundary; every finite boundary edge must see p strictly on its inner
   // side (the cavity is then star-shaped from p). With exact predicates this holds for a
   // (constrained) Delaunay triangulation; the loop is a safeguard that enlarges the cavity.
@@ -316,6 +394,64 @@ InsertResult Triangulation::insert(int index) {
     cavity_.push_back(invisible);
     grow_cavity(from, p);
   }
+}
+
+InsertResult Triangulation::insert(int index) {
+  if (index < 0 || index >= static_cast<int>(points_.size()))
+    throw std::logic_error("Triangulation::insert: index out of range");
+  if (outside_removed_) throw std::logic_error("Triangulation::insert: called after remove_outside");
+  if (point_state_[static_cast<size_t>(index)] == kVertex || point_state_[static_cast<size_t>(index)] == kPending) {
+    InsertResult again;
+    again.status = InsertStatus::Duplicate;
+    again.duplicate_of = index;
+    return again;
+  }
+  if (tris_.empty()) return insert_collinear_phase(index);
+
+  InsertResult result;
+  const Vec2 p = points_[static_cast<size_t>(index)];
+  int split_slot = -1;  // p on the open edge opposite loc.v[split_slot]
+  const int located = walk(p, &split_slot);
+  const Tri loc = tris_[located];  // a copy: tris_ grows below
+  if (!loc.is_ghost()) {
+    for (int k = 0; k < 3; ++k) {
+      if (points_[static_cast<size_t>(loc.v[k])] == p) {
+        result.status = InsertStatus::Duplicate;
+        result.duplicate_of = loc.v[k];
+        point_state_[static_cast<size_t>(index)] = kSkipped;
+        return result;
+      }
+    }
+  }
+  if (!batch_) {
+    result.located = loc.v;
+  }
+
+  cavity_.clear();
+  boundary_.clear();
+  cavity_.push_back(located);
+  // A point on an edge conflicts with both triangles of that edge; add the other one explicitly
+  // because the edge may be constrained (then the two halves stay constrained).
+  int split_u = -1, split_w = -1, split_other = -1;
+  uint8_t split_flags_here = 0, split_flags_there = 0;
+  if (split_slot >= 0) {
+    const int n = loc.nb[split_slot];
+    cavity_.push_back(n);
+    split_other = n;
+    if (loc.edge[split_slot] & kEdgeConstrained) {
+      split_u = loc.v[next3(split_slot)];
+      split_w = loc.v[prev3(split_slot)];
+      split_flags_here = loc.edge[split_slot];
+      split_flags_there = tris_[n].edge[slot_pointing_to(tris_[n], located)];
+    }
+  }
+  if (plain_delaunay_) {
+    collect_cavity_delaunay(p);
+  } else {
+    const uint32_t in = new_stamp();
+    for (int t : cavity_) mark_[static_cast<size_t>(t)] = in;
+    collect_cavity_general(p, located, split_other);
+  }
   if (boundary_.size() != cavity_.size() + 2)
     throw std::logic_error("Triangulation::insert: cavity is not a topological disc");
 
@@ -333,25 +469,52 @@ InsertResult Triangulation::insert(int index) {
     if (!tris_[t].is_ghost()) --finite_count_;
 
   // New triangles (u, w, p), one per boundary edge, reusing the cavity slots first.
-  const size_t vertex_slots = points_.size() + 1;  // slot 0 is the ghost vertex
-  if (starts_at_.size() < vertex_slots) {
-    starts_at_.resize(vertex_slots);
-    ends_at_.resize(vertex_slots);
-  }
   std::vector<int>& ids = cavity_;  // reused: ids[j] is the slot of new triangle j
-  for (size_t j = cavity_.size(); j < boundary_.size(); ++j) {
+  const size_t count = boundary_.size();
+  for (size_t j = cavity_.size(); j < count; ++j) {
     ids.push_back(static_cast<int>(tris_.size()));
     tris_.emplace_back();
   }
-  if (mark_.size() < tris_.size()) mark_.resize(2 * tris_.size(), 0);
-  for (size_t j = 0; j < boundary_.size(); ++j) {
-    starts_at_[static_cast<size_t>(boundary_[j].u + 1)] = ids[j];
-    ends_at_[static_cast<size_t>(boundary_[j].w + 1)] = ids[j];
+  // Around p, new triangle j = (u, w, p) has the one starting at w (u == w_j) across its edge
+  // w -> p and the one ending at u across p -> u. A small boundary (the usual 4 to 8 edges) is
+  // matched by scanning it; a large one through tables indexed by vertex (slot 0: the ghost).
+  next_.resize(count);
+  prev_.resize(count);
+  constexpr size_t kScan = 32;
+  if (count <= kScan) {
+    int us[kScan], ws[kScan];  // local copies: no aliasing with the vectors written below
+    for (size_t j = 0; j < count; ++j) {
+      us[j] = boundary_[j].u;
+      ws[j] = boundary_[j].w;
+    }
+    for (size_t j = 0; j < count; ++j) {
+      size_t after = 0, before = 0;
+      for (size_t i = 0; i < count; ++i) {
+        if (us[i] == ws[j]) after = i;
+        if (ws[i] == us[j]) before = i;
+      }
+      next_[j] = ids[after];
+      prev_[j] = ids[before];
+    }
+  } else {
+    const size_t vertex_slots = points_.size() + 1;
+    if (starts_at_.size() < vertex_slots) {
+      starts_at_.resize(vertex_slots);
+      ends_at_.resize(vertex_slots);
+    }
+    for (size_t j = 0; j < count; ++j) {
+      starts_at_[static_cast<size_t>(boundary_[j].u + 1)] = ids[j];
+      ends_at_[static_cast<size_t>(boundary_[j].w + 1)] = ids[j];
+    }
+    for (size_t j = 0; j < count; ++j) {
+      next_[j] = starts_at_[static_cast<size_t>(boundary_[j].w + 1)];
+      prev_[j] = ends_at_[static_cast<size_t>(boundary_[j].u + 1)];
+    }
   }
-  for (size_t j = 0; j < boundary_.size(); ++j) {
+  for (size_t j = 0; j < count; ++j) {
     const BoundaryEdge& e = boundary_[j];
     std::array<int, 3> v{e.u, e.w, index};
-    std::array<int, 3> nb{starts_at_[static_cast<size_t>(e.w + 1)], ends_at_[static_cast<size_t>(e.u + 1)], e.outer};
+    std::array<int, 3> nb{next_[j], prev_[j], e.outer};
     std::array<uint8_t, 3> flags{0, 0, e.flags};
     if (split_u >= 0) {  // the halves of a split constrained edge keep its flags
       // Edge opposite u is w -> p, edge opposite w is p -> u; the directed halves split_u -> p
@@ -361,6 +524,7 @@ InsertResult Triangulation::insert(int index) {
       if (e.u == split_u) flags[1] = split_flags_there;
       if (e.u == split_w) flags[1] = split_flags_here;
     }
+    // The ghost vertex goes to slot 2.
     const int rotate = e.w == kGhostVertex ? 2 : e.u == kGhostVertex ? 1 : 0;
     Tri& t = tris_[static_cast<size_t>(ids[j])];
     for (int k = 0; k < 3; ++k) {
@@ -374,9 +538,10 @@ InsertResult Triangulation::insert(int index) {
       last_ = ids[j];
       if (!batch_) result.created.push_back(t.v);
     }
-    for (int k = 0; k < 3; ++k)
-      if (t.v[k] >= 0) vertex_tri_[static_cast<size_t>(t.v[k])] = ids[j];
+    if (e.u >= 0) vertex_tri_[static_cast<size_t>(e.u)] = ids[j];
+    if (e.w >= 0) vertex_tri_[static_cast<size_t>(e.w)] = ids[j];
   }
+  vertex_tri_[static_cast<size_t>(index)] = ids[count - 1];
   point_state_[static_cast<size_t>(index)] = kVertex;
   return result;
 }
@@ -425,6 +590,7 @@ void Triangulation::set_edge_flags(int t, int k, uint8_t flags_here, uint8_t fla
 }
 
 void Triangulation::mark_constrained(int a, int b) {
+  plain_delaunay_ = false;
   int slot = -1;
   const int t = find_directed_edge(a, b, &slot);
   if (t >= 0) {
@@ -453,6 +619,7 @@ bool Triangulation::flip_is_convex(int t, int k) const {
 // Replaces the diagonal e0-e1 of triangles t = (p, e0, e1) and n = (q, e1, e0) by p-q:
 // t becomes (p, e0, q) and n becomes (q, e1, p).
 void Triangulation::flip(int t, int k) {
+  plain_delaunay_ = false;
   Tri& T = tris_[t];
   const int n = T.nb[k];
   Tri& N = tris_[n];

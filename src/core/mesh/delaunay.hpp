@@ -5,7 +5,10 @@
 // - Incremental Bowyer–Watson insertion (Bowyer 1981, Watson 1981): locate the point by a
 //   visibility walk, collect the cavity of triangles whose circumcircle strictly contains it,
 //   connect the cavity boundary to the point. All decisions use the exact predicates orient2d and
-//   incircle, so cocircular, collinear and on-edge points are handled exactly.
+//   incircle, so cocircular, collinear and on-edge points are handled exactly. While the
+//   triangulation is plain Delaunay (no constraint, no flip yet) the cavity and its boundary are
+//   found in one pass without the star-shape safeguard, which cannot trigger then; the new
+//   triangles are stored exactly as by the general search, so the output does not depend on it.
 // - The unbounded outside is covered by "ghost" triangles: one per convex-hull edge, sharing a
 //   symbolic vertex at infinity (kGhostVertex), as in Shewchuk's Triangle and CGAL. A ghost is in
 //   conflict with p when p lies strictly outside its hull edge, or on the edge's open segment. No
@@ -165,9 +168,13 @@ class Triangulation {
   InsertResult insert_collinear_phase(int point_index);
   void build_initial(int apex);
   int locate(Vec2 p) const;
+  int walk(Vec2 p, int* on_edge) const;
   int locate_by_scan(Vec2 p) const;
   bool in_conflict(int t, Vec2 p) const;
+  uint32_t new_stamp();
   void grow_cavity(size_t from, Vec2 p);
+  void collect_cavity_delaunay(Vec2 p);
+  void collect_cavity_general(Vec2 p, int located, int split_other);
   int find_directed_edge(int a, int b, int* slot) const;
   void set_edge_flags(int t, int k, uint8_t flags_here, uint8_t flags_there);
   bool flip_is_convex(int t, int k) const;
@@ -185,17 +192,22 @@ class Triangulation {
   int last_ = -1;  // a finite triangle created by the last insertion (walk start)
   bool batch_ = false;
   bool outside_removed_ = false;
+  // No constraint and no flip so far: the triangulation is exactly Delaunay, which lets insert()
+  // use the one-pass cavity search (see collect_cavity_delaunay).
+  bool plain_delaunay_ = true;
 
   // Scratch (contents irrelevant between calls; copied with the value, harmless).
   std::vector<uint32_t> mark_;
   uint32_t stamp_ = 0;
   std::vector<int> cavity_;
+  std::vector<int> rejected_;  // neighbours of the cavity tested and not in conflict
   struct BoundaryEdge {
     int u, w, outer, outer_slot;
     uint8_t flags;
   };
   std::vector<BoundaryEdge> boundary_;
-  std::vector<int> starts_at_, ends_at_;
+  std::vector<int> next_, prev_;           // neighbours of the new triangles around the point
+  std::vector<int> starts_at_, ends_at_;  // by vertex; allocated only for a large cavity
 };
 
 }  // namespace hymesh
