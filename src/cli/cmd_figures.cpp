@@ -1,10 +1,12 @@
 // `hymesh figures`: regenerates every figure of screenshots/ from the shipped domains: the
 // paper's Figs. 2-8 (§4) and the stage figures the README shows (sampling, a ring being mapped,
-// the front mid-way, a Bowyer-Watson cavity, before and after smoothing).
+// the front mid-way, a Bowyer-Watson cavity, before and after smoothing) and the histogram of the
+// triangles' minimum angles of Fig. 4's mesh (scene/histogram_figure.hpp).
 #include "cli/commands.hpp"
 #include "headless/headless.hpp"
 #include "io/input_error.hpp"
 #include "io/lesson.hpp"
+#include "scene/histogram_figure.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +31,7 @@ struct Figure {
   std::function<void(Pipeline&)> place;
   std::optional<BBox> view;
   bool quality = false;  // colour the elements by quality
+  const char* histogram = nullptr;  // a quality histogram (render --histogram NAME) instead of the mesh
 };
 
 // Within a stage: the step that is `fraction` of the way through it.
@@ -75,6 +78,7 @@ int cmd_figures(const std::vector<std::string>& argv) {
       {"sample-square-hole.png", "square-hole", {}, end_of("sample"), std::nullopt},
       {"stage-ring-mapping.png", "naca0012-8-layers", {}, part_of("structured", 0.6), box(-0.15, -0.45, 2.0, 0.45)},
       {"quality-naca0012-8-layers.png", "naca0012-8-layers", {}, to_end, airfoil, true},
+      {"quality-histogram.png", "naca0012-8-layers", {}, to_end, std::nullopt, false, "min-angle"},
       {"stage-front-midway.png", "naca0012-8-layers", {}, part_of("front", 0.5), airfoil},
       {"stage-delaunay-cavity.png", "square-hole", {}, part_of("delaunay", 0.7), std::nullopt},
       {"stage-delaunay-cavity-naca0012.png", "naca0012-8-layers", {}, part_of("delaunay", 0.93), airfoil},
@@ -88,9 +92,14 @@ int cmd_figures(const std::vector<std::string>& argv) {
     f.place(p);
     if (p.failed()) throw InputError(p.state().error);
     std::string path = (out / f.file).string();
-    Pipeline::DrawOptions options;
-    options.quality = f.quality;
-    headless::render_scene_to_file(p.draw(options), path, 1200, 900, light, f.view);
+    if (f.histogram) {
+      const HistogramFigure h = pipeline_histogram(p, parse_histogram_name(f.histogram), 1200, 900);
+      headless::render_scene_to_file(h.scene, path, 1200, 900, light, h.view);
+    } else {
+      Pipeline::DrawOptions options;
+      options.quality = f.quality;
+      headless::render_scene_to_file(p.draw(options), path, 1200, 900, light, f.view);
+    }
     std::printf("%s\n", path.c_str());
   }
   // One thumbnail per lesson (its second beat, where the lesson's subject first shows).

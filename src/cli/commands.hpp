@@ -49,6 +49,15 @@ inline const char* kPipelineOptionsHelp =
 // Reads a domain file, applying --set overrides; prints warnings to stderr.
 std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides);
 
+// --histogram NAME: the measure, or a UsageError listing the names.
+struct QualityMeasureInfo;
+const QualityMeasureInfo& parse_histogram_name(const std::string& name);
+// The histogram figure (scene/histogram_figure.hpp) of a quality measure of the mesh assembled
+// from the pipeline's current state, titled with the domain and the step.
+class Pipeline;
+struct HistogramFigure;
+HistogramFigure pipeline_histogram(const Pipeline& p, const QualityMeasureInfo& measure, int width, int height);
+
 int cmd_check(const std::vector<std::string>& args);
 int cmd_steps(const std::vector<std::string>& args);
 int cmd_render(const std::vector<std::string>& args);

@@ -8,22 +8,21 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <unordered_map>
+#include <cstdint>
 
 namespace hymesh {
 
 namespace {
-std::uint64_t edge_key(int a, int b) {
-  return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
-}
 double angle_deg(Vec2 u, Vec2 v) { return std::atan2(std::abs(cross(u, v)), dot2(u, v)) * 180.0 / M_PI; }
 }  // namespace
 
+// The edge checks sort every element edge and boundary edge into the row of its smaller end
+// node (a counting sort into compressed rows, 4 bytes an edge, where a hash map took some 60 and
+// most of the time), then count the uses of each edge within its row. Problems of element edges
+// are reported before those of boundary edges, each kind in order of the edge's end nodes.
 std::string check_mesh(const HybridMesh& m) {
   char buf[200];
   const int n = int(m.nodes.size());
-  std::unordered_map<std::uint64_t, int> uses;
-  uses.reserve(2 * (m.quads.size() * 4 + m.triangles.size() * 3));
   auto element = [&](const int* v, int k, const char* kind, size_t index) -> std::string {
     for (int i = 0; i < k; ++i) {
       if (v[i] < 0 || v[i] >= n) {
@@ -31,13 +30,14 @@ std::string check_mesh(const HybridMesh& m) {
         return buf;
       }
     }
-    for (int i = 0; i < k; ++i) {
+    // A triangle's three corners are one exact orientation test (its sign is the same for every
+    // rotation of the three points), so only corner 0, which would be reported first, is tried.
+    for (int i = 0; i < (k == 3 ? 1 : k); ++i) {
       Vec2 prev = m.nodes[size_t(v[(i + k - 1) % k])], cur = m.nodes[size_t(v[i])], next = m.nodes[size_t(v[(i + 1) % k])];
       if (orient2d(prev, cur, next) <= 0) {
         std::snprintf(buf, sizeof buf, "%s %zu is not positively oriented at its corner %d (node %d)", kind, index, i, v[i]);
         return buf;
       }
-      ++uses[edge_key(v[i], v[(i + 1) % k])];
     }
     return "";
   };
@@ -45,32 +45,68 @@ std::string check_mesh(const HybridMesh& m) {
     if (auto e = element(m.quads[q].data(), 4, "quad", q); !e.empty()) return e;
   for (size_t t = 0; t < m.triangles.size(); ++t)
     if (auto e = element(m.triangles[t].data(), 3, "triangle", t); !e.empty()) return e;
-  std::unordered_map<std::uint64_t, int> boundary;
-  for (const BoundaryEdge& b : m.boundary_edges) ++boundary[edge_key(b.a, b.b)];
-  for (const auto& [key, count] : uses) {
-    int a = int(key >> 32), b = int(key & 0xffffffffu);
-    bool on_boundary = boundary.count(key) > 0;
-    if (count > 2 || (count == 1 && !on_boundary) || (count == 2 && on_boundary)) {
-      std::snprintf(buf, sizeof buf, "edge %d-%d is used by %d element%s%s", a, b, count, count == 1 ? "" : "s",
-                    on_boundary ? " but is a boundary edge" : count == 1 ? " but is not a boundary edge" : "");
-      return buf;
+  std::string boundary_problem;  // the first one, reported when the element edges are fine
+  auto boundary_message = [&](int a, int b, bool twice) {
+    if (!boundary_problem.empty()) return;
+    std::snprintf(buf, sizeof buf, "boundary edge %d-%d is %s", a, b, twice ? "listed twice" : "not an edge of any element");
+    boundary_problem = buf;
+  };
+  {
+    // Row a holds 2 b + 1 for a boundary edge a-b and 2 b for an element's, a < b (b < 2^31, so
+    // this fits 32 bits).
+    std::vector<std::size_t> start(size_t(n) + 2, 0);
+    auto each_edge = [&](auto&& f) {
+      for (const auto& q : m.quads)
+        for (int i = 0; i < 4; ++i) f(q[size_t(i)], q[size_t((i + 1) % 4)], 0u);
+      for (const auto& t : m.triangles)
+        for (int i = 0; i < 3; ++i) f(t[size_t(i)], t[size_t((i + 1) % 3)], 0u);
+      for (const BoundaryEdge& e : m.boundary_edges)
+        if (e.a >= 0 && e.a < n && e.b >= 0 && e.b < n) f(e.a, e.b, 1u);
+    };
+    for (const BoundaryEdge& e : m.boundary_edges)  // no element uses a node that does not exist
+      if (!(e.a >= 0 && e.a < n && e.b >= 0 && e.b < n)) boundary_message(std::min(e.a, e.b), std::max(e.a, e.b), false);
+    each_edge([&](int a, int b, unsigned) { ++start[size_t(std::min(a, b)) + 2]; });
+    for (size_t i = 2; i < start.size(); ++i) start[i] += start[i - 1];
+    std::vector<std::uint32_t> row(start.back());
+    each_edge([&](int a, int b, unsigned boundary) {
+      row[start[size_t(std::min(a, b)) + 1]++] = (std::uint32_t(std::max(a, b)) << 1) | boundary;
+    });
+    for (int a = 0; a < n; ++a) {  // row a is now row[start[a] .. start[a + 1])
+      std::uint32_t* first = row.data() + start[size_t(a)];
+      std::uint32_t* last = row.data() + start[size_t(a) + 1];
+      std::sort(first, last);
+      for (std::uint32_t* e = first; e != last;) {
+        const int b = int(*e >> 1);
+        int count = 0, listed = 0;
+        for (; e != last && int(*e >> 1) == b; ++e) {
+          if (*e & 1) ++listed;
+          else ++count;
+        }
+        const bool on_boundary = listed > 0;
+        if (count > 2 || (count == 1 && !on_boundary) || (count == 2 && on_boundary)) {
+          std::snprintf(buf, sizeof buf, "edge %d-%d is used by %d element%s%s", a, b, count, count == 1 ? "" : "s",
+                        on_boundary ? " but is a boundary edge" : count == 1 ? " but is not a boundary edge" : "");
+          return buf;
+        }
+        if (listed > 1 || (listed == 1 && count == 0)) boundary_message(a, b, listed > 1);
+      }
     }
   }
-  for (const auto& [key, count] : boundary)
-    if (count != 1 || !uses.count(key)) {
-      std::snprintf(buf, sizeof buf, "boundary edge %d-%d is %s", int(key >> 32), int(key & 0xffffffffu),
-                    count != 1 ? "listed twice" : "not an edge of any element");
-      return buf;
-    }
-  std::vector<int> order(m.nodes.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const Vec2 &p = m.nodes[size_t(a)], &q = m.nodes[size_t(b)];
-    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && a < b)));
+  if (!boundary_problem.empty()) return boundary_problem;
+  // Coincident nodes: sorted by (x, y, index), with the coordinates alongside the index so the
+  // sort reads no node list.
+  struct Keyed {
+    double x, y;
+    int index;
+  };
+  std::vector<Keyed> order(m.nodes.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = {m.nodes[i].x, m.nodes[i].y, int(i)};
+  std::sort(order.begin(), order.end(), [](const Keyed& p, const Keyed& q) {
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.index < q.index)));
   });
   for (size_t i = 1; i < order.size(); ++i)
-    if (m.nodes[size_t(order[i])] == m.nodes[size_t(order[i - 1])]) {
-      std::snprintf(buf, sizeof buf, "nodes %d and %d coincide", order[i - 1], order[i]);
+    if (order[i].x == order[i - 1].x && order[i].y == order[i - 1].y) {
+      std::snprintf(buf, sizeof buf, "nodes %d and %d coincide", order[i - 1].index, order[i].index);
       return buf;
     }
   return "";
@@ -129,6 +165,95 @@ MeshStats mesh_stats(const HybridMesh& m) {
   s.problem = check_mesh(m);
   s.conforming = s.problem.empty();
   return s;
+}
+
+double Histogram::edge(int k) const {
+  const int n = bins();
+  if (k <= 0 || n == 0) return lo;
+  if (k >= n) return hi;
+  return lo + (hi - lo) * double(k) / double(n);
+}
+
+int Histogram::bin_of(double v) const {
+  const int n = bins();
+  if (n <= 1 || !(v >= lo)) return 0;  // NaN too: it goes with the worst, the first bin
+  if (v >= hi) return n - 1;
+  // The estimate can be one off next to an edge; the edges themselves decide.
+  int k = std::clamp(int(std::floor((v - lo) / (hi - lo) * double(n))), 0, n - 1);
+  while (k + 1 < n && v >= edge(k + 1)) ++k;
+  while (k > 0 && v < edge(k)) --k;
+  return k;
+}
+
+Histogram make_histogram(const std::vector<double>& values, double lo, double hi, int bins) {
+  Histogram h;
+  h.lo = lo, h.hi = hi;
+  h.counts.assign(size_t(std::max(1, bins)), 0);
+  double sum = 0;
+  for (double v : values) {
+    if (h.total == 0) h.min = h.max = v;
+    h.min = std::min(h.min, v);
+    h.max = std::max(h.max, v);
+    sum += v;
+    ++h.total;
+    ++h.counts[size_t(h.bin_of(v))];
+  }
+  if (h.total) h.mean = sum / double(h.total);
+  return h;
+}
+
+const std::vector<QualityMeasureInfo>& quality_measures() {
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  static const std::vector<QualityMeasureInfo> list = {
+      // 5-degree bars over [0, 60], as the viewer's panel; 20 and 30 degrees are bar edges.
+      {QualityMeasure::MinAngle, "min-angle", "Triangle minimum angle", "smallest angle of each triangle",
+       "triangles", true, 0, 60, 12, 20, 30},
+      // The largest angle of a triangle is at least 60 degrees; 10-degree bars up to 180.
+      {QualityMeasure::MaxAngle, "max-angle", "Triangle maximum angle", "largest angle of each triangle",
+       "triangles", true, 60, 180, 12, none, none},
+      // 2 r_in / r_circ, 1 for an equilateral triangle.
+      {QualityMeasure::RadiusRatio, "radius-ratio", "Triangle radius ratio",
+       "radius ratio 2 r_in / r_circ of each triangle", "triangles", false, 0, 1, 20, none, none},
+      // 0.1 bars over [0, 1], as the viewer's panel; 0.4 and 0.7 are bar edges.
+      {QualityMeasure::Jacobian, "jacobian", "Quadrilateral scaled Jacobian", "scaled Jacobian of each quad",
+       "quads", false, 0, 1, 10, 0.4, 0.7},
+  };
+  return list;
+}
+
+const QualityMeasureInfo* find_quality_measure(const std::string& name) {
+  for (const QualityMeasureInfo& q : quality_measures())
+    if (name == q.name) return &q;
+  return nullptr;
+}
+
+std::string quality_measure_names() {
+  std::string out;
+  const auto& list = quality_measures();
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (i) out += i + 1 == list.size() ? " or " : ", ";
+    out += list[i].name;
+  }
+  return out;
+}
+
+std::vector<double> quality_values(const HybridMesh& m, QualityMeasure q) {
+  std::vector<double> out;
+  const auto& n = m.nodes;
+  if (q == QualityMeasure::Jacobian) {
+    out.reserve(m.quads.size());
+    for (const auto& e : m.quads)
+      out.push_back(quad_quality(n[size_t(e[0])], n[size_t(e[1])], n[size_t(e[2])], n[size_t(e[3])], 1).scaled_jacobian);
+    return out;
+  }
+  out.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) {
+    const TriangleQuality tq = triangle_quality(n[size_t(t[0])], n[size_t(t[1])], n[size_t(t[2])]);
+    out.push_back(q == QualityMeasure::MinAngle ? tq.min_angle_deg
+                  : q == QualityMeasure::MaxAngle ? tq.max_angle_deg
+                                                  : tq.radius_ratio);
+  }
+  return out;
 }
 
 }  // namespace hymesh

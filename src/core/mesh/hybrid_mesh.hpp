@@ -56,4 +56,41 @@ struct MeshStats {
 };
 MeshStats mesh_stats(const HybridMesh& m);
 
+// An equal-width histogram over [lo, hi]. The edges are lo + (hi - lo) k / bins (so 0.7 of ten
+// bins over [0, 1] is exactly the double 0.7), bin k holds edge(k) <= v < edge(k + 1); values
+// below lo (a folded quad's negative Jacobian) fall in the first bin and values at or above hi
+// (an equilateral triangle's 60 degrees) in the last, as in the viewer's Quality panel.
+struct Histogram {
+  double lo = 0, hi = 1;
+  std::vector<std::size_t> counts;  // one per bin
+  std::size_t total = 0;            // the sum of counts: every value is counted once
+  double min = 0, max = 0, mean = 0;  // of the values; valid when total > 0
+  int bins() const { return int(counts.size()); }
+  double edge(int k) const;  // k = 0 .. bins(); edge(0) == lo, edge(bins()) == hi
+  int bin_of(double v) const;
+};
+Histogram make_histogram(const std::vector<double>& values, double lo, double hi, int bins);
+
+// The element quality measures that can be drawn as a histogram (`hymesh render --histogram
+// NAME`; the names extend the viewer's "min-angle" and "jacobian").
+enum class QualityMeasure { MinAngle, MaxAngle, RadiusRatio, Jacobian };
+struct QualityMeasureInfo {
+  QualityMeasure measure;
+  const char* name;      // "min-angle", "max-angle", "radius-ratio", "jacobian"
+  const char* title;     // "Triangle minimum angle"
+  const char* axis;      // "smallest angle of each triangle"
+  const char* elements;  // "triangles" or "quads"
+  bool degrees;          // values in degrees
+  double lo, hi;
+  int bins;
+  // The thresholds of `--quality`: below poor red, below good yellow, else green; NaN when the
+  // measure has none (max angle, radius ratio).
+  double poor, good;
+};
+const std::vector<QualityMeasureInfo>& quality_measures();
+const QualityMeasureInfo* find_quality_measure(const std::string& name);  // nullptr if unknown
+std::string quality_measure_names();  // "min-angle, max-angle, radius-ratio or jacobian"
+// The measure of every triangle (or quad, for Jacobian) of m, in element order.
+std::vector<double> quality_values(const HybridMesh& m, QualityMeasure q);
+
 }  // namespace hymesh

@@ -35,6 +35,9 @@ enum class Role : std::uint8_t {
   QualityGood,     // element coloured by quality (triangle min angle >= 30 deg, quad scaled Jacobian >= 0.7)
   QualityFair,     // 20..30 deg, 0.4..0.7
   QualityPoor,     // below
+  Axis,            // axes and ticks of a chart (the quality histogram)
+  Threshold,       // a threshold marked on a chart (dashed)
+  Bar,             // a histogram bar with no quality class
   Count
 };
 const char* role_name(Role r);

@@ -1,0 +1,236 @@
+// The quality histogram figure (see histogram_figure.hpp). Layout, in pixels from the top-left
+// corner (converted to the world, y up, by px()):
+//   title (the Scene's, drawn at 10, 10) / caption with the counts / legend of the --quality
+//   classes (measures with thresholds only) / the y axis title / the plot: bars on a baseline,
+//   y ticks on the left, x ticks (every bar edge; labelled where the labels fit) / the x axis title.
+// Text is the palette's label size (14 px in both palettes); labels are centred on their point,
+// so a left-aligned text is placed by its measured width. No paper equation.
+#include "scene/histogram_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace hymesh {
+
+namespace {
+
+constexpr float kTextPx = 14;  // Role::Label's text height in both palettes
+
+struct Extent {
+  double w, h;
+};
+Extent measure(const std::string& text) {
+  const TextLayout l = layout_text(text, kTextPx);
+  return {l.width, l.height};
+}
+
+// Breaks text at spaces into lines no wider than max_w pixels (a longer word keeps its line).
+std::string wrap(const std::string& text, double max_w) {
+  std::string out, line;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && measure(line + " " + word).w > max_w) {
+      out += line + "\n";
+      line = word;
+    } else {
+      line += (line.empty() ? "" : " ") + word;
+    }
+    start = end + 1;
+  }
+  return out + line;
+}
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// A value as the caption and the legend write it: degrees with one decimal and the sign, other
+// measures with three decimals.
+std::string value_text(const QualityMeasureInfo& m, double v) {
+  return m.degrees ? format("%.1f", v) + "\u00b0" : format("%.3f", v);
+}
+// A threshold or a tick: as short as it can be ("20°", "0.4", "0.05").
+std::string edge_text(const QualityMeasureInfo& m, double v, int decimals) {
+  char fmt[16];
+  std::snprintf(fmt, sizeof fmt, "%%.%df", decimals);
+  return format(fmt, v) + (m.degrees ? "\u00b0" : "");
+}
+
+// Decimals that show every bar edge exactly: 0 for 5- or 10-degree bars, 1 for 0.1, 2 for 0.05.
+int edge_decimals(const Histogram& h) {
+  const double w = (h.hi - h.lo) / std::max(1, h.bins());
+  int d = 0;
+  while (d < 6 && std::abs(w * std::pow(10.0, d) - std::round(w * std::pow(10.0, d))) > 1e-9) ++d;
+  return d;
+}
+
+// The --quality class of the values of bar k (the thresholds are bar edges, so a bar is wholly
+// in one class; its midpoint decides, safe from rounding at the edges).
+Role bar_role(const QualityMeasureInfo& m, const Histogram& h, int k) {
+  if (std::isnan(m.poor)) return Role::Bar;
+  const double mid = 0.5 * (h.edge(k) + h.edge(k + 1));
+  return mid >= m.good ? Role::QualityGood : mid >= m.poor ? Role::QualityFair : Role::QualityPoor;
+}
+
+// 1, 2 or 5 times a power of ten, at least raw and at least 1 (counts are whole).
+double nice_step(double raw) {
+  if (!(raw > 1)) return 1;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double f : {1.0, 2.0, 5.0, 10.0})
+    if (f * mag >= raw * (1 - 1e-12)) return f * mag;
+  return 10 * mag;
+}
+
+}  // namespace
+
+std::string histogram_caption(const QualityMeasureInfo& m, const Histogram& h, const std::string& where) {
+  const std::string at = where.empty() ? "" : " (" + where + ")";
+  if (h.total == 0) return std::string("no ") + m.elements + " yet" + at;
+  std::string out = std::to_string(h.total) + " " + m.elements + at + ": min " + value_text(m, h.min) + ", mean " +
+                    value_text(m, h.mean) + ", max " + value_text(m, h.max);
+  if (h.min < h.lo) out += "; those under " + edge_text(m, h.lo, edge_decimals(h)) + " are in the first bar";
+  if (h.max > h.hi) out += "; those over " + edge_text(m, h.hi, edge_decimals(h)) + " are in the last bar";
+  return out;
+}
+
+std::vector<QualityClassCount> quality_class_counts(const QualityMeasureInfo& m, const Histogram& h) {
+  if (std::isnan(m.poor)) return {};
+  const int d = edge_decimals(h);
+  const std::string good = edge_text(m, m.good, d), poor = edge_text(m, m.poor, d);
+  std::vector<QualityClassCount> out = {{Role::QualityGood, good + " or more", 0},
+                                        {Role::QualityFair, poor + " to " + good, 0},
+                                        {Role::QualityPoor, "under " + poor, 0}};
+  for (int k = 0; k < h.bins(); ++k)
+    for (QualityClassCount& c : out)
+      if (c.role == bar_role(m, h, k)) c.count += h.counts[size_t(k)];
+  return out;
+}
+
+HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h, const std::string& title,
+                                 const std::string& where, int width, int height) {
+  const double W = std::max(16, width), H = std::max(16, height);
+  auto px = [H](double x, double y_from_top) { return Vec2{x, H - y_from_top}; };
+  SceneBuilder b;
+  // The renderer and the SVG writer draw the title at (10, 10); it is wrapped to the image here.
+  const std::string wrapped_title = wrap(title, W - 20);
+  b.title(wrapped_title);
+  // Text whose top-left corner is at (x, y) from the top-left of the image; returns its extent.
+  auto text_left = [&](double x, double y, const std::string& text, Role role = Role::Label) {
+    const Extent e = measure(text);
+    b.label(px(x + 0.5 * e.w, y + 0.5 * e.h), text, role);
+    return e;
+  };
+  auto text_centred = [&](double x, double y, const std::string& text) {
+    const Extent e = measure(text);
+    b.label(px(x, y + 0.5 * e.h), text);
+    return e;
+  };
+
+  // Header: the caption under the title, then the legend of the quality classes.
+  const bool classes = !std::isnan(m.poor);
+  const int decimals = edge_decimals(h);
+  double y = 10 + measure(wrapped_title).h + 10;
+  y += text_left(10, y, wrap(histogram_caption(m, h, where), W - 20)).h + 10;
+  if (classes) {
+    // One entry a class: its swatch, its range and its count; then the dashed threshold. An entry
+    // that would run off the image goes to the next line.
+    double x = 10;
+    auto room = [&](double w) {
+      if (x > 10 && x + w > W - 10) x = 10, y += 26;
+    };
+    for (const QualityClassCount& c : quality_class_counts(m, h)) {
+      std::string text = c.range + ": " + std::to_string(c.count);
+      if (h.total) text += " (" + format("%.1f", 100.0 * double(c.count) / double(h.total)) + "%)";
+      room(20 + measure(text).w);
+      b.quad(px(x, y + 14), px(x + 14, y + 14), px(x + 14, y), px(x, y), c.role);
+      x += 20;
+      x += text_left(x, y, text).w + 24;
+    }
+    room(40 + measure("the --quality thresholds").w);
+    for (double d = 0; d < 28; d += 13) b.segment(px(x + d, y + 7), px(x + d + 8, y + 7), Role::Threshold);
+    text_left(x + 40, y, "the --quality thresholds");
+    y += 26;
+  }
+
+  // Vertical scale: a whole 1-2-5 step, with room above the tallest bar for its count.
+  std::size_t tallest = 0;
+  for (std::size_t c : h.counts) tallest = std::max(tallest, c);
+  const double y_title = y + 8;       // the y axis title ("triangles")
+  const double top = std::round(y_title + 32);  // the top of the plot
+  const double bottom = std::round(H - 64);  // the baseline
+  const double plot_h = std::max(10.0, bottom - top);
+  const double headroom = plot_h / std::max(1.0, plot_h - 28);
+  const double step = nice_step(double(std::max<std::size_t>(tallest, 1)) * headroom / 5);
+  const double y_max = std::max(step, std::ceil(double(tallest) * headroom / step) * step);
+  double tick_w = 0;
+  for (double v = 0; v <= y_max + 0.5 * step; v += step) tick_w = std::max(tick_w, measure(format("%.0f", v)).w);
+  const double left = std::round(16 + tick_w + 8 + 6);
+  const std::string last_tick = edge_text(m, h.hi, decimals);
+  const double right = W - 16 - 0.5 * measure(last_tick).w;
+  // Bars a whole number of pixels wide, so their edges are crisp.
+  const double bar_w = std::max(1.0, std::floor((right - left) / std::max(1, h.bins())));
+  const double plot_w = bar_w * std::max(1, h.bins());
+  auto X = [&](double v) { return left + (v - h.lo) / (h.hi - h.lo) * plot_w; };
+  auto Y = [&](double count) { return std::round(bottom - count / y_max * plot_h); };
+
+  // Bars, with their counts above them where the count fits the bar's width.
+  for (int k = 0; k < h.bins(); ++k) {
+    const std::size_t c = h.counts[size_t(k)];
+    if (c == 0) continue;
+    const double x0 = left + k * bar_w, x1 = left + (k + 1) * bar_w;
+    // A bar of a few elements among thousands stays visible: at least 3 px (its colour shows
+    // between the baseline and its outline); its count says how many.
+    const double y1 = std::min(Y(double(c)), bottom - 3);
+    b.quad(px(x0, bottom), px(x1, bottom), px(x1, y1), px(x0, y1), bar_role(m, h, k));
+    const std::string count = std::to_string(c);
+    const Extent e = measure(count);
+    if (e.w <= bar_w - 4) b.label(px(0.5 * (x0 + x1), y1 - 6 - 0.5 * e.h), count);
+  }
+
+  // Thresholds: dashed lines over the whole plot height.
+  if (classes)
+    for (double t : {m.poor, m.good}) {
+      const double x = X(t);
+      for (double d = bottom; d > top; d -= 13) b.segment(px(x, d), px(x, std::max(top, d - 8)), Role::Threshold);
+    }
+
+  // Axes and ticks.
+  b.segment(px(left, bottom), px(left + plot_w, bottom), Role::Axis);
+  b.segment(px(left, bottom), px(left, top), Role::Axis);
+  for (double v = 0; v <= y_max + 0.5 * step; v += step) {
+    const double yy = Y(v);
+    b.segment(px(left - 6, yy), px(left, yy), Role::Axis);
+    const std::string t = format("%.0f", v);
+    const Extent e = measure(t);
+    b.label(px(left - 10 - 0.5 * e.w, yy), t);
+  }
+  double label_w = 0;
+  for (int k = 0; k <= h.bins(); ++k) label_w = std::max(label_w, measure(edge_text(m, h.edge(k), decimals)).w);
+  int every = 1;
+  while (every < h.bins() && every * bar_w < label_w + 12) ++every;
+  for (int k = 0; k <= h.bins(); ++k) {
+    const double x = left + k * bar_w;
+    // The last edge is labelled too unless it is too near the last label on the grid.
+    const bool labelled = k % every == 0 || (k == h.bins() && (k % every) * bar_w >= label_w + 12);
+    b.segment(px(x, bottom), px(x, bottom + (labelled ? 6 : 3)), Role::Axis);
+    if (labelled) text_centred(x, bottom + 10, edge_text(m, h.edge(k), decimals));
+  }
+  text_left(16, y_title, m.elements);
+  text_centred(left + 0.5 * plot_w, bottom + 36, m.axis);
+
+  // The box Camera::fit maps onto the image at one pixel a unit: fit keeps 5 % of each side as a
+  // margin, so the box is 90 % of the image, centred.
+  HistogramFigure f;
+  f.scene = std::move(b).build();
+  f.view.add({0.05 * W, 0.05 * H});
+  f.view.add({0.95 * W, 0.95 * H});
+  return f;
+}
+
+}  // namespace hymesh
