@@ -6,9 +6,11 @@
 // for each target size is found from the previous run's count (the first from f = 1).
 // Each run happens in a child process (this program re-executed with --child), so the peak
 // resident memory (getrusage ru_maxrss) is that run's alone.
-// Reports per stage seconds and elements/s (elements = quads + triangles of the final mesh),
-// the total, peak memory and bytes per element, and for the 100k case the stepping mode
-// (narration on, checkpoints as in the viewer) against batch mode.
+// Reports per stage seconds, elements/s (elements = quads + triangles of the final mesh) and the
+// peak RSS when the stage ended (which stage sets the peak; the assembly's figure is taken before
+// mesh_stats and its check_mesh, which the overall peak includes), the total, peak memory and
+// bytes per element, and for the 100k case the stepping mode (narration on, checkpoints as in the
+// viewer) against batch mode.
 // Usage: pipeline_bench [DOMAIN.json] [--sizes 10000,100000,1000000] [--no-stepping]
 //        pipeline_bench --child FACTOR [--narrate] [DOMAIN.json]   (one run, one result line)
 #include <sys/resource.h>
@@ -81,7 +83,7 @@ int run_child(double factor, bool narrate, const std::string& path) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpu_seconds();
     p.run_to_stage_end(name);
-    stages << " stage:" << name << '=' << seconds_since(t0) << ',' << cpu_seconds() - c0;
+    stages << " stage:" << name << '=' << seconds_since(t0) << ',' << cpu_seconds() - c0 << ',' << peak_rss_kib();
     if (p.failed()) break;
   }
   if (p.failed()) {
@@ -93,22 +95,30 @@ int run_child(double factor, bool narrate, const std::string& path) {
   const HybridMesh mesh = assemble_mesh(p.state());
   const double assemble = seconds_since(t_assemble), assemble_cpu = cpu_seconds() - c_assemble;
   const double total = seconds_since(start), total_cpu = cpu_seconds() - cpu_start;
+  const long assembled_rss_kib = peak_rss_kib();
   const MeshStats s = mesh_stats(mesh);
   std::printf("RESULT factor=%.17g elements=%zu quads=%zu triangles=%zu nodes=%zu rss_kib=%ld checkpoints=%zu "
-              "min_angle=%.3f mean_radius_ratio=%.4f conforming=%d assemble=%.6f,%.6f total=%.6f,%.6f%s\n",
+              "min_angle=%.3f mean_radius_ratio=%.4f conforming=%d assemble=%.6f,%.6f,%ld total=%.6f,%.6f%s\n",
               factor, size_t(s.quads + s.triangles), size_t(s.quads), size_t(s.triangles), size_t(s.nodes),
               peak_rss_kib(), p.checkpoint_count(), s.min_angle_deg, s.mean_radius_ratio, int(s.conforming),
-              assemble, assemble_cpu, total, total_cpu, stages.str().c_str());
+              assemble, assemble_cpu, assembled_rss_kib, total, total_cpu, stages.str().c_str());
   return 0;
 }
 
+// A stage's wall and CPU seconds, and the peak RSS of the run when it ended (where the peak is).
 struct Seconds {
   double wall = 0, cpu = 0;
+  long peak_kib = 0;
 };
 
 Seconds parse_seconds(const std::string& text) {
-  const size_t comma = text.find(',');
-  return {std::stod(text.substr(0, comma)), comma == std::string::npos ? 0.0 : std::stod(text.substr(comma + 1))};
+  Seconds s;
+  std::istringstream in(text);
+  std::string field;
+  if (std::getline(in, field, ',')) s.wall = std::stod(field);
+  if (std::getline(in, field, ',')) s.cpu = std::stod(field);
+  if (std::getline(in, field, ',')) s.peak_kib = std::stol(field);
+  return s;
 }
 
 struct RunResult {
@@ -177,8 +187,8 @@ RunResult spawn(double factor, bool narrate, const std::string& path) {
 }
 
 void print_seconds(const char* name, Seconds t, size_t elements) {
-  std::printf("    %-10s %9.4f s wall %9.4f s cpu  %12.0f elements/s (wall)\n", name, t.wall, t.cpu,
-              t.wall > 0 ? double(elements) / t.wall : 0.0);
+  std::printf("    %-10s %9.4f s wall %9.4f s cpu  %12.0f elements/s (wall)  peak RSS so far %7.1f MiB\n", name, t.wall,
+              t.cpu, t.wall > 0 ? double(elements) / t.wall : 0.0, double(t.peak_kib) / 1024.0);
 }
 
 void print_run(const char* label, const RunResult& r) {

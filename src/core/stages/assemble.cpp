@@ -48,6 +48,7 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       base += state.rings[r].grid.nodes.size();
     }
     std::vector<int> node_of(u.points.size());
+    m.nodes.reserve(m.nodes.size() + u.points.size());  // at most: the ring points are not new
     for (size_t k = 0; k < u.points.size(); ++k) {
       if (k < u.boundary_points && u.ring_node[k].first >= 0) {
         node_of[k] = ring_base[size_t(u.ring_node[k].first)] + u.ring_node[k].second;
@@ -58,6 +59,8 @@ HybridMesh assemble_mesh(const PipelineState& state) {
     }
     const int zone_index = int(m.zone_names.size());
     m.zone_names.push_back("unstructured");
+    m.triangles.reserve(u.triangles.size());
+    m.triangle_zone.reserve(u.triangles.size());
     for (const auto& t : u.triangles) {
       m.triangles.push_back({node_of[size_t(t[0])], node_of[size_t(t[1])], node_of[size_t(t[2])]});
       m.triangle_zone.push_back(zone_index);

@@ -40,6 +40,9 @@ struct PipelineOptions {
 // The unstructured zone (paper §3.2): the domain minus the rings. Its boundary points come first
 // in every point list, loop by loop; point k of the zone is node zone_node_source[k] of the mesh
 // when it is a ring node (shared, not copied), -1 otherwise.
+// The first smoothing sweep drops front, triangulation, insert_order, last_insert, delaunay_front
+// and recovery (in every mode, so stepping and batch states stay equal): from then on triangles
+// and points are the zone, and at a million elements the dropped parts are about half the memory.
 struct UnstructuredZone {
   bool exists = false;
   FrontZone zone;                        // loops with the zone on their left

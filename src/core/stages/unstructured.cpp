@@ -262,6 +262,36 @@ void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
 }
 
 // ---------------------------------------------------------------- recover
+// Whether some edge between two finite triangles fails the exact empty-circle test, tried from
+// the triangle and in the argument order restore_delaunay_except_constraints() uses (the one in
+// which the edge runs from its smaller end point to its larger). That pass flips only such edges,
+// so when there is none it would change nothing and is skipped. This is the usual case: the front
+// keeps its points clear of the boundary, so no recovery flip is needed, and Bowyer-Watson with
+// exact predicates leaves every edge locally Delaunay. One scan of the adjacency decides, several
+// times cheaper than the pass, which walks round an end point of every edge to find it.
+static bool has_non_delaunay_edge(const Triangulation& t) {
+  const std::vector<Tri>& tris = t.raw_triangles();
+  const std::vector<Vec2>& p = t.points();
+  constexpr size_t kAhead = 8;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    if (i + kAhead < tris.size())  // the neighbours are where the cache misses are
+      for (int nb : tris[i + kAhead].nb)
+        if (nb >= 0) __builtin_prefetch(&tris[size_t(nb)]);
+    const Tri& tri = tris[i];
+    if (tri.is_ghost()) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = tri.v[size_t((k + 1) % 3)], w = tri.v[size_t((k + 2) % 3)], n = tri.nb[size_t(k)];
+      if (u > w || n < 0 || tris[size_t(n)].is_ghost()) continue;
+      const Tri& other = tris[size_t(n)];
+      int q = other.v[0];
+      for (int v : other.v)
+        if (v != u && v != w) q = v;
+      if (incircle(p[size_t(tri.v[0])], p[size_t(tri.v[1])], p[size_t(tri.v[2])], p[size_t(q)]) > 0) return true;
+    }
+  }
+  return false;
+}
+
 RecoveryStage::RecoveryStage(const PipelineState& state) {
   // The Delaunay front triangulates the zone itself: nothing to recover or remove.
   done_ = !state.unstructured.exists || state.unstructured.outside_removed;
@@ -321,7 +351,7 @@ void RecoveryStage::step(PipelineState& state) {
   }
   if (!u.delaunay_restored) {
     u.delaunay_restored = true;
-    int flips = t.restore_delaunay_except_constraints();
+    int flips = has_non_delaunay_edge(t) ? t.restore_delaunay_except_constraints() : 0;
     if (state.options.narrate) {
       std::snprintf(buf, sizeof buf, "every boundary segment is an edge (%d flips); %d Lawson flips restore the constrained Delaunay property",
                     u.recovery_flips, flips);
@@ -334,7 +364,11 @@ void RecoveryStage::step(PipelineState& state) {
   u.outside_removed = true;
   u.points = t.points();
   u.triangles.clear();
-  for (const Tri& tri : t.triangles()) u.triangles.push_back(tri.v);
+  u.triangles.reserve(size_t(t.triangle_count()));
+  // The storage itself, compacted by remove_outside (no ghost left): triangles() would copy it
+  // whole, adjacency included, to hand out the same triangles in the same order.
+  for (const Tri& tri : t.raw_triangles())
+    if (!tri.is_ghost()) u.triangles.push_back(tri.v);
   if (state.options.narrate) {
     std::snprintf(buf, sizeof buf, "%d triangles outside the zone (beyond the outer loop, in holes and rings) removed; %zu remain",
                   removed, u.triangles.size());
@@ -366,24 +400,84 @@ SmoothStage::SmoothStage(const PipelineState& state) {
   done_ = !state.unstructured.exists || state.options.smoothing_sweeps <= 0;
 }
 
+// The zone's points and triangles are all that smoothing and the assembly need: the advancing
+// front, the triangulation (with its adjacency, about 30 bytes a triangle) and the Delaunay front
+// are dropped on the first sweep, in stepping and batch mode alike, so both modes still reach the
+// same state (a checkpoint taken before holds them for seeking back). Dropped here rather than
+// when the recovery ends so that the state at the end of recovery can still be inspected whole.
+static void drop_triangulation(UnstructuredZone& u) {
+  u.front.reset();
+  u.delaunay_front.reset();
+  u.recovery.reset();
+  u.triangulation = Triangulation();
+  u.last_insert = InsertResult{};
+  std::vector<int>().swap(u.insert_order);  // swap: assigning {} would keep the capacity
+}
+
+// Two passes over the triangles (count, then fill) make the compressed rows with no vector per
+// node. A node's corners come in triangle order; its neighbours are the other vertices of its
+// triangles, sorted and without repeats.
+void SmoothStage::build_stars(const UnstructuredZone& u) {
+  const size_t first = u.boundary_points, rows = u.points.size() > first ? u.points.size() - first : 0;
+  corner_start_.assign(rows + 1, 0);
+  for (const auto& t : u.triangles)
+    for (int v : t)
+      if (size_t(v) >= first) ++corner_start_[size_t(v) - first + 1];
+  for (size_t r = 0; r < rows; ++r) corner_start_[r + 1] += corner_start_[r];
+  corners_.resize(size_t(corner_start_[rows]));
+  std::vector<std::uint8_t> slot(corners_.size());  // where the node is in each corner's triangle
+  {
+    std::vector<int> next(corner_start_.begin(), corner_start_.end() - 1);
+    for (const auto& t : u.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (size_t(t[size_t(k)]) >= first) {
+          const size_t c = size_t(next[size_t(t[size_t(k)]) - first]++);
+          corners_[c] = t;
+          slot[c] = std::uint8_t(k);
+        }
+  }
+  neighbour_start_.assign(rows + 1, 0);
+  neighbours_.clear();
+  neighbours_.reserve(corners_.size());  // an interior node's star is closed: one neighbour per triangle
+  // Round a closed star the vertex after i in each triangle (counter-clockwise) is every neighbour
+  // once, and so is the vertex before i: the first are sorted, the second only checked against
+  // them (a mark per node; half the sorting), unless one is missing (an open star), when both are
+  // sorted together.
+  std::vector<int> star, mark(u.points.size(), -1);
+  for (size_t r = 0; r < rows; ++r) {
+    const int i = int(first + r);
+    const int c0 = corner_start_[r], c1 = corner_start_[r + 1];
+    auto after = [&](int c) { return corners_[size_t(c)][(slot[size_t(c)] + 1u) % 3u]; };
+    auto before = [&](int c) { return corners_[size_t(c)][(slot[size_t(c)] + 2u) % 3u]; };
+    star.clear();
+    for (int c = c0; c < c1; ++c) star.push_back(after(c));
+    std::sort(star.begin(), star.end());
+    star.erase(std::unique(star.begin(), star.end()), star.end());
+    for (int v : star) mark[size_t(v)] = i;
+    bool closed = true;
+    for (int c = c0; c < c1; ++c) closed &= mark[size_t(before(c))] == i;
+    if (!closed) {
+      for (int c = c0; c < c1; ++c) star.push_back(before(c));
+      std::sort(star.begin(), star.end());
+      star.erase(std::unique(star.begin(), star.end()), star.end());
+    }
+    neighbours_.insert(neighbours_.end(), star.begin(), star.end());
+    neighbour_start_[r + 1] = int(neighbours_.size());
+  }
+}
+
+void SmoothStage::release_stars() {
+  std::vector<int>().swap(neighbour_start_);
+  std::vector<int>().swap(neighbours_);
+  std::vector<int>().swap(corner_start_);
+  std::vector<std::array<int, 3>>().swap(corners_);
+}
+
 void SmoothStage::step(PipelineState& state) {
   UnstructuredZone& u = state.unstructured;
-  const size_t n = u.points.size();
-  if (neighbours_.empty()) {
-    neighbours_.assign(n, {});
-    incident_.assign(n, {});
-    for (size_t t = 0; t < u.triangles.size(); ++t)
-      for (int k = 0; k < 3; ++k) {
-        int a = u.triangles[t][size_t(k)], b = u.triangles[t][size_t((k + 1) % 3)];
-        neighbours_[size_t(a)].push_back(b);
-        neighbours_[size_t(b)].push_back(a);
-        incident_[size_t(a)].push_back(int(t));
-      }
-    for (auto& v : neighbours_) {
-      std::sort(v.begin(), v.end());
-      v.erase(std::unique(v.begin(), v.end()), v.end());
-    }
-  }
+  const size_t n = u.points.size(), first = u.boundary_points;
+  if (u.sweeps_done == 0) drop_triangulation(u);
+  if (corner_start_.empty()) build_stars(u);
   // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
   // neighbours, unless that would turn one of its triangles over, or would make the smallest
   // angle round it both smaller than before and smaller than kAngleBound degrees.
@@ -391,16 +485,30 @@ void SmoothStage::step(PipelineState& state) {
   // degrees, where the sine grows with the angle): sin = 2 area / (product of the two longer edges).
   constexpr double kAngleBound = 15.0;
   const double sine_bound = std::sin(kAngleBound * M_PI / 180.0);
-  auto worst_sine_round = [&](size_t i) {
+  // A move is decided by whether the worst sine is below the bound and, only then, by its value
+  // (see the loop below). So a triangle whose sine is clearly above the bound is left out of the
+  // minimum, which spares the two divisions and the square root of most triangles: with
+  // sin = |cross| / sqrt(P), P = e0 e1 e2 / shortest, "sin >= bound (1 + 1e-9)" is
+  // "cross^2 shortest >= bound^2 (1 + 1e-9)^2 e0 e1 e2", and the few roundings of either side
+  // (relative 1e-15 while the squared edges lie in [1e-90, 1e90], where nothing that passes can
+  // underflow or overflow) cannot make the computed sine fall below the bound. Every other
+  // triangle takes the exact expression, so the result is bit for bit the full minimum whenever
+  // that is below the bound, and at least the bound otherwise.
+  const double clear_factor = sine_bound * sine_bound * (1 + 1e-9) * (1 + 1e-9);
+  auto worst_sine_round = [&](size_t r) {
     double worst = 1;
-    for (int t : incident_[i]) {
-      const auto& v = u.triangles[size_t(t)];
+    for (int k = corner_start_[r], end = corner_start_[r + 1]; k < end; ++k) {
+      const auto& v = corners_[size_t(k)];
       const Vec2 a = u.points[size_t(v[0])], b = u.points[size_t(v[1])], c = u.points[size_t(v[2])];
       if (orient2d(a, b, c) <= 0) return -1.0;  // inverted
       double e0 = dot2(b - c, b - c), e1 = dot2(c - a, c - a), e2 = dot2(a - b, a - b);
       double shortest = std::min({e0, e1, e2});
-      double longer_product = e0 * e1 * e2 / shortest;
-      worst = std::min(worst, std::abs(cross(b - a, c - a)) / std::sqrt(longer_product));
+      const double twice_area = std::abs(cross(b - a, c - a)), product = e0 * e1 * e2;
+      if (shortest >= 1e-90 && std::max({e0, e1, e2}) <= 1e90 &&
+          twice_area * twice_area * shortest >= clear_factor * product)
+        continue;  // clearly above the bound
+      double longer_product = product / shortest;
+      worst = std::min(worst, twice_area / std::sqrt(longer_product));
     }
     return worst;
   };
@@ -418,18 +526,27 @@ void SmoothStage::step(PipelineState& state) {
   if (narrate) before = zone_quality();
   size_t moved = 0, refused = 0;
   double max_move = 0;
-  for (size_t i = u.boundary_points; i < n; ++i) {
-    if (neighbours_[i].empty()) continue;
+  // The neighbours' points are the cache misses of a sweep (the points are in front order, the
+  // triangles' vertices in any): those of the node kAhead on are fetched while this one is done.
+  constexpr size_t kAhead = 4;
+  for (size_t i = first; i < n; ++i) {
+    const size_t r = i - first;
+    const int* nb = neighbours_.data() + neighbour_start_[r];
+    const int count = neighbour_start_[r + 1] - neighbour_start_[r];
+    if (r + kAhead < neighbour_start_.size() - 1)
+      for (int k = neighbour_start_[r + kAhead], end = neighbour_start_[r + kAhead + 1]; k < end; ++k)
+        __builtin_prefetch(&u.points[size_t(neighbours_[size_t(k)])]);
+    if (count == 0) continue;
     Vec2 mean{0, 0};
-    for (int j : neighbours_[i]) mean += u.points[size_t(j)];
-    mean /= double(neighbours_[i].size());
+    for (int k = 0; k < count; ++k) mean += u.points[size_t(nb[k])];
+    mean /= double(count);
     Vec2 old = u.points[i];
     u.points[i] = mean;
-    double new_worst = worst_sine_round(i);
+    double new_worst = worst_sine_round(r);
     bool refuse = new_worst < 0;
     if (!refuse && new_worst < sine_bound) {  // only then does the old worst angle matter
       u.points[i] = old;
-      double old_worst = worst_sine_round(i);
+      double old_worst = worst_sine_round(r);
       u.points[i] = mean;
       refuse = new_worst < old_worst;
     }
@@ -445,6 +562,7 @@ void SmoothStage::step(PipelineState& state) {
   // Stop early once nothing moves any more (relative to the domain's size).
   const double tolerance = 1e-9 * state.domain->bounds().diagonal();
   done_ = u.sweeps_done >= state.options.smoothing_sweeps || max_move <= tolerance;
+  if (done_) release_stars();
   progress_ = done_ ? 1.0 : double(u.sweeps_done) / double(state.options.smoothing_sweeps);
   if (narrate) {
     auto after = zone_quality();

@@ -6,7 +6,8 @@
 //  5. "recover"   boundary recovery by flips (one step: one flip or one segment found present),
 //                 then Lawson flips back to constrained Delaunay and removal of the triangles
 //                 outside the zone, inside holes and rings (one step each);
-//  6. "smooth"    Laplacian smoothing of the zone's interior nodes (one step: one sweep).
+//  6. "smooth"    Laplacian smoothing of the zone's interior nodes (one step: one sweep); its
+//                 first step drops the front and the triangulation, which nothing later needs.
 // The zone's boundary is the domain's outer loop, every hole without a ring, and the outer row of
 // every ring, whose nodes are shared with the ring. In pure structured mode (a ring reaching the
 // domain's outer loop) there is no unstructured zone and these stages take no step.
@@ -85,10 +86,18 @@ class SmoothStage final : public Stage {
   std::unique_ptr<Stage> clone() const override { return std::make_unique<SmoothStage>(*this); }
 
  private:
+  void build_stars(const UnstructuredZone& u);
+  void release_stars();
   bool done_ = false;
   double progress_ = 0;
-  std::vector<std::vector<int>> neighbours_;  // per point, built on the first sweep
-  std::vector<std::vector<int>> incident_;    // triangles per point
+  // The star of every interior node (points boundary_points.. of the zone), built on the first
+  // sweep, dropped after the last, as compressed rows: node i's neighbours (ascending, the order
+  // of the Laplacian sum) are neighbours_[neighbour_start_[r] .. neighbour_start_[r + 1]) and its
+  // triangles' vertices (copied, so a visit reads no triangle list) corners_[corner_start_[r] ..
+  // corner_start_[r + 1]), with r = i - boundary_points.
+  std::vector<int> neighbour_start_, neighbours_;
+  std::vector<int> corner_start_;
+  std::vector<std::array<int, 3>> corners_;
   std::string narration_;
 };
 
