@@ -73,20 +73,39 @@ double distance_to_boundary(const std::vector<std::vector<Vec2>>& loops, Vec2 p)
   return best;
 }
 
-// Every generated point inside, clear of the boundary by beta*h, and at least alpha*h(p) from
-// every point generated before it and every boundary point.
-void check_placement(const AdvancingFront& front, const FrontZone& zone, const DensityFunction& h) {
+// Runs the front to the end one step at a time and returns, for every generated point, the size
+// h_p it was judged by (FrontCandidate::h of the accepted candidate).
+std::vector<double> run_recording_sizes(AdvancingFront& front, const DensityFunction& h) {
+  std::vector<double> sizes;
+  while (!front.done()) {
+    front.step(h);
+    const FrontStepRecord& rec = front.last_step();
+    if (rec.accepted) {
+      REQUIRE(rec.new_point == front.boundary_point_count() + sizes.size());
+      sizes.push_back(rec.candidates.back().h);
+    }
+  }
+  return sizes;
+}
+
+// Every generated point inside, clear of the boundary by beta*h_p, at least alpha*h_p from every
+// point generated before it and every boundary point, and h_p never above h(p).
+void check_placement(const AdvancingFront& front, const FrontZone& zone, const DensityFunction& h,
+                     const std::vector<double>& sizes) {
   const auto& pts = front.points();
   const double alpha = front.params().alpha, beta = front.params().beta;
   std::size_t nb = front.boundary_point_count();
-  std::size_t bad_inside = 0, bad_clearance = 0, bad_spacing = 0;
+  REQUIRE(sizes.size() == pts.size() - nb);
+  std::size_t bad_inside = 0, bad_clearance = 0, bad_spacing = 0, bad_size = 0;
   for (std::size_t i = nb; i < pts.size(); ++i) {
-    double hp = h(pts[i]);
+    double hp = sizes[i - nb];
+    if (!(hp > 0) || hp > h(pts[i])) ++bad_size;
     if (!even_odd(zone.loops, pts[i])) ++bad_inside;
     if (distance_to_boundary(zone.loops, pts[i]) < beta * hp * (1 - 1e-12)) ++bad_clearance;
     for (std::size_t j = 0; j < i; ++j)
       if (dist(pts[i], pts[j]) < alpha * hp * (1 - 1e-12)) ++bad_spacing;
   }
+  CHECK(bad_size == 0);
   CHECK(bad_inside == 0);
   CHECK(bad_clearance == 0);
   CHECK(bad_spacing == 0);
@@ -122,12 +141,12 @@ TEST_CASE("unit square, constant h: inside, spaced, clear of the boundary, plaus
   FrontZone zone = unit_square(h);
   REQUIRE(zone.loops[0].size() == 40);
   AdvancingFront front(zone, h);
-  front.run(h);
+  std::vector<double> sizes = run_recording_sizes(front, h);
   REQUIRE(front.done());
   CHECK_FALSE(front.limit_reached());
   CHECK(front.front_size() == 0);
   CHECK(front.progress() == 1.0);
-  check_placement(front, zone, h);
+  check_placement(front, zone, h, sizes);
   CHECK(largest_gap(front, zone, h) < 1.0);
   // Boundary points first, bitwise the input.
   REQUIRE(front.boundary_point_count() == 40);
@@ -181,7 +200,7 @@ TEST_CASE("rejections carry their reason", "[front]") {
   DensityFunction h = constant_h(0.1);
   SECTION("outside, then closed by the front neighbour: a square smaller than h") {
     // All four sides have length 0.05 exactly: the tie goes to the bottom side (id 0). The size
-    // is bounded to 1.5 * 0.05, the apex (0.025, 0.065) is outside. The top corners 2 and 3 are
+    // is bounded to 1.3 * 0.05 (the gradation limit), the apex (0.025, 0.0563) is outside. The top corners 2 and 3 are
     // both within alpha*h of it and front neighbours of the edge's ends; the tie goes to point 2:
     // the triangle (0, 1, 2) closes the edge, (2, 1) meets (1, 2) and both leave, (0, 2) joins.
     FrontZone zone{{{{0, 0}, {0.05, 0}, {0.05, 0.05}, {0, 0.05}}}};
@@ -189,10 +208,10 @@ TEST_CASE("rejections carry their reason", "[front]") {
     front.step(h);
     const FrontStepRecord& rec = front.last_step();
     CHECK(rec.edge.id == 0);
-    CHECK(rec.size == Approx(0.075));
+    CHECK(rec.size == Approx(0.065));
     REQUIRE(rec.candidates.size() == 1);
     CHECK(rec.candidates[0].outcome == CandidateOutcome::Outside);
-    CHECK(rec.candidates[0].position.y == Approx(std::sqrt(3.0) / 2 * 0.075));
+    CHECK(rec.candidates[0].position.y == Approx(std::sqrt(3.0) / 2 * 0.065));
     CHECK_FALSE(rec.accepted);
     CHECK(rec.closing_point == 2);
     CHECK(rec.cancelled_edges == 1);
@@ -244,11 +263,11 @@ TEST_CASE("square with a circular hole: no point in the hole", "[front]") {
   const double r = 0.25;
   zone.loops.push_back(circle_cw(c, r, 32));
   AdvancingFront front(zone, h);
-  front.run(h);
+  std::vector<double> sizes = run_recording_sizes(front, h);
   REQUIRE(front.done());
   CHECK_FALSE(front.limit_reached());
   CHECK(front.generated_count() > 100);
-  check_placement(front, zone, h);
+  check_placement(front, zone, h, sizes);
   CHECK(largest_gap(front, zone, h) < 1.0);
   const double inscribed = r * std::cos(M_PI / 32);
   std::size_t in_hole = 0;
@@ -266,9 +285,9 @@ TEST_CASE("graded density: more points where h is small", "[front]") {
   h.terms = {t};
   FrontZone zone = unit_square(h);
   AdvancingFront front(zone, h);
-  front.run(h);
+  std::vector<double> sizes = run_recording_sizes(front, h);
   REQUIRE(front.done());
-  check_placement(front, zone, h);
+  check_placement(front, zone, h, sizes);
   CHECK(largest_gap(front, zone, h) < 1.0);
   std::size_t near_corner = 0, far_corner = 0;
   for (std::size_t i = front.boundary_point_count(); i < front.points().size(); ++i) {
@@ -295,9 +314,9 @@ TEST_CASE("concave L-shaped zone: no point outside", "[front]") {
   DensityFunction h = constant_h(0.07);
   FrontZone zone{{sample_polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, h)}};
   AdvancingFront front(zone, h);
-  front.run(h);
+  std::vector<double> sizes = run_recording_sizes(front, h);
   REQUIRE(front.done());
-  check_placement(front, zone, h);
+  check_placement(front, zone, h, sizes);
   CHECK(largest_gap(front, zone, h) < 1.0);
   std::size_t in_notch = 0;
   for (std::size_t i = front.boundary_point_count(); i < front.points().size(); ++i) {

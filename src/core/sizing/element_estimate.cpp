@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace hymesh {
@@ -24,6 +25,38 @@ double lipschitz_constant(const DensityFunction& f) {
   return g;
 }
 
+// The advancing front grows its triangles by at most 30 % a row, a row being sqrt(3)/2 of a
+// side high (the gradation limit of advancing_front.hpp, step 2): away from the boundary, where
+// the front starts, h rises at most 0.3/0.866 per unit distance. A term whose sources are on the
+// boundary (loops, or points such as a leading edge) and that grows faster is estimated at that
+// rate, or the estimate would fall short by up to 3x. A term about interior points is left as
+// it is: the front shrinks towards those at h's own rate.
+constexpr double kFrontGrowthLimit = 0.3 / 0.86602540378443864676;
+
+double distance_to_polygons(const std::vector<std::vector<Vec2>>& polygons, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& poly : polygons)
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], ab = b - a;
+      double len2 = dot2(ab, ab);
+      double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, dist(p, a + t * ab));
+    }
+  return best;
+}
+
+DensityFunction as_graded_by_front(const DensityFunction& f, const std::vector<std::vector<Vec2>>& polygons,
+                                   double tolerance) {
+  DensityFunction g = f;
+  for (DensityTerm& t : g.terms) {
+    if (t.kind != DensityTerm::Kind::Distance) continue;
+    bool on_boundary = true;
+    for (Vec2 p : t.points) on_boundary = on_boundary && distance_to_polygons(polygons, p) <= tolerance;
+    if (on_boundary) t.growth = std::min(t.growth, kFrontGrowthLimit);
+  }
+  return g;
+}
+
 }  // namespace
 
 ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) {
@@ -39,7 +72,8 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
   const BBox box = d.bounds();
   const double width = box.hi.x - box.lo.x, height = box.hi.y - box.lo.y;
   if (!(width > 0) || !(height > 0)) return est;
-  const double lipschitz = lipschitz_constant(d.density);
+  const DensityFunction density = as_graded_by_front(d.density, polygons, 1e-3 * box.diagonal());
+  const double lipschitz = lipschitz_constant(density);
   // About 32 cells along the longer side, fitted to the box exactly.
   const int base = 32;
   const int nx = std::max(1, int(std::lround(base * std::min(1.0, width / height))));
@@ -50,7 +84,7 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       Vec2 c{box.lo.x + (i + 0.5) * cw, box.lo.y + (j + 0.5) * ch};
-      level.push_back({c, 0.5 * cw, 0.5 * ch, d.density(c)});
+      level.push_back({c, 0.5 * cw, 0.5 * ch, density(c)});
     }
   est.evaluations = level.size();
   const double per_area = 4.0 / std::sqrt(3.0);
@@ -78,7 +112,7 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
       for (int k = 0; k < 4; ++k) {
         double hw = 0.5 * c->half_w, hh = 0.5 * c->half_h;
         Vec2 p{c->center.x + (k & 1 ? hw : -hw), c->center.y + (k & 2 ? hh : -hh)};
-        next.push_back({p, hw, hh, d.density(p)});
+        next.push_back({p, hw, hh, density(p)});
       }
     est.evaluations += next.size();
     level.swap(next);

@@ -6,7 +6,8 @@
 // figure for hybrid meshes. The integral is a midpoint sum over a quadtree on the domain's
 // bounding box: a cell is split while h could change by more than a quarter of its value across
 // it (h is Lipschitz with constant max |growth| over the density terms), so the small cells sit
-// where h is small. Inside tests use the polygons of the outer loop and the holes (interior loops
+// where h is small. A term's growth is capped at the advancing front's gradation limit (about
+// 0.35 per unit distance), as the front meshes it. Inside tests use the polygons of the outer loop and the holes (interior loops
 // do not cut the domain).
 #pragma once
 #include "domain/domain.hpp"

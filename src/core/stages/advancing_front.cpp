@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kHalfSqrt3 = 0.86602540378443864676;
 constexpr double kMinSizeOverLength = 0.55;
-constexpr double kMaxSizeOverLength = 1.5;
+constexpr double kMaxSizeOverLength = 1.3;  // the gradation limit of step 2
 constexpr double kHeightFactors[] = {1.0, 0.8, 0.6};
 
 double checked_h(const DensityFunction& h, Vec2 p) {
@@ -221,7 +221,8 @@ void AdvancingFront::step(const DensityFunction& h) {
     // Step 3: the candidates, best first.
     for (double factor : kHeightFactors) {
       Vec2 p = rec.midpoint + (kHalfSqrt3 * s * factor) * normal;
-      double hp = (factor == 1.0 && s == s_mid) ? h_apex : checked_h(h, p);
+      // Step 3: judged by the local size h_p = min(h(p), s).
+      double hp = std::min(s, (factor == 1.0 && s == s_mid) ? h_apex : checked_h(h, p));
       FrontCandidate c = judge(p, hp);
       c.height_factor = factor;
       ++outcome_counts_[std::size_t(c.outcome)];

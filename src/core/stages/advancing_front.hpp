@@ -9,12 +9,19 @@
 //     new edges in creation order), so the result is deterministic.
 //  2. Take the highest-priority edge (a, b) of length L. The ideal point p lies on its
 //     perpendicular bisector, on the left, at height sqrt(3)/2 * s: the apex of an equilateral
-//     triangle of side s = clamp(h(midpoint), 0.55 L, 1.5 L). h is evaluated once more at that
-//     apex and s = clamp(min(s, h(apex)), 0.55 L, 1.5 L), so the size follows a falling h smoothly.
-//  3. Candidates are tried at heights scaled by 1, 0.8, 0.6. A candidate p is rejected when it is
-//     outside the zone (even-odd test over all loops), closer than beta*h(p) to a boundary segment,
-//     or closer than alpha*h(p) to an existing point (boundary points included). The spatial grid
-//     answers the three questions without scanning. Every rejection is recorded with its reason.
+//     triangle of side s = clamp(h(midpoint), 0.55 L, 1.3 L). h is evaluated once more at that
+//     apex and s = clamp(min(s, h(apex)), 0.55 L, 1.3 L), so the size follows a falling h smoothly.
+//     The upper bound 1.3 L is a gradation limit: where the boundary is sampled finer than h (a
+//     ring's outer row at the leading edge, a density that grows fast), the triangles grow by at
+//     most 30 % a row, about h' <= 0.35, instead of jumping to h; a faster jump leaves slivers
+//     where the rows meet (the paper's Lo front has no such limit; this is our departure).
+//  3. Candidates are tried at heights scaled by 1, 0.8, 0.6. A candidate p is judged with the
+//     local size h_p = min(h(p), s), the size the front is actually building there: it is
+//     rejected when it is outside the zone (even-odd test over all loops), closer than beta*h_p to
+//     a boundary segment, or closer than alpha*h_p to an existing point (boundary points
+//     included). Judging with h(p) alone would reject every apex of a row built finer than h.
+//     The spatial grid answers the three questions without scanning. Every rejection is
+//     recorded with its reason and h_p (FrontCandidate::h).
 //  4. The first accepted candidate joins the point set and the grid, and the edge (a, b) is
 //     replaced in the front by (a, p) and (p, b).
 //  5. When the ideal point (height 1) is rejected, an existing point q within alpha*h of it that
@@ -74,7 +81,7 @@ struct FrontEdge {
 
 struct FrontCandidate {
   Vec2 position{0, 0};
-  double h = 0;              // h(position)
+  double h = 0;              // h_p = min(h(position), s): the size it is judged by
   double height_factor = 1;  // 1, 0.8, 0.6
   CandidateOutcome outcome = CandidateOutcome::Accepted;
   std::int64_t blocker = -1;  // the point or boundary segment that rejected it

@@ -386,10 +386,11 @@ void SmoothStage::step(PipelineState& state) {
   }
   // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
   // neighbours, unless that would turn one of its triangles over, or would make the smallest
-  // angle round it both smaller than before and smaller than kAngleBound degrees.
+  // angle round it both smaller than before and smaller than kAngleBound degrees (30: the
+  // quality target, so smoothing never takes a triangle below it that was above it).
   // Angles are compared through their sines (the smallest angle of a triangle is at most 60
   // degrees, where the sine grows with the angle): sin = 2 area / (product of the two longer edges).
-  constexpr double kAngleBound = 15.0;
+  constexpr double kAngleBound = 30.0;
   const double sine_bound = std::sin(kAngleBound * M_PI / 180.0);
   auto worst_sine_round = [&](size_t i) {
     double worst = 1;
