@@ -13,7 +13,8 @@ namespace {
 
 constexpr double kHalfSqrt3 = 0.86602540378443864676;
 constexpr double kMinSizeOverLength = 0.55;
-constexpr double kMaxSizeOverLength = 1.3;  // the gradation limit of step 2
+constexpr double kMaxSizeOverLength = 1.5;
+constexpr double kGrowthPerRow = 1.3;  // the gradation limit of step 2
 constexpr double kHeightFactors[] = {1.0, 0.8, 0.6};
 
 double checked_h(const DensityFunction& h, Vec2 p) {
@@ -90,6 +91,12 @@ AdvancingFront::AdvancingFront(const FrontZone& zone, const DensityFunction& h, 
   grid_ = SpatialGrid(box, cell);
   for (const std::vector<Vec2>& loop : zone.loops)
     for (Vec2 p : loop) grid_.add_point(p);
+  // The size a boundary point carries into the front: the mean of its two boundary edges.
+  for (const std::vector<Vec2>& loop : zone.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      Vec2 prev = loop[(i + loop.size() - 1) % loop.size()], next = loop[(i + 1) % loop.size()];
+      sizes_.push_back(float(0.5 * (dist(prev, loop[i]) + dist(loop[i], next))));
+    }
   grid_.set_boundary(std::move(boundary));
 
   // Step 1: the initial front.
@@ -212,7 +219,8 @@ void AdvancingFront::step(const DensityFunction& h) {
   if (length > 0 && std::isfinite(length)) {
     const Vec2 normal = perp_left(b - a) / length;
     const double s_lo = kMinSizeOverLength * length, s_hi = kMaxSizeOverLength * length;
-    const double s_mid = std::clamp(checked_h(h, rec.midpoint), s_lo, s_hi);
+    const double s_grown = kGrowthPerRow * 0.5 * (double(sizes_[active.edge.a]) + double(sizes_[active.edge.b]));
+    const double s_mid = std::clamp(std::min(checked_h(h, rec.midpoint), s_grown), s_lo, s_hi);
     const Vec2 apex = rec.midpoint + (kHalfSqrt3 * s_mid) * normal;
     const double h_apex = checked_h(h, apex);
     const double s = std::clamp(std::min(s_mid, h_apex), s_lo, s_hi);
@@ -253,6 +261,7 @@ void AdvancingFront::step(const DensityFunction& h) {
       }
       // Step 4: the point joins the set; (a, b) becomes (a, p) and (p, b).
       std::uint32_t index = grid_.add_point(p);
+      sizes_.push_back(float(hp));
       rec.accepted = true;
       rec.new_point = index;
       push_edge(active.edge.a, index);

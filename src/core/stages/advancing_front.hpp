@@ -9,12 +9,15 @@
 //     new edges in creation order), so the result is deterministic.
 //  2. Take the highest-priority edge (a, b) of length L. The ideal point p lies on its
 //     perpendicular bisector, on the left, at height sqrt(3)/2 * s: the apex of an equilateral
-//     triangle of side s = clamp(h(midpoint), 0.55 L, 1.3 L). h is evaluated once more at that
-//     apex and s = clamp(min(s, h(apex)), 0.55 L, 1.3 L), so the size follows a falling h smoothly.
-//     The upper bound 1.3 L is a gradation limit: where the boundary is sampled finer than h (a
-//     ring's outer row at the leading edge, a density that grows fast), the triangles grow by at
-//     most 30 % a row, about h' <= 0.35, instead of jumping to h; a faster jump leaves slivers
-//     where the rows meet (the paper's Lo front has no such limit; this is our departure).
+//     triangle of side s = clamp(min(h(midpoint), 1.3 (σ_a + σ_b)/2), 0.55 L, 1.5 L). h is
+//     evaluated once more at that apex and s = clamp(min(s, h(apex)), 0.55 L, 1.5 L), so the size
+//     follows a falling h smoothly. σ is the size every point carries: for a boundary point the
+//     mean of its two boundary edges, for a generated point the h_p it was accepted with (step 3).
+//     The factor 1.3 is a gradation limit: where the boundary is sampled finer than h (a ring's
+//     outer row at the leading and trailing edges, a density that grows fast), the triangles grow
+//     by at most 30 % a row, along the front as well as away from it, instead of jumping to h,
+//     which left slivers where the fine rows met the coarse ones (the paper's front has no such
+//     limit; this is our departure).
 //  3. Candidates are tried at heights scaled by 1, 0.8, 0.6. A candidate p is judged with the
 //     local size h_p = min(h(p), s), the size the front is actually building there: it is
 //     rejected when it is outside the zone (even-odd test over all loops), closer than beta*h_p to
@@ -164,6 +167,7 @@ class AdvancingFront {
 
   FrontParams params_;
   SpatialGrid grid_;
+  std::vector<float> sizes_;  // per point: the size it was made with (step 2's gradation limit)
   std::vector<QueuedEdge> heap_;  // may hold edges that already left the front (see is_live)
   std::vector<std::int32_t> out_target_;  // per point
   std::vector<std::uint32_t> out_id_;     // per point: id of its front edge
