@@ -141,14 +141,23 @@ double DensityTerm::distance_to_sources_capped(Vec2 p, double cap) const {
   return d;
 }
 
-double DensityTerm::evaluate(Vec2 p) const {
+double DensityTerm::evaluate(Vec2 p) const { return evaluate_below(p, std::numeric_limits<double>::infinity()); }
+
+double DensityTerm::evaluate_below(Vec2 p, double below) const {
   if (kind == Kind::Constant) return h0;
   // Beyond distance (hmax - h0) / growth, h is hmax whatever the exact distance: the search stops
   // there (with a margin, so that the clamp below decides exactly as with the exact distance).
+  // Likewise beyond (below - h0) / growth, where h is at least `below` (a smaller term of the
+  // minimum decides): the point term of an airfoil's edges cuts the loop term's search short.
   double cap = std::numeric_limits<double>::infinity();
-  if (hmax > 0 && growth > 0 && std::isfinite(h0)) {
-    cap = std::max(0.0, (hmax - h0) / growth) * (1 + 1e-6) + 1e-9 * hmax / growth;
-    if (!std::isfinite(cap)) cap = std::numeric_limits<double>::infinity();
+  auto cap_at = [&](double h_level) {
+    double c = std::max(0.0, (h_level - h0) / growth) * (1 + 1e-6) + 1e-9 * h_level / growth;
+    if (std::isfinite(c)) cap = std::min(cap, c);
+  };
+  if (growth > 0 && std::isfinite(h0)) {
+    if (hmax > 0) cap_at(hmax);
+    // Only when hmax cannot bring the term under `below` by itself (hmax >= below).
+    if (std::isfinite(below) && below > 0 && (hmax <= 0 || hmax >= below)) cap_at(below);
   }
   double h = h0 + growth * distance_to_sources_capped(p, cap);
   if (hmin > 0) h = std::max(h, hmin);
@@ -157,7 +166,7 @@ double DensityTerm::evaluate(Vec2 p) const {
 }
 double DensityFunction::operator()(Vec2 p) const {
   double h = std::numeric_limits<double>::infinity();
-  for (const DensityTerm& t : terms) h = std::min(h, t.evaluate(p));
+  for (const DensityTerm& t : terms) h = std::min(h, t.evaluate_below(p, h));
   return h;
 }
 

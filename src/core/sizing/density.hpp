@@ -68,6 +68,10 @@ struct DensityTerm {
 
   double distance_to_sources(Vec2 p) const;
   double evaluate(Vec2 p) const;
+  // The term's h at p when it is below `below`; otherwise some value of at least `below` (the
+  // nearest-source search stops where the term could no longer go under it). evaluate(p) is
+  // evaluate_below(p, infinity).
+  double evaluate_below(Vec2 p, double below) const;
 
   // The tree over `segments` (internal; built on first use).
   LazySegmentTree segment_index;
