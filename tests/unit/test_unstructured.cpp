@@ -54,6 +54,10 @@ TEST_CASE("the hybrid mesh of every shipped domain is conforming and fills the d
     HybridMesh m = assemble_mesh(p.state());
     CHECK(check_mesh(m) == "");
     CHECK(m.triangles.size() > 100);
+    // The quality target of the unstructured zone, next to the rings too.
+    MeshStats stats = mesh_stats(m);
+    CHECK(stats.min_angle_deg >= 30.0);
+    CHECK(stats.mean_radius_ratio >= 0.95);
     double area = mesh_area(m), expected = sampled_area(p.state());
     CHECK(std::abs(area - expected) <= 1e-9 * expected);
     // Every boundary edge lies on a domain loop (none on a ring interface).
@@ -88,8 +92,8 @@ TEST_CASE("smoothing moves only interior nodes and keeps every triangle positive
   CHECK(moved > (before.size() - u.boundary_points) / 2);
   MeshStats s = mesh_stats(assemble_mesh(p.state()));
   CHECK(s.conforming);
-  CHECK(s.min_angle_deg > 10);
-  CHECK(s.mean_radius_ratio > 0.95);
+  CHECK(s.min_angle_deg >= 30);
+  CHECK(s.mean_radius_ratio > 0.97);
 }
 
 TEST_CASE("the unstructured stages step, seek and batch to identical states", "[unstructured][pipeline]") {

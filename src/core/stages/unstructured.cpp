@@ -6,6 +6,7 @@
 #include "geometry/predicates.hpp"
 #include "mesh/hilbert.hpp"
 #include "mesh/hybrid_mesh.hpp"
+#include "stages/star_optimisation.hpp"
 #include "stages/structured_zones.hpp"
 #include <algorithm>
 #include <cmath>
@@ -417,7 +418,7 @@ void SmoothStage::step(PipelineState& state) {
   const bool narrate = state.options.narrate;
   std::pair<double, double> before{0, 0};
   if (narrate) before = zone_quality();
-  size_t moved = 0, refused = 0;
+  size_t moved = 0, refused = 0, optimised = 0;
   double max_move = 0;
   for (size_t i = u.boundary_points; i < n; ++i) {
     if (neighbours_[i].empty()) continue;
@@ -428,19 +429,22 @@ void SmoothStage::step(PipelineState& state) {
     u.points[i] = mean;
     double new_worst = worst_sine_round(i);
     bool refuse = new_worst < 0;
-    if (!refuse && new_worst < sine_bound) {  // only then does the old worst angle matter
+    double old_worst = 1;
+    if (new_worst < sine_bound) {  // only then does the old worst angle matter
       u.points[i] = old;
-      double old_worst = worst_sine_round(i);
+      old_worst = worst_sine_round(i);
       u.points[i] = mean;
-      refuse = new_worst < old_worst;
+      refuse = refuse || new_worst < old_worst;
     }
     if (refuse) {
       u.points[i] = old;
       ++refused;
-      continue;
+    } else {
+      ++moved;
     }
-    ++moved;
-    max_move = std::max(max_move, dist(old, mean));
+    // Still below the bound: the max-min angle search of star_optimisation.hpp for this node.
+    if ((refuse ? old_worst : new_worst) < sine_bound && improve_star(u.points, u.triangles, incident_[i], i)) ++optimised;
+    max_move = std::max(max_move, dist(old, u.points[i]));
   }
   ++u.sweeps_done;
   // Stop early once nothing moves any more (relative to the domain's size).
@@ -449,13 +453,13 @@ void SmoothStage::step(PipelineState& state) {
   progress_ = done_ ? 1.0 : double(u.sweeps_done) / double(state.options.smoothing_sweeps);
   if (narrate) {
     auto after = zone_quality();
-    char buf[360];
+    char buf[480];
     std::snprintf(buf, sizeof buf,
                   "sweep %d of %d: %zu interior nodes moved to the mean of their neighbours (largest move %.3g), %zu kept "
-                  "(the move would invert a triangle or make an angle worse below %.0f deg); min angle %.2f -> %.2f deg, "
-                  "mean radius ratio %.4f -> %.4f",
-                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused, kAngleBound, before.first,
-                  after.first, before.second, after.second);
+                  "(the move would invert a triangle or make an angle worse below %.0f deg), %zu still below it moved by "
+                  "max-min angle search; min angle %.2f -> %.2f deg, mean radius ratio %.4f -> %.4f",
+                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused, kAngleBound, optimised,
+                  before.first, after.first, before.second, after.second);
     narration_ = buf;
   }
 }
