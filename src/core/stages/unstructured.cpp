@@ -6,6 +6,7 @@
 #include "geometry/predicates.hpp"
 #include "mesh/hilbert.hpp"
 #include "mesh/hybrid_mesh.hpp"
+#include "stages/star_optimisation.hpp"
 #include "stages/structured_zones.hpp"
 #include <algorithm>
 #include <cmath>
@@ -480,10 +481,11 @@ void SmoothStage::step(PipelineState& state) {
   if (corner_start_.empty()) build_stars(u);
   // One Gauss-Seidel sweep in point order: each interior node moves to the mean of its
   // neighbours, unless that would turn one of its triangles over, or would make the smallest
-  // angle round it both smaller than before and smaller than kAngleBound degrees.
+  // angle round it both smaller than before and smaller than kAngleBound degrees (30: the
+  // quality target, so smoothing never takes a triangle below it that was above it).
   // Angles are compared through their sines (the smallest angle of a triangle is at most 60
   // degrees, where the sine grows with the angle): sin = 2 area / (product of the two longer edges).
-  constexpr double kAngleBound = 15.0;
+  constexpr double kAngleBound = 30.0;
   const double sine_bound = std::sin(kAngleBound * M_PI / 180.0);
   // A move is decided by whether the worst sine is below the bound and, only then, by its value
   // (see the loop below). So a triangle whose sine is clearly above the bound is left out of the
@@ -524,7 +526,7 @@ void SmoothStage::step(PipelineState& state) {
   const bool narrate = state.options.narrate;
   std::pair<double, double> before{0, 0};
   if (narrate) before = zone_quality();
-  size_t moved = 0, refused = 0;
+  size_t moved = 0, refused = 0, optimised = 0;
   double max_move = 0;
   // The neighbours' points are the cache misses of a sweep (the points are in front order, the
   // triangles' vertices in any): those of the node kAhead on are fetched while this one is done.
@@ -544,19 +546,22 @@ void SmoothStage::step(PipelineState& state) {
     u.points[i] = mean;
     double new_worst = worst_sine_round(r);
     bool refuse = new_worst < 0;
-    if (!refuse && new_worst < sine_bound) {  // only then does the old worst angle matter
+    double old_worst = 1;
+    if (new_worst < sine_bound) {  // only then does the old worst angle matter
       u.points[i] = old;
-      double old_worst = worst_sine_round(r);
+      old_worst = worst_sine_round(r);
       u.points[i] = mean;
-      refuse = new_worst < old_worst;
+      refuse = refuse || new_worst < old_worst;
     }
     if (refuse) {
       u.points[i] = old;
       ++refused;
-      continue;
+    } else {
+      ++moved;
     }
-    ++moved;
-    max_move = std::max(max_move, dist(old, mean));
+    // Still below the bound: the max-min angle search of star_optimisation.hpp for this node.
+    if ((refuse ? old_worst : new_worst) < sine_bound && improve_star(u.points, std::span<const std::array<int, 3>>(corners_.data() + corner_start_[r], size_t(corner_start_[r + 1] - corner_start_[r])), i)) ++optimised;
+    max_move = std::max(max_move, dist(old, u.points[i]));
   }
   ++u.sweeps_done;
   // Stop early once nothing moves any more (relative to the domain's size).
@@ -566,13 +571,13 @@ void SmoothStage::step(PipelineState& state) {
   progress_ = done_ ? 1.0 : double(u.sweeps_done) / double(state.options.smoothing_sweeps);
   if (narrate) {
     auto after = zone_quality();
-    char buf[360];
+    char buf[480];
     std::snprintf(buf, sizeof buf,
                   "sweep %d of %d: %zu interior nodes moved to the mean of their neighbours (largest move %.3g), %zu kept "
-                  "(the move would invert a triangle or make an angle worse below %.0f deg); min angle %.2f -> %.2f deg, "
-                  "mean radius ratio %.4f -> %.4f",
-                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused, kAngleBound, before.first,
-                  after.first, before.second, after.second);
+                  "(the move would invert a triangle or make an angle worse below %.0f deg), %zu still below it moved by "
+                  "max-min angle search; min angle %.2f -> %.2f deg, mean radius ratio %.4f -> %.4f",
+                  u.sweeps_done, state.options.smoothing_sweeps, moved, max_move, refused, kAngleBound, optimised,
+                  before.first, after.first, before.second, after.second);
     narration_ = buf;
   }
 }
