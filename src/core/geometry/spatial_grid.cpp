@@ -13,10 +13,7 @@ namespace hymesh {
 namespace {
 
 double point_segment_distance_squared(Vec2 p, Vec2 a, Vec2 b) {
-  Vec2 ab = b - a;
-  double len2 = dot2(ab, ab);
-  double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  Vec2 d = p - (a + t * ab);
+  Vec2 d = segment_foot_vector(p, a, b);
   return dot2(d, d);
 }
 

@@ -18,6 +18,15 @@ inline double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 inline Vec2 perp_left(Vec2 a) { return {-a.y, a.x}; }  // a rotated by +90 degrees
 inline bool is_finite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y); }
 
+// The vector from the nearest point of segment ab to p (a degenerate segment is its point a).
+inline Vec2 segment_foot_vector(Vec2 p, Vec2 a, Vec2 b) {
+  Vec2 ab = b - a;
+  double len2 = dot2(ab, ab);
+  double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return p - (a + t * ab);
+}
+inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) { return norm(segment_foot_vector(p, a, b)); }
+
 struct BBox {
   Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Vec2 hi{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};

@@ -19,19 +19,6 @@ constexpr double kTieMargin = 1e-6;         // relative, on squared distances
 constexpr std::size_t kScanBelow = 16;      // fewer segments: a plain scan
 constexpr std::uint32_t kLeafSize = 4;
 
-// The vector from the nearest point of segment ab to p (the reference computation).
-Vec2 foot_vector(Vec2 p, Vec2 a, Vec2 b) {
-  Vec2 ab = b - a;
-  double len2 = dot2(ab, ab);
-  double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return p - (a + t * ab);
-}
-
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  Vec2 v = foot_vector(p, a, b);
-  return std::hypot(v.x, v.y);
-}
-
 double box_distance2(Vec2 p, Vec2 lo, Vec2 hi) {
   double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
   double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
@@ -104,14 +91,14 @@ double DensityTerm::distance_to_sources_capped(Vec2 p, double cap) const {
     if (node.left < 0) {
       for (std::uint32_t k = node.begin; k < node.end; ++k) {
         const std::uint32_t s = tree.order[k];
-        const Vec2 v = foot_vector(p, segments[s].first, segments[s].second);
+        const Vec2 v = segment_foot_vector(p, segments[s].first, segments[s].second);
         const double d2 = dot2(v, v);
         if (d2 > best2 * (1 + kTieMargin) || d2 > limit2) continue;
         if (d2 < best2) {
           best2 = d2;
           std::size_t kept = 0;  // drop the ties the new best leaves behind
           for (std::size_t i = 0; i < near_count; ++i) {
-            const Vec2 w = foot_vector(p, segments[near[i]].first, segments[near[i]].second);
+            const Vec2 w = segment_foot_vector(p, segments[near[i]].first, segments[near[i]].second);
             if (dot2(w, w) <= best2 * (1 + kTieMargin)) near[kept++] = near[i];
           }
           near_count = kept;

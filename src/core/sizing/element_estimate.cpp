@@ -36,12 +36,8 @@ constexpr double kFrontGrowthLimit = 0.3 / 0.86602540378443864676;
 double distance_to_polygons(const std::vector<std::vector<Vec2>>& polygons, Vec2 p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& poly : polygons)
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], ab = b - a;
-      double len2 = dot2(ab, ab);
-      double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-      best = std::min(best, dist(p, a + t * ab));
-    }
+    for (std::size_t i = 0; i < poly.size(); ++i)
+      best = std::min(best, point_segment_distance(p, poly[i], poly[(i + 1) % poly.size()]));
   return best;
 }
 

@@ -13,14 +13,6 @@ constexpr double kHalfSqrt3 = 0.86602540378443864676;
 constexpr int kCompassIterations = 24;
 constexpr double kInitialStep = 0.1;  // of the star's shortest edge
 
-// Sine of the smallest angle: 2 area / (product of the two longer edges).
-double smallest_sine(Vec2 a, Vec2 b, Vec2 c) {
-  if (orient2d(a, b, c) <= 0) return -1.0;
-  double e0 = dot2(b - c, b - c), e1 = dot2(c - a, c - a), e2 = dot2(a - b, a - b);
-  double longer_product = e0 * e1 * e2 / std::min({e0, e1, e2});
-  return std::abs(cross(b - a, c - a)) / std::sqrt(longer_product);
-}
-
 // The fan triangle t rotated so that `node` comes first: (node, b, c), counter-clockwise.
 std::array<int, 3> rotated(const std::array<int, 3>& t, int node) {
   if (t[1] == node) return {t[1], t[2], t[0]};
@@ -30,10 +22,17 @@ std::array<int, 3> rotated(const std::array<int, 3>& t, int node) {
 
 }  // namespace
 
+double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c) {
+  if (orient2d(a, b, c) <= 0) return -1.0;
+  double e0 = dot2(b - c, b - c), e1 = dot2(c - a, c - a), e2 = dot2(a - b, a - b);
+  double longer_product = e0 * e1 * e2 / std::min({e0, e1, e2});
+  return std::abs(cross(b - a, c - a)) / std::sqrt(longer_product);
+}
+
 double star_worst_sine(const std::vector<Vec2>& points, std::span<const std::array<int, 3>> fan) {
   double worst = 1;
   for (const auto& v : fan) {
-    double s = smallest_sine(points[std::size_t(v[0])], points[std::size_t(v[1])], points[std::size_t(v[2])]);
+    double s = smallest_angle_sine(points[std::size_t(v[0])], points[std::size_t(v[1])], points[std::size_t(v[2])]);
     if (s < 0) return -1.0;
     worst = std::min(worst, s);
   }

@@ -19,6 +19,10 @@
 
 namespace hymesh {
 
+// The sine of the smallest angle of triangle abc, 2 area / (product of the two longer edges), or
+// -1 when abc is not counter-clockwise. Smoothing's move test uses the same function.
+double smallest_angle_sine(Vec2 a, Vec2 b, Vec2 c);
+
 // The smallest sine of the smallest angle over the triangles `fan` (vertex indices into points),
 // or -1 when one of them is not counter-clockwise (inverted or flat).
 double star_worst_sine(const std::vector<Vec2>& points, std::span<const std::array<int, 3>> fan);

@@ -494,7 +494,8 @@ void SmoothStage::step(PipelineState& state) {
   // "cross^2 shortest >= bound^2 (1 + 1e-9)^2 e0 e1 e2", and the few roundings of either side
   // (relative 1e-15 while the squared edges lie in [1e-90, 1e90], where nothing that passes can
   // underflow or overflow) cannot make the computed sine fall below the bound. Every other
-  // triangle takes the exact expression, so the result is bit for bit the full minimum whenever
+  // triangle takes the exact expression, smallest_angle_sine (star_optimisation.hpp, shared with the
+  // max-min angle search), so the result is bit for bit the full minimum whenever
   // that is below the bound, and at least the bound otherwise.
   const double clear_factor = sine_bound * sine_bound * (1 + 1e-9) * (1 + 1e-9);
   auto worst_sine_round = [&](size_t r) {
@@ -509,8 +510,7 @@ void SmoothStage::step(PipelineState& state) {
       if (shortest >= 1e-90 && std::max({e0, e1, e2}) <= 1e90 &&
           twice_area * twice_area * shortest >= clear_factor * product)
         continue;  // clearly above the bound
-      double longer_product = product / shortest;
-      worst = std::min(worst, twice_area / std::sqrt(longer_product));
+      worst = std::min(worst, smallest_angle_sine(a, b, c));
     }
     return worst;
   };
