@@ -13,10 +13,8 @@ namespace hymesh::viewer {
 
 namespace {
 
-constexpr int kMinAngleBins = 12;  // 5 degrees each over [0, 60]
-constexpr int kJacobianBins = 10;  // 0.1 each over [0, 1]; folded quads (< 0) fall in the first
-
-double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+constexpr const char* kMinAngleTitle = "Triangle minimum angle (degrees)";
+constexpr const char* kJacobianTitle = "Quad scaled Jacobian";
 
 // p inside or on the polygon (any orientation), with a tolerance relative to its size.
 bool polygon_holds(const std::vector<Vec2>& poly, Vec2 p) {
@@ -31,13 +29,17 @@ bool polygon_holds(const std::vector<Vec2>& poly, Vec2 p) {
   return true;
 }
 
-}  // namespace
-
-int QualityHistogram::bin_of(double value) const {
-  const int n = int(counts.size());
-  const int b = int(std::floor((value - lo) / (hi - lo) * n));
-  return std::clamp(b, 0, n - 1);
+// The panel's histogram `name` of values, binned as the core's quality measure of that name.
+QualityHistogram quality_histogram(const char* name, const char* title, const std::vector<double>& values) {
+  const QualityMeasureInfo& q = *find_quality_measure(name);
+  QualityHistogram h;
+  static_cast<Histogram&>(h) = make_histogram(values, q.lo, q.hi, q.bins);
+  h.name = name;
+  h.title = title;
+  return h;
 }
+
+}  // namespace
 
 MeshInspector::MeshInspector() { clear(); }
 
@@ -46,9 +48,7 @@ void MeshInspector::clear() {
   quad_jacobian_.clear();
   tri_min_angle_.clear();
   tri_radius_ratio_.clear();
-  histograms_.assign(kHistogramCount, QualityHistogram{});
-  histograms_[0] = {"min-angle", "Triangle minimum angle (degrees)", 0, 60, std::vector<int>(kMinAngleBins, 0)};
-  histograms_[1] = {"jacobian", "Quad scaled Jacobian", 0, 1, std::vector<int>(kJacobianBins, 0)};
+  histograms_ = {quality_histogram("min-angle", kMinAngleTitle, {}), quality_histogram("jacobian", kJacobianTitle, {})};
   box_ = BBox{};
   grid_nx_ = grid_ny_ = 0;
   cell_start_.clear();
@@ -72,17 +72,8 @@ void MeshInspector::build(const PipelineState& state) {
     tri_min_angle_.push_back(tq.min_angle_deg);
     tri_radius_ratio_.push_back(tq.radius_ratio);
   }
-  auto fill = [](QualityHistogram& h, const std::vector<double>& values) {
-    for (double v : values) {
-      if (h.total == 0) h.min = h.max = v;
-      h.min = std::min(h.min, v);
-      h.max = std::max(h.max, v);
-      ++h.total;
-      ++h.counts[size_t(h.bin_of(v))];
-    }
-  };
-  fill(histograms_[0], tri_min_angle_);
-  fill(histograms_[1], quad_jacobian_);
+  histograms_ = {quality_histogram("min-angle", kMinAngleTitle, tri_min_angle_),
+                 quality_histogram("jacobian", kJacobianTitle, quad_jacobian_)};
   build_locator();
 }
 

@@ -21,14 +21,11 @@ struct ElementRef {
   bool operator==(const ElementRef&) const = default;
 };
 
-struct QualityHistogram {
+// A Quality-panel histogram: the core's binning (mesh/hybrid_mesh.hpp, the same bins as
+// `hymesh render --histogram`) with the panel's names.
+struct QualityHistogram : Histogram {
   std::string name;   // script name: "min-angle", "jacobian"
   std::string title;  // "Triangle minimum angle (degrees)"
-  double lo = 0, hi = 1;
-  std::vector<int> counts;  // equal-width bins over [lo, hi]; values outside go to the end bins
-  double min = 0, max = 0;  // of the values (valid when total > 0)
-  int total = 0;
-  int bin_of(double value) const;
 };
 
 class MeshInspector {

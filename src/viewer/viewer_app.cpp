@@ -1132,11 +1132,11 @@ void ViewerApp::draw_histogram(int which) {
     ImGui::TextDisabled(which == 0 ? "no triangles in the mesh yet" : "no quadrilaterals in the mesh yet");
     return;
   }
-  ImGui::TextDisabled("%d elements, min %.3g, max %.3g", h.total, h.min, h.max);
+  ImGui::TextDisabled("%zu elements, min %.3g, max %.3g", h.total, h.min, h.max);
   const int bins = int(h.counts.size());
   const float w = ImGui::GetContentRegionAvail().x, bar_h = 70.0f * ui_scale_;
   const float bar_w = w / float(bins);
-  const int peak = std::max(1, *std::max_element(h.counts.begin(), h.counts.end()));
+  const std::size_t peak = std::max<std::size_t>(1, *std::max_element(h.counts.begin(), h.counts.end()));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   std::optional<int> clicked;
@@ -1151,8 +1151,8 @@ void ViewerApp::draw_histogram(int which) {
     if (ImGui::InvisibleButton(("bin" + std::to_string(b)).c_str(), ImVec2(std::max(1.0f, bar_w - 1), bar_h))) clicked = b;
     bar_rects_[size_t(which)].push_back({a.x, a.y, bar_w - 1, bar_h});
     if (ImGui::IsItemHovered()) {
-      const double lo = h.lo + (h.hi - h.lo) * b / bins, hi = h.lo + (h.hi - h.lo) * (b + 1) / bins;
-      ImGui::SetTooltip("%s%.3g to %.3g: %d elements\nclick: highlight them", b == 0 ? "below " : "", b == 0 ? hi : lo, hi,
+      const double lo = h.edge(b), hi = h.edge(b + 1);
+      ImGui::SetTooltip("%s%.3g to %.3g: %zu elements\nclick: highlight them", b == 0 ? "below " : "", b == 0 ? hi : lo, hi,
                         h.counts[size_t(b)]);
     }
   }
