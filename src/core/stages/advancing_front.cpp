@@ -229,7 +229,7 @@ void AdvancingFront::step(const DensityFunction& h) {
     // Step 3: the candidates, best first.
     for (double factor : kHeightFactors) {
       Vec2 p = rec.midpoint + (kHalfSqrt3 * s * factor) * normal;
-      // Step 3: judged by the local size h_p = min(h(p), s).
+      // Judged by the local size h_p = min(h(p), s).
       double hp = std::min(s, (factor == 1.0 && s == s_mid) ? h_apex : checked_h(h, p));
       FrontCandidate c = judge(p, hp);
       c.height_factor = factor;

@@ -27,7 +27,7 @@
 //     recorded with its reason and h_p (FrontCandidate::h).
 //  4. The first accepted candidate joins the point set and the grid, and the edge (a, b) is
 //     replaced in the front by (a, p) and (p, b).
-//  5. When the ideal point (height 1) is rejected, an existing point q within alpha*h of it that
+//  5. When the ideal point (height 1) is rejected, an existing point q within alpha*h_p of it that
 //     is a front neighbour of a or b (front edge (q, a) or (b, q)) and lies left of (a, b) closes
 //     the triangle (a, b, q) instead: (a, b) becomes (a, q) and (q, b), and a new edge meets its
 //     reverse in the front and both leave it. This is what turns the zig-zag left by a row of
@@ -60,7 +60,7 @@ struct FrontZone {
 };
 
 struct FrontParams {
-  double alpha = 0.75;  // proximity: reject a candidate closer than alpha*h to an existing point
+  double alpha = 0.75;  // proximity: reject a candidate closer than alpha*h_p to an existing point
   double beta = 0.5;    // clearance: reject a candidate closer than beta*h to a boundary segment
   std::size_t max_points = 20'000'000;  // hard limit on points().size(), boundary included
   double cell_size = 0;  // spatial grid cell side; 0 chooses it from the estimated point count
