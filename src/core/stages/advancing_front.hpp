@@ -61,7 +61,7 @@ struct FrontZone {
 
 struct FrontParams {
   double alpha = 0.75;  // proximity: reject a candidate closer than alpha*h_p to an existing point
-  double beta = 0.5;    // clearance: reject a candidate closer than beta*h to a boundary segment
+  double beta = 0.5;    // clearance: reject a candidate closer than beta*h_p to a boundary segment
   std::size_t max_points = 20'000'000;  // hard limit on points().size(), boundary included
   double cell_size = 0;  // spatial grid cell side; 0 chooses it from the estimated point count
 };
