@@ -103,7 +103,7 @@ struct FrontStepRecord {
   std::uint32_t new_point = 0;  // index of the accepted point
   std::int64_t closing_point = -1;  // step 5: the existing point q that closed the edge, or -1
   std::uint32_t cancelled_edges = 0;  // step 5: front edges that met their reverse (0..2)
-  // The proximity circle of the last candidate tried: centre and alpha*h.
+  // The proximity circle of the last candidate tried: centre and alpha*h_p.
   Vec2 circle_centre{0, 0};
   double circle_radius = 0;
 };
