@@ -38,12 +38,13 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(Catch2 REQUIRED)
+find_package(fmt REQUIRED)  # Debian libfmt-dev: narration and messages
 
 # ---- core: geometry, domain, sizing, stages, mesh, io, scene (no GL) ----
 file(GLOB_RECURSE HYMESH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES})
 target_include_directories(hymesh_core PUBLIC src/core src)
-target_link_libraries(hymesh_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(hymesh_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})
 target_compile_definitions(hymesh_core PUBLIC HYMESH_VERSION="${PROJECT_VERSION}")
 # Exact predicates rely on IEEE double arithmetic without fused or extended intermediates.

@@ -7,6 +7,7 @@
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/structured_zones.hpp"
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -63,7 +64,7 @@ int cmd_mesh(const std::vector<std::string>& argv) {
   write_mesh_file(m, *out);
   if (auto st = args.value("--stats")) {
     nlohmann::json zones = nlohmann::json::array();
-    for (const RingZone& r : p.state().rings) {
+    for (const RingZone& r : p.state().get<StructuredState>().rings) {
       const GridQuality& q = r.quality;
       zones.push_back({{"name", "ring" + std::to_string(r.zone)},
                        {"quads", r.grid.cell_count()},

@@ -916,7 +916,7 @@ void ViewerApp::draw_timeline_bar() {
     const StageInfo& s = info[size_t(i)];
     const ImVec2 a(origin.x + float(i) * (seg_w + gap), origin.y), b(a.x + seg_w, a.y + h);
     double frac = s.finished ? 1.0 : 0.0;
-    if (i == current && pipeline_->current_stage()) frac = std::clamp(pipeline_->current_stage()->progress(), 0.0, 1.0);
+    if (i == current && pipeline_->current_stage()) frac = std::clamp(pipeline_->current_progress(), 0.0, 1.0);
     dl->AddRectFilled(a, b, IM_COL32(45, 48, 56, 255), 4.0f);
     if (frac > 0) dl->AddRectFilled(a, ImVec2(a.x + float(frac) * seg_w, b.y), i == current ? current_fill : done_fill, 4.0f);
     if (i == current) dl->AddRect(a, b, accent, 4.0f, 0, 2.0f);
@@ -999,7 +999,7 @@ void ViewerApp::draw_bottom_panel() {
     const Stage* s = pipeline_->current_stage();
     ImGui::Text("Step %llu   stage %d/%zu  %s  %.0f%%%s", static_cast<unsigned long long>(step),
                 pipeline_->current_stage_index() + 1, pipeline_->stages().size(), std::string(s->title()).c_str(),
-                100.0 * s->progress(), playing_ ? "   playing" : "");
+                100.0 * pipeline_->current_progress(), playing_ ? "   playing" : "");
   }
 
   // Narration, newest first; a click seeks there.

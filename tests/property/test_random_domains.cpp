@@ -14,6 +14,7 @@
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/sample_boundary.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,7 @@ std::uint64_t env_number(const char* name, std::uint64_t dflt) {
 double sampled_area(const PipelineState& s) {
   double a = 0;
   for (size_t l = 0; l < s.domain->loops.size(); ++l)
-    if (s.domain->loops[l].kind != LoopKind::Interior) a += polygon_signed_area(s.samples[l].points);
+    if (s.domain->loops[l].kind != LoopKind::Interior) a += polygon_signed_area(s.get<SampleState>().loops[l].points);
   return a;
 }
 

@@ -35,8 +35,11 @@ TEST_CASE("leading edge of NACA0012 with labels, and the profile half sampled", 
   labels.labels = true;
   snapshot::check_snapshot("naca0012-leading-edge-labels", p.draw(labels), 640, 480, light_palette(),
                            box(-0.01, -0.02, 0.03, 0.02));
-  p.seek(110);
-  snapshot::check_snapshot("naca0012-sampling-midway", p.draw(), 640, 480, dark_palette(), box(-0.1, -0.4, 1.1, 0.4));
+  // Stepping mode: the last step's events highlight the point just placed (batch mode records none).
+  // Step 111: the set-up step, then 110 points.
+  Pipeline stepping(shipped("naca0012"));
+  stepping.seek(111);
+  snapshot::check_snapshot("naca0012-sampling-midway", stepping.draw(), 640, 480, dark_palette(), box(-0.1, -0.4, 1.1, 0.4));
 }
 
 TEST_CASE("structured ring being mapped and finished", "[snapshot][structured]") {

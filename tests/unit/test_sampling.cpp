@@ -3,6 +3,7 @@
 #include "io/domain_json.hpp"
 #include "stages/pipeline.hpp"
 #include "stages/sample_boundary.hpp"
+#include "stages/sample_boundary.hpp"
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -50,7 +51,7 @@ static std::shared_ptr<const Domain> shipped(const std::string& name) {
 TEST_CASE("sampling stage keeps curve ends once and closes every loop", "[sampling]") {
   Pipeline p(shipped("square-hole"));
   p.run_to_stage_end("sample");
-  const auto& s = p.state().samples;
+  const auto& s = p.state().get<SampleState>().loops;
   REQUIRE(s.size() == 2);
   const LoopSamples& sq = s[0];
   int corners = 0;
@@ -68,7 +69,7 @@ TEST_CASE("sampling stage keeps curve ends once and closes every loop", "[sampli
 TEST_CASE("airfoil sampling is denser at the leading and trailing edges", "[sampling]") {
   Pipeline p(shipped("naca0012"));
   p.run_to_end();
-  const LoopSamples& af = p.state().samples[1];
+  const LoopSamples& af = p.state().get<SampleState>().loops[1];
   REQUIRE(af.points.size() > 100);
   double near_le = 1e9, mid = 0;
   for (size_t i = 0; i < af.points.size(); ++i) {
@@ -146,7 +147,7 @@ TEST_CASE("a loop whose last curve has no point of its own places no point twice
   auto d = std::make_shared<Domain>(parse_domain(doc, "tiny-hole.json", "."));
   Pipeline p(d, PipelineOptions{false});
   p.run_to_stage_end("sample");
-  const LoopSamples& hole = p.state().samples[1];
+  const LoopSamples& hole = p.state().get<SampleState>().loops[1];
   CHECK(hole.points.size() == 4);
   CHECK(hole.edge_curve == std::vector<int>{0, 1, 2, 3});
   p.run_to_end();

@@ -5,6 +5,8 @@
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
 #include <catch2/catch.hpp>
 
 using namespace hymesh;
@@ -40,9 +42,10 @@ TEST_CASE("pure structured NACA0012: quads only, valid, inner row is the sampled
   p.run_to_end();
   REQUIRE_FALSE(p.failed());
   const PipelineState& s = p.state();
-  REQUIRE(s.rings.size() == 1);
-  const RingZone& ring = s.rings[0];
-  const LoopSamples& profile = s.samples[1];
+  const auto& rings = s.get<StructuredState>().rings;
+  REQUIRE(rings.size() == 1);
+  const RingZone& ring = rings[0];
+  const LoopSamples& profile = s.get<SampleState>().loops[1];
   REQUIRE(ring.grid.ni == int(profile.points.size()));
   for (int i = 0; i < ring.grid.ni; ++i) CHECK(ring.grid.node(i, 0) == profile.points[size_t(i)]);  // bitwise
   CHECK(ring.folded.empty());
@@ -61,7 +64,7 @@ TEST_CASE("a first layer height is honoured within 1 percent", "[structured]") {
   Pipeline p(d, PipelineOptions{false});
   p.run_to_end();
   REQUIRE_FALSE(p.failed());
-  const StructuredGrid& g = p.state().rings[0].grid;
+  const StructuredGrid& g = p.state().get<StructuredState>().rings[0].grid;
   double h1 = d->zones[0].first_height;
   for (int i = 0; i < g.ni; i += 7) CHECK(dist(g.node(i, 0), g.node(i, 1)) == Approx(h1).epsilon(0.01));
   HybridMesh m = assemble_mesh(p.state());
@@ -77,7 +80,7 @@ TEST_CASE("concentric circles: nodes on circles between the two loops", "[struct
   Pipeline p(d, PipelineOptions{false});
   p.run_to_end();
   REQUIRE_FALSE(p.failed());
-  const StructuredGrid& g = p.state().rings[0].grid;
+  const StructuredGrid& g = p.state().get<StructuredState>().rings[0].grid;
   for (int j = 0; j <= g.nk; ++j)
     for (int i = 0; i < g.ni; ++i) CHECK(norm(g.node(i, j)) == Approx(1.0 + j / 5.0).epsilon(1e-4));
   CHECK(check_mesh(assemble_mesh(p.state())) == "");
@@ -91,7 +94,7 @@ TEST_CASE("a folding zone is reported with its cells, not meshed", "[structured]
   REQUIRE(p.failed());
   CHECK(p.state().error.find("fold.json: zones[0]: the structured zone folds") != std::string::npos);
   CHECK(p.state().error.find("(i, j)") != std::string::npos);
-  CHECK_FALSE(p.state().rings[0].folded.empty());
+  CHECK_FALSE(p.state().get<StructuredState>().rings[0].folded.empty());
   // The folded zone can still be drawn, with the folded cells highlighted.
   Scene sc = p.draw();
   CHECK(std::any_of(sc.segments.begin(), sc.segments.end(), [](const SceneSegment& s) { return s.role == Role::Highlight; }));

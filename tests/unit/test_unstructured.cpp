@@ -7,6 +7,9 @@
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
+#include "stages/unstructured.hpp"
 #include <catch2/catch.hpp>
 
 using namespace hymesh;
@@ -20,7 +23,7 @@ static const char* kDomains[] = {"square-hole", "annulus", "naca0012", "naca0012
 static double sampled_area(const PipelineState& s) {
   double a = 0;
   for (size_t l = 0; l < s.domain->loops.size(); ++l)
-    if (s.domain->loops[l].kind != LoopKind::Interior) a += polygon_signed_area(s.samples[l].points);
+    if (s.domain->loops[l].kind != LoopKind::Interior) a += polygon_signed_area(s.get<SampleState>().loops[l].points);
   return a;
 }
 
@@ -31,16 +34,21 @@ TEST_CASE("before smoothing: valid, constrained Delaunay, every boundary segment
     Pipeline p(d, PipelineOptions{false});
     p.run_to_stage_end("recover");
     REQUIRE_FALSE(p.failed());
-    const UnstructuredZone& u = p.state().unstructured;
-    REQUIRE(u.exists);
-    CHECK(u.triangulation.check_topology() == "");
-    CHECK(u.triangulation.is_locally_delaunay(true));
-    for (const auto& [a, b] : u.segments) {
-      CHECK(u.triangulation.has_edge(a, b));
-      CHECK(u.triangulation.is_constrained(a, b));
+    const ZoneBoundary* zone = zone_boundary(p.state());
+    REQUIRE(zone);
+    REQUIRE(zone->exists);
+    const Triangulation& t = p.state().get<TriangulationState>().triangulation;
+    CHECK(t.check_topology() == "");
+    CHECK(t.is_locally_delaunay(true));
+    for (const auto& [a, b] : p.state().get<RecoveryState>().segments) {
+      CHECK(t.has_edge(a, b));
+      CHECK(t.is_constrained(a, b));
     }
     // The zone's boundary points are exactly the samples and ring nodes they came from.
-    for (size_t k = 0; k < u.boundary_points; ++k) CHECK(u.points[k] == u.front->points()[k]);
+    const ZoneMesh* mesh = zone_mesh(p.state());
+    REQUIRE(mesh);
+    const AdvancingFront& front = *p.state().get<FrontState>().front;
+    for (size_t k = 0; k < zone->boundary_points; ++k) CHECK(mesh->points[k] == front.points()[k]);
   }
 }
 
@@ -71,7 +79,7 @@ TEST_CASE("the hybrid mesh of every shipped domain is conforming and fills the d
       for (int v : t) shared[size_t(v)] = in_quad[size_t(v)];
     size_t interface_nodes = size_t(std::count(shared.begin(), shared.end(), 1));
     size_t outer_rows = 0;
-    for (const RingZone& r : p.state().rings) outer_rows += size_t(r.grid.ni);
+    for (const RingZone& r : p.state().get<StructuredState>().rings) outer_rows += size_t(r.grid.ni);
     CHECK(interface_nodes == outer_rows);
   }
 }
@@ -80,16 +88,17 @@ TEST_CASE("smoothing moves only interior nodes and keeps every triangle positive
   auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/naca0012-8-layers.json"));
   Pipeline p(d, PipelineOptions{false});
   p.run_to_stage_end("recover");
-  std::vector<Vec2> before = p.state().unstructured.points;
+  std::vector<Vec2> before = zone_mesh(p.state())->points;
   p.run_to_end();
-  const UnstructuredZone& u = p.state().unstructured;
+  const SmoothingState& u = p.state().get<SmoothingState>();
+  const size_t boundary_points = zone_boundary(p.state())->boundary_points;
   REQUIRE(u.sweeps_done == 5);
   size_t moved = 0;
   for (size_t k = 0; k < before.size(); ++k) {
-    if (k < u.boundary_points) CHECK(u.points[k] == before[k]);
-    else moved += u.points[k] != before[k];
+    if (k < boundary_points) CHECK(u.mesh.points[k] == before[k]);
+    else moved += u.mesh.points[k] != before[k];
   }
-  CHECK(moved > (before.size() - u.boundary_points) / 2);
+  CHECK(moved > (before.size() - boundary_points) / 2);
   MeshStats s = mesh_stats(assemble_mesh(p.state()));
   CHECK(s.conforming);
   CHECK(s.min_angle_deg >= 30);
@@ -109,8 +118,8 @@ TEST_CASE("the unstructured stages step, seek and batch to identical states", "[
 }
 
 TEST_CASE("Lo's Delaunay front and Bowyer-Watson with recovery give the same triangles", "[unstructured][delaunay-front]") {
-  auto sorted_triangles = [](const UnstructuredZone& u) {
-    std::vector<std::array<int, 3>> t = u.triangles;
+  auto sorted_triangles = [](const PipelineState& s) {
+    std::vector<std::array<int, 3>> t = zone_mesh(s)->triangles;
     for (auto& v : t) {
       std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());  // keeps the orientation
     }
@@ -127,7 +136,7 @@ TEST_CASE("Lo's Delaunay front and Bowyer-Watson with recovery give the same tri
     b.run_to_stage_end("recover");
     REQUIRE_FALSE(b.failed());
     CHECK(b.stages()[4].steps == 0);  // nothing to recover
-    CHECK(sorted_triangles(a.state().unstructured) == sorted_triangles(b.state().unstructured));
+    CHECK(sorted_triangles(a.state()) == sorted_triangles(b.state()));
     b.run_to_end();
     CHECK(check_mesh(assemble_mesh(b.state())) == "");
   }

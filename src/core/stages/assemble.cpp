@@ -1,13 +1,20 @@
 // See assemble.hpp.
 #include "stages/assemble.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
+#include "stages/unstructured.hpp"
 
 namespace hymesh {
 
 HybridMesh assemble_mesh(const PipelineState& state) {
   const Domain& d = *state.domain;
+  static const std::vector<RingZone> no_rings;
+  const StructuredState* structured = state.find<StructuredState>();
+  const std::vector<RingZone>& rings = structured ? structured->rings : no_rings;
+  const std::vector<LoopSamples>& loop_samples = state.get<SampleState>().loops;
   HybridMesh m;
   for (const Loop& l : d.loops) m.loop_names.push_back(l.name);
-  for (const RingZone& ring : state.rings) {
+  for (const RingZone& ring : rings) {
     const StructuredGrid& g = ring.grid;
     const ZoneSpec& z = d.zones[size_t(ring.zone)];
     const int zone_index = int(m.zone_names.size());
@@ -23,7 +30,7 @@ HybridMesh assemble_mesh(const PipelineState& state) {
         m.quads.push_back(q);
         m.quad_zone.push_back(zone_index);
       }
-    const LoopSamples& inner = state.samples[size_t(z.inner_loop)];
+    const LoopSamples& inner = loop_samples[size_t(z.inner_loop)];
     int outer_tag;
     if (ring.outer_is_domain_boundary) {
       outer_tag = z.outer_loop;
@@ -40,28 +47,30 @@ HybridMesh assemble_mesh(const PipelineState& state) {
     }
   }
   // The unstructured zone: its ring points are the rings' nodes (shared), the rest new nodes.
-  const UnstructuredZone& u = state.unstructured;
-  if (u.exists && u.outside_removed) {
-    std::vector<int> ring_base(state.rings.size(), 0);
-    for (size_t r = 0, base = 0; r < state.rings.size(); ++r) {
+  const ZoneBoundary* zone = zone_boundary(state);
+  const ZoneMesh* mesh = zone_mesh(state);
+  if (zone && zone->exists && mesh) {
+    const ZoneBoundary& u = *zone;
+    std::vector<int> ring_base(rings.size(), 0);
+    for (size_t r = 0, base = 0; r < rings.size(); ++r) {
       ring_base[r] = int(base);
-      base += state.rings[r].grid.nodes.size();
+      base += rings[r].grid.nodes.size();
     }
-    std::vector<int> node_of(u.points.size());
-    m.nodes.reserve(m.nodes.size() + u.points.size());  // at most: the ring points are not new
-    for (size_t k = 0; k < u.points.size(); ++k) {
+    std::vector<int> node_of(mesh->points.size());
+    m.nodes.reserve(m.nodes.size() + mesh->points.size());  // at most: the ring points are not new
+    for (size_t k = 0; k < mesh->points.size(); ++k) {
       if (k < u.boundary_points && u.ring_node[k].first >= 0) {
         node_of[k] = ring_base[size_t(u.ring_node[k].first)] + u.ring_node[k].second;
       } else {
         node_of[k] = int(m.nodes.size());
-        m.nodes.push_back(u.points[k]);
+        m.nodes.push_back(mesh->points[k]);
       }
     }
     const int zone_index = int(m.zone_names.size());
     m.zone_names.push_back("unstructured");
-    m.triangles.reserve(u.triangles.size());
-    m.triangle_zone.reserve(u.triangles.size());
-    for (const auto& t : u.triangles) {
+    m.triangles.reserve(mesh->triangles.size());
+    m.triangle_zone.reserve(mesh->triangles.size());
+    for (const auto& t : mesh->triangles) {
       m.triangles.push_back({node_of[size_t(t[0])], node_of[size_t(t[1])], node_of[size_t(t[2])]});
       m.triangle_zone.push_back(zone_index);
     }
@@ -75,7 +84,7 @@ HybridMesh assemble_mesh(const PipelineState& state) {
     for (size_t l = 0; l < u.zone.loops.size(); ++l) {
       const size_t n = u.zone.loops[l].size();
       if (u.loop_tag[l] >= 0) {
-        const LoopSamples& samples = state.samples[size_t(u.loop_tag[l])];
+        const LoopSamples& samples = loop_samples[size_t(u.loop_tag[l])];
         for (size_t k = 0; k < n; ++k)
           m.boundary_edges.push_back({node_of[base + k], node_of[base + (k + 1) % n], u.loop_tag[l], samples.edge_curve[k]});
       }

@@ -1,5 +1,5 @@
-// Paper §3, step 6: one output structure. The structured rings (and, once the unstructured stages
-// land, the triangles) become one HybridMesh in one node numbering; the nodes a ring shares with
+// Paper §3, step 6: one output structure. The structured rings and the unstructured zone's
+// triangles become one HybridMesh in one node numbering; the nodes a ring shares with
 // its inner loop are the sampled points themselves.
 #pragma once
 #include "mesh/hybrid_mesh.hpp"

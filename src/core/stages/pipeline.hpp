@@ -1,50 +1,56 @@
-// The Pipeline runs the stages in order over one PipelineState and keeps a global step counter
-// (see README "Architecture: stages"). It supports step, run to the end, run to a stage, seek(n)
-// and back(k). Seeking backwards restores the nearest checkpoint (a copy of the state and of the
-// current stage) and replays from there, so it costs at most one checkpoint interval of steps.
-// Determinism is a contract: any path to step n gives a bit-identical state.
+// The Pipeline runs the stages of a registry in order over one PipelineState (README "The
+// pipeline"): step, run to the end, run to a stage, seek(n) and back(k). Seeking backwards
+// restores the nearest checkpoint (a copy of the PipelineState, nothing else) and replays from
+// there, so it costs at most one checkpoint interval of steps. Determinism is a contract: any
+// path to step n gives a bit-identical state.
 #pragma once
 #include "stages/stage.hpp"
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace hymesh {
 
-struct StageInfo {
-  std::string name, title;
-  std::uint64_t first_step = 0;  // global index of its first step (valid once it has started)
-  std::uint64_t steps = 0;       // steps taken so far in it
-  bool started = false, finished = false;
-};
+// Makes a stage from the options (its configuration). The registry is the list of them, in order.
+using StageFactory = std::function<std::unique_ptr<Stage>(const PipelineOptions&)>;
+// sample, structured, front, delaunay, recover, smooth (stages/registry.cpp).
+const std::vector<StageFactory>& default_stage_registry();
 
 class Pipeline {
  public:
   Pipeline(std::shared_ptr<const Domain> domain, PipelineOptions options = {});
+  Pipeline(std::shared_ptr<const Domain> domain, PipelineOptions options, const std::vector<StageFactory>& registry);
   Pipeline(const Pipeline&) = delete;
   Pipeline& operator=(const Pipeline&) = delete;
 
-  // Names of the stages, in order.
+  // Names of the default registry's stages, in order.
   static const std::vector<std::string>& stage_names();
 
-  bool finished() const { return current_ == nullptr; }
+  // At the end, or stopped by an error (failed()).
+  bool finished() const { return state_.stage >= int(stages_.size()) || failed(); }
   // A stage stopped with an error (state().error says why); finished() is then true as well.
   bool failed() const { return !state_.error.empty(); }
-  std::uint64_t step_count() const { return step_; }
+  std::uint64_t step_count() const { return state_.step; }
   bool step();                       // one step; false when already finished
   std::uint64_t run_to_end();        // returns steps taken
   void run_to_stage(const std::string& name);      // until that stage is current (or finished)
   void run_to_stage_end(const std::string& name);  // until that stage has finished
   void seek(std::uint64_t n);        // to global step n (or the end, when n is past it)
-  void back(std::uint64_t k = 1) { seek(step_ >= k ? step_ - k : 0); }
+  void back(std::uint64_t k = 1) { seek(state_.step >= k ? state_.step - k : 0); }
 
   const PipelineState& state() const { return state_; }
-  const Stage* current_stage() const { return current_.get(); }
-  int current_stage_index() const { return stage_index_; }
-  const std::vector<StageInfo>& stages() const { return info_; }
-  const std::string& narration() const { return narration_; }  // of the last step
+  // The current stage (nullptr when finished), its index, title and progress.
+  const Stage* current_stage() const { return finished() ? nullptr : stages_[size_t(state_.stage)].get(); }
+  int current_stage_index() const { return state_.stage; }
+  double current_progress() const { return finished() ? 1.0 : current_stage()->progress(state_); }
+  const std::vector<StageInfo>& stages() const { return state_.stages; }
+  const Stage& stage(std::size_t index) const { return *stages_.at(index); }
+  // The last step's events, and its narration (formatted from them on first request).
+  const std::vector<StepEvent>& events() const { return state_.events; }
+  const std::string& narration() const;
   // The Scene of the current state: the current stage's drawing, or the last stage's at the end.
   // With labels, every boundary point is labelled with its index in its loop.
   // With quality, the elements are coloured by their quality: triangles by their smallest angle
@@ -61,27 +67,14 @@ class Pipeline {
   std::uint64_t last_seek_replayed() const { return last_seek_replayed_; }
 
  private:
-  struct Checkpoint {
-    std::uint64_t step;
-    int stage_index;
-    PipelineState state;
-    std::unique_ptr<Stage> stage;
-    std::unique_ptr<Stage> last_finished;
-    std::vector<StageInfo> info;
-    std::string narration;
-  };
-  void enter_stage(int index);  // constructs stages from index on, skipping ones with no steps
+  void enter_stage(int index);  // makes stage `index` current, skipping those that do not apply
   void maybe_checkpoint();
-  void restore(const Checkpoint& c);
+  const Stage* drawn_stage() const;
 
+  std::vector<std::unique_ptr<Stage>> stages_;  // configuration only
   PipelineState state_;
-  std::unique_ptr<Stage> current_;
-  std::unique_ptr<Stage> last_finished_;  // kept to draw the final state
-  int stage_index_ = 0;
-  std::uint64_t step_ = 0;
-  std::vector<StageInfo> info_;
-  std::string narration_;
-  std::vector<Checkpoint> checkpoints_;
+  mutable std::optional<std::string> narration_;  // of state_'s last step, once asked for
+  std::vector<PipelineState> checkpoints_;
   std::uint64_t checkpoint_interval_ = 256;
   std::uint64_t last_seek_replayed_ = 0;
 };

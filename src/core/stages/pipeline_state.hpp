@@ -1,33 +1,27 @@
-// What the stages produce and hand on, in one copyable value: the domain, the boundary samples,
-// and (as the later stages land) structured grids, front points, the triangulation and the hybrid
-// mesh. The Pipeline copies it for checkpoints, so it holds values, not pointers into itself
-// (the domain is shared read-only).
+// Everything a run of the pipeline has produced and where it stands, in one copyable value: the
+// domain (shared, read-only), the options, the global step counter and per-stage bookkeeping,
+// one state struct per stage (its cursors, its working data and its results), the events of the
+// last step, and the warnings and the error. A checkpoint of the Pipeline is a copy of this value
+// and nothing else: stages hold configuration only.
+//
+// The stage states are kept type-erased, one per stage of the registry in its order, so that a
+// stage added to the registry brings its own state struct without this file changing (README
+// "Adding a stage"). A stage reads its own state and earlier stages' results with get<S>():
+//   const SampleState& sample = state.get<SampleState>();
 #pragma once
 #include "domain/domain.hpp"
-#include "mesh/delaunay.hpp"
-#include "mesh/delaunay_front.hpp"
-#include "stages/advancing_front.hpp"
-#include "stages/structured_map.hpp"
-#include <optional>
+#include "stages/stage_state.hpp"
+#include "stages/step_events.hpp"
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace hymesh {
 
-// Points placed on one loop, in loop order (closed: the edge back.. -> front is implied).
-// Edge k runs from points[k] to points[(k + 1) % n] along curve edge_curve[k].
-struct LoopSamples {
-  std::vector<Vec2> points;
-  std::vector<int> point_curve;   // curve the point was placed on
-  std::vector<double> point_t;    // its parameter on that curve
-  std::vector<bool> is_corner;    // a curve end point
-  std::vector<int> edge_curve;
-};
-
 struct PipelineOptions {
-  bool narrate = true;  // batch mode sets false: no narration strings are built
+  bool narrate = true;  // batch mode sets false: no events are recorded, no narration is built
   int smoothing_sweeps = 5;  // Laplacian smoothing sweeps over the unstructured zone
   std::uint64_t seed = 1;    // of the randomised (BRIO) insertion order
   // bowyer-watson: incremental insertion, then boundary recovery (the standard alternative);
@@ -37,64 +31,71 @@ struct PipelineOptions {
   Triangulator triangulator = Triangulator::BowyerWatson;
 };
 
-// The unstructured zone (paper §3.2): the domain minus the rings. Its boundary points come first
-// in every point list, loop by loop; point k of the zone is node zone_node_source[k] of the mesh
-// when it is a ring node (shared, not copied), -1 otherwise.
-// The first smoothing sweep drops front, triangulation, insert_order, last_insert, delaunay_front
-// and recovery (in every mode, so stepping and batch states stay equal): from then on triangles
-// and points are the zone, and at a million elements the dropped parts are about half the memory.
-struct UnstructuredZone {
-  bool exists = false;
-  FrontZone zone;                        // loops with the zone on their left
-  std::vector<int> loop_tag;             // per zone loop: the domain loop, or -1 - ring for a ring's outer row
-  std::vector<std::pair<int, int>> ring_node;  // per boundary point: (ring, node in its grid) or (-1, -1)
-  std::size_t boundary_points = 0;
-  std::optional<AdvancingFront> front;
-  // Delaunay insertion
-  Triangulation triangulation;
-  std::vector<int> insert_order;
-  std::size_t inserted = 0;
-  InsertResult last_insert;
-  std::optional<DelaunayFront> delaunay_front;  // with Triangulator::DelaunayFront
-  // Boundary recovery and hole removal
-  std::vector<std::array<int, 2>> segments;  // oriented, the zone on their left
-  std::size_t segments_done = 0;
-  std::optional<EdgeRecovery> recovery;
-  bool delaunay_restored = false, outside_removed = false;
-  int recovery_flips = 0;
-  // Result, then smoothing
-  std::vector<std::array<int, 3>> triangles;  // counter-clockwise, into points
-  std::vector<Vec2> points;                  // smoothed positions (boundary ones never move)
-  int sweeps_done = 0;
-};
-
-// One structured ring (paper §3.1) as it is being built: the map, the layer parameters per
-// column, and the grid whose nodes are filled one step at a time.
-struct RingZone {
-  int zone = -1;                  // index into Domain::zones
-  RingMap map;
-  Correspondence correspondence;  // how the outer loop was matched to the inner one
-  std::vector<std::vector<double>> v;  // v[i][j]: layer parameters of column i
-  StructuredGrid grid;            // nodes (i, j) at j * ni + i; valid for the first `mapped`
-  std::size_t mapped = 0;         // nodes mapped so far (row by row)
-  bool checked = false;           // fold and overlap checks done
-  bool outer_is_domain_boundary = false;  // pure structured mode: the outer row is the outer loop
-  std::vector<FoldedCell> folded;
-  GridQuality quality;
+// The pipeline's bookkeeping of one stage.
+struct StageInfo {
+  std::string name, title;
+  std::uint64_t first_step = 0;  // global index of its first step (valid once it has started)
+  std::uint64_t steps = 0;       // steps taken so far in it
+  bool started = false, finished = false;
 };
 
 struct PipelineState {
   std::shared_ptr<const Domain> domain;
   PipelineOptions options;
-  std::vector<LoopSamples> samples;  // one per domain loop, same order
-  std::vector<RingZone> rings;       // one per Domain::zones entry, once started
-  UnstructuredZone unstructured;
-  std::vector<std::string> warnings; // found while running (e.g. a ring's outer loop reversed)
-  std::string error;                 // set by a stage that cannot go on; the pipeline stops there
+  std::uint64_t step = 0;      // global steps taken
+  int stage = 0;               // index of the current stage (== stage count at the end)
+  int last_step_stage = -1;    // the stage that took the last step (its events are below)
+  std::vector<StageInfo> stages;            // one per stage of the registry
+  std::vector<StageStateBox> stage_states;  // likewise: each stage's own state
+  std::vector<StepEvent> events;            // of the last step (none in batch mode)
+  std::vector<std::string> warnings;        // found while running (e.g. a ring's outer loop reversed)
+  std::string error;           // set by a stage that cannot go on; the pipeline stops there
+  bool internal_error = false;  // the error is not the input's fault (an algorithm invariant broke)
+
+  // The state of stage type S's state struct; throws std::logic_error when no stage of the
+  // registry keeps one.
+  template <class S>
+  S& get() {
+    for (StageStateBox& b : stage_states)
+      if (S* s = b.get<S>()) return *s;
+    throw std::logic_error("no stage of this pipeline keeps this state");
+  }
+  template <class S>
+  const S& get() const {
+    for (const StageStateBox& b : stage_states)
+      if (const S* s = b.get<S>()) return *s;
+    throw std::logic_error("no stage of this pipeline keeps this state");
+  }
+  template <class S>
+  S* find() {
+    for (StageStateBox& b : stage_states)
+      if (S* s = b.get<S>()) return s;
+    return nullptr;
+  }
+  template <class S>
+  const S* find() const {
+    for (const StageStateBox& b : stage_states)
+      if (const S* s = b.get<S>()) return s;
+    return nullptr;
+  }
+  bool recording() const { return options.narrate; }
+  template <class E>
+  void record(E&& e) {
+    if (options.narrate) events.emplace_back(std::forward<E>(e));
+  }
+  // Stops the pipeline: the stage cannot go on.
+  void fail(std::string message, bool internal = false) {
+    error = std::move(message);
+    internal_error = internal;
+    events.emplace_back(event::Failed{error, internal});
+  }
 };
 
-// Exact, byte-level fingerprint of everything produced so far (hex of the doubles), for the
-// determinism tests: two states with equal fingerprints hold bit-identical results.
+// Exact, byte-level fingerprint of everything produced so far (every stage state's fields,
+// the counters and the error), for the determinism tests: two states with equal fingerprints
+// hold bit-identical results.
 std::string fingerprint(const PipelineState& s);
+// The heap memory of a copy of the state (every stage state's bytes()), for the checkpoint budget.
+std::size_t estimated_bytes(const PipelineState& s);
 
 }  // namespace hymesh

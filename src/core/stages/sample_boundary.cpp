@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 namespace hymesh {
 
@@ -77,80 +76,117 @@ std::vector<double> sample_parameters(const Curve& c, const DensityFunction& h, 
   return params;
 }
 
-SampleBoundaryStage::SampleBoundaryStage(const PipelineState& state) {
-  for (const Loop& l : state.domain->loops) total_curves_ += l.curves.size();
-  start_curve(state);
+namespace {
+
+// Positions the cursor on the current curve: the start of every curve but the loop's first is
+// the previous curve's end, already placed; the end of the loop's last curve is the loop's first
+// point.
+void start_curve(const Domain& d, SampleState& s) {
+  const std::vector<double>& params = s.params[size_t(s.loop)][size_t(s.curve)];
+  s.next = s.curve == 0 ? 0 : 1;
+  s.last_index = size_t(s.curve) + 1 == d.loops[size_t(s.loop)].curves.size() ? params.size() - 1 : params.size();
 }
 
-void SampleBoundaryStage::start_curve(const PipelineState& state) {
-  const Loop& loop = state.domain->loops[size_t(loop_)];
-  // A loop needs at least three points: a one-curve loop (a circle) gets three segments or more.
-  int min_segments = int((3 + loop.curves.size() - 1) / loop.curves.size());
-  params_ = sample_parameters(loop.curves[size_t(curve_)], state.domain->density, min_segments);
-  // The start of every curve but the loop's first is the previous curve's end, already placed;
-  // the end of the loop's last curve is the loop's first point.
-  next_ = curve_ == 0 ? 0 : 1;
-  last_index_ = size_t(curve_) + 1 == loop.curves.size() ? params_.size() - 1 : params_.size();
-}
-
-void SampleBoundaryStage::advance_to_next_curve(const PipelineState& state) {
-  ++curves_done_;
-  const auto& loops = state.domain->loops;
-  if (size_t(++curve_) >= loops[size_t(loop_)].curves.size()) {
-    curve_ = 0;
-    if (size_t(++loop_) >= loops.size()) { done_ = true; return; }
+void advance_to_next_curve(const Domain& d, SampleState& s) {
+  ++s.curves_done;
+  if (size_t(++s.curve) >= d.loops[size_t(s.loop)].curves.size()) {
+    s.curve = 0;
+    if (size_t(++s.loop) >= d.loops.size()) {
+      s.cursor.done = true;
+      return;
+    }
   }
-  start_curve(state);
+  start_curve(d, s);
 }
 
-void SampleBoundaryStage::step(PipelineState& state) {
-  const Loop& loop = state.domain->loops[size_t(loop_)];
-  if (state.samples.size() < state.domain->loops.size()) state.samples.resize(state.domain->loops.size());
-  LoopSamples& out = state.samples[size_t(loop_)];
-  const Curve& c = loop.curves[size_t(curve_)];
-  double t = params_[next_];
-  Vec2 p = evaluate(c, t);
-  bool corner = next_ == 0 || next_ + 1 == params_.size();
-  if (!out.points.empty()) out.edge_curve.push_back(curve_);  // the edge from the previous point
+}  // namespace
+
+void SampleBoundaryStage::set_up(PipelineState& state) const {
+  const Domain& d = *state.domain;
+  SampleState& s = own(state);
+  s.loops.resize(d.loops.size());
+  s.params.resize(d.loops.size());
+  for (size_t l = 0; l < d.loops.size(); ++l) {
+    const Loop& loop = d.loops[l];
+    // A loop needs at least three points: a one-curve loop (a circle) gets three segments or more.
+    const int min_segments = int((3 + loop.curves.size() - 1) / loop.curves.size());
+    for (const Curve& c : loop.curves) {
+      s.params[l].push_back(sample_parameters(c, d.density, min_segments));
+      s.total_points += s.params[l].back().size() - 1;
+    }
+    s.total_curves += loop.curves.size();
+  }
+  start_curve(d, s);
+  state.record(event::SetUp{name()});
+}
+
+void SampleBoundaryStage::advance(PipelineState& state) const {
+  const Domain& d = *state.domain;
+  SampleState& s = own(state);
+  const Loop& loop = d.loops[size_t(s.loop)];
+  LoopSamples& out = s.loops[size_t(s.loop)];
+  const Curve& c = loop.curves[size_t(s.curve)];
+  const std::vector<double>& params = s.params[size_t(s.loop)][size_t(s.curve)];
+  const double t = params[s.next];
+  const Vec2 p = evaluate(c, t);
+  const bool corner = s.next == 0 || s.next + 1 == params.size();
+  if (!out.points.empty()) out.edge_curve.push_back(s.curve);  // the edge from the previous point
   out.points.push_back(p);
-  out.point_curve.push_back(curve_);
+  out.point_curve.push_back(s.curve);
   out.point_t.push_back(t);
   out.is_corner.push_back(corner);
-  last_point_ = p;
-  has_last_ = true;
-  ++placed_;
-  if (state.options.narrate) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf, "%s '%s', %s (%s): point %zu of %zu at t=%.6f (%.6g, %.6g), h=%.4g%s",
-                  loop.json_path.c_str(), loop.name.c_str(), loop.curve_paths[size_t(curve_)].c_str(),
-                  curve_type_name(c), next_, params_.size() - 1, t, p.x, p.y, state.domain->density(p),
-                  corner ? " (curve end, kept)" : "");
-    narration_ = buf;
-  }
-  ++next_;
+  state.record(event::PointPlaced{s.loop, s.curve, out.points.size() - 1, s.next, params.size() - 1, t, p, corner});
+  ++s.next;
   // Past the curve's last point to place: on to the next curve. The last curve of a loop may
   // have no point of its own (one segment whose ends are both placed already): it is skipped,
   // but the loop's closing edge still lies on it.
-  while (!done_ && next_ >= last_index_) {
-    const LoopSamples& here = state.samples[size_t(loop_)];
-    if (size_t(curve_) + 1 == state.domain->loops[size_t(loop_)].curves.size() && here.edge_curve.size() < here.points.size())
-      state.samples[size_t(loop_)].edge_curve.push_back(curve_);  // closing edge back to the first point
-    advance_to_next_curve(state);
+  while (!s.cursor.done && s.next >= s.last_index) {
+    LoopSamples& here = s.loops[size_t(s.loop)];
+    if (size_t(s.curve) + 1 == d.loops[size_t(s.loop)].curves.size() && here.edge_curve.size() < here.points.size())
+      here.edge_curve.push_back(s.curve);  // closing edge back to the first point
+    advance_to_next_curve(d, s);
   }
 }
 
-double SampleBoundaryStage::progress() const {
-  if (done_) return 1;
-  double within = params_.empty() ? 0 : double(next_) / double(params_.size());
-  return (double(curves_done_) + within) / double(std::max<size_t>(1, total_curves_));
+std::string SampleBoundaryStage::describe(const PipelineState& state) const {
+  const Domain& d = *state.domain;
+  const SampleState& s = own(state);
+  if (find_event<event::SetUp>(state.events))
+    return narrate("sampling set up: {} loops, {} curves; n = max(1, round(\u222b ds/h)) per curve gives {} points",
+                   d.loops.size(), s.total_curves, s.total_points);
+  const auto* e = find_event<event::PointPlaced>(state.events);
+  if (!e) return {};
+  const Loop& loop = d.loops[size_t(e->loop)];
+  const Curve& c = loop.curves[size_t(e->curve)];
+  return narrate("{} '{}', {} ({}): point {} of {} at t={:.6f} ({:.6g}, {:.6g}), h={:.4g}{}", loop.json_path, loop.name,
+                 loop.curve_paths[size_t(e->curve)], curve_type_name(c), e->on_curve, e->of, e->t, e->at.x, e->at.y,
+                 d.density(e->at), e->corner ? " (curve end, kept)" : "");
+}
+
+double SampleBoundaryStage::progress(const PipelineState& state) const {
+  const SampleState& s = own(state);
+  if (s.cursor.done) return 1;
+  if (!s.cursor.set_up) return 0;
+  const auto& params = s.params[size_t(s.loop)][size_t(s.curve)];
+  double within = params.empty() ? 0 : double(s.next) / double(params.size());
+  return (double(s.curves_done) + within) / double(std::max<size_t>(1, s.total_curves));
+}
+
+void draw_boundary(const PipelineState& state, SceneBuilder& out) {
+  for (const Loop& l : state.domain->loops)
+    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
+}
+
+void draw_sample_points(const PipelineState& state, SceneBuilder& out) {
+  for (const LoopSamples& s : state.get<SampleState>().loops)
+    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
 }
 
 void SampleBoundaryStage::draw(const PipelineState& state, SceneBuilder& out) const {
-  for (const Loop& l : state.domain->loops)
-    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
-  for (const LoopSamples& s : state.samples)
-    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
-  if (has_last_ && !done_) out.point(last_point_, Role::NewPoint);
+  draw_boundary(state, out);
+  draw_sample_points(state, out);
+  if (const auto* e = find_event<event::PointPlaced>(state.events); e && !own(state).cursor.done)
+    out.point(e->at, Role::NewPoint);
 }
 
 }  // namespace hymesh

@@ -3,7 +3,7 @@
 // increments of ∫ ds/h, so the spacing follows h. Curve ends are always kept; a corner shared by
 // two curves is stored once. Each loop (interior loops included) is sampled once, and its points
 // serve every zone that borders it.
-// One step places one point.
+// The set-up step computes every curve's parameters; then one step places one point.
 #pragma once
 #include "stages/stage.hpp"
 #include <vector>
@@ -30,31 +30,63 @@ class CurveDensityIntegral {
 // n = max(min_segments, round(∫ ds/h)).
 std::vector<double> sample_parameters(const Curve& c, const DensityFunction& h, int min_segments = 1);
 
-class SampleBoundaryStage final : public Stage {
+// Points placed on one loop, in loop order (closed: the edge back.. -> front is implied).
+// Edge k runs from points[k] to points[(k + 1) % n] along curve edge_curve[k].
+struct LoopSamples {
+  std::vector<Vec2> points;
+  std::vector<int> point_curve;   // curve the point was placed on
+  std::vector<double> point_t;    // its parameter on that curve
+  std::vector<bool> is_corner;    // a curve end point
+  std::vector<int> edge_curve;
+
+  void fingerprint(StateHasher& h) const {
+    h.put(points), h.put(point_curve), h.put(point_t), h.put(is_corner), h.put(edge_curve);
+  }
+  std::size_t bytes() const {
+    return heap_bytes(points) + heap_bytes(point_curve) + heap_bytes(point_t) + heap_bytes(is_corner) +
+           heap_bytes(edge_curve);
+  }
+};
+
+// The sampling stage's state: the result (one LoopSamples per domain loop) and the cursor.
+struct SampleState {
+  StageCursor cursor;
+  std::vector<LoopSamples> loops;  // one per domain loop, same order
+  // Set up: the n + 1 parameters of every curve, params[loop][curve].
+  std::vector<std::vector<std::vector<double>>> params;
+  std::size_t total_points = 0, total_curves = 0;
+  // The curve being sampled and the next of its parameters to place, up to last_index.
+  int loop = 0, curve = 0;
+  std::size_t next = 0, last_index = 0;
+  std::size_t curves_done = 0;
+
+  void fingerprint(StateHasher& h) const {
+    h.put(cursor), h.put(loops), h.put(params), h.put(total_points), h.put(total_curves);
+    h.put(loop), h.put(curve), h.put(next), h.put(last_index), h.put(curves_done);
+  }
+  std::size_t bytes() const {
+    std::size_t b = heap_bytes(params);
+    for (const LoopSamples& l : loops) b += sizeof(LoopSamples) + l.bytes();
+    return b;
+  }
+};
+static_assert(sizeof(SampleState) == 104, "SampleState changed: hash the new field in fingerprint(), count it in bytes()");
+
+class SampleBoundaryStage final : public StageWithState<SampleState> {
  public:
-  explicit SampleBoundaryStage(const PipelineState& state);
   std::string_view name() const override { return "sample"; }
   std::string_view title() const override { return "Sample boundary"; }
-  void step(PipelineState& state) override;
-  bool done() const override { return done_; }
-  double progress() const override;
-  const std::string& narration() const override { return narration_; }
+  double progress(const PipelineState& state) const override;
   void draw(const PipelineState& state, SceneBuilder& out) const override;
-  std::unique_ptr<Stage> clone() const override { return std::make_unique<SampleBoundaryStage>(*this); }
 
- private:
-  void start_curve(const PipelineState& state);
-  void advance_to_next_curve(const PipelineState& state);
-
-  int loop_ = 0, curve_ = 0;
-  std::vector<double> params_;  // of the current curve
-  size_t next_ = 0;             // index into params_ of the next point to place
-  size_t last_index_ = 0;       // index into params_ after the last point to place
-  bool done_ = false;
-  size_t placed_ = 0, total_curves_ = 0, curves_done_ = 0;
-  std::string narration_;
-  Vec2 last_point_{0, 0};
-  bool has_last_ = false;
+ protected:
+  void set_up(PipelineState& state) const override;
+  void advance(PipelineState& state) const override;
+  std::string describe(const PipelineState& state) const override;
 };
+
+// The domain's curves, and the points sampled so far (corners apart), for every stage's drawing.
+void draw_boundary(const PipelineState& state, SceneBuilder& out);
+void draw_sample_points(const PipelineState& state, SceneBuilder& out);
 
 }  // namespace hymesh

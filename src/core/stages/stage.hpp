@@ -1,11 +1,17 @@
-// The stage interface (see README "Architecture: stages"). A stage is a resumable state machine:
-// step() performs one atomic, explainable operation on the shared PipelineState (one point placed,
-// one grid node mapped, one point inserted, ...), narration() says in one line what the last step
-// decided and why, draw() shows the current state. Stages are copyable through clone(), which is
-// how the Pipeline keeps checkpoints for seek and back.
+// The stage interface (README "The pipeline" and "Adding a stage"). A stage is a resumable state
+// machine whose progress lives entirely in its state struct inside PipelineState: the stage
+// object holds configuration only (it is made once from the PipelineOptions by its factory in
+// the registry) and every member function takes the state. step() performs one atomic,
+// explainable operation: the first step of every stage is its named set-up (set_up()), every
+// later one an operation (advance(): one point placed, one grid node mapped, one point inserted,
+// one edge flipped, ...). A step records typed events (step_events.hpp) from which narration()
+// formats one line, and draw() shows the state with the last step's operation highlighted.
+//
+// A concrete stage derives from StageWithState<S>, S being its state struct (stage_state.hpp).
 #pragma once
 #include "scene/scene.hpp"
 #include "stages/pipeline_state.hpp"
+#include <fmt/format.h>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -15,14 +21,50 @@ namespace hymesh {
 class Stage {
  public:
   virtual ~Stage() = default;
-  virtual std::string_view name() const = 0;  // short id: "sample", "structured", ...
-  virtual std::string_view title() const = 0; // "Sample boundary", ...
-  virtual void step(PipelineState& state) = 0;  // precondition: !done()
-  virtual bool done() const = 0;
-  virtual double progress() const = 0;  // 0..1
-  virtual const std::string& narration() const = 0;  // of the last step ("" in batch mode)
+  virtual std::string_view name() const = 0;   // short id: "sample", "structured", ...
+  virtual std::string_view title() const = 0;  // "Sample boundary", ...
+  // A fresh state of this stage (the pipeline keeps it in PipelineState::stage_states).
+  virtual StageStateBox initial_state() const = 0;
+  // Whether the stage has anything to do, asked when it becomes current (the earlier stages
+  // done): one that does not apply takes no step (no structured zone, no unstructured zone, ...).
+  virtual bool applies(const PipelineState&) const { return true; }
+
+  // One step: the set-up the first time, then one operation. Precondition: !done(state).
+  void step(PipelineState& state) const;
+  bool done(const PipelineState& state) const { return cursor(state).done; }
+  bool is_set_up(const PipelineState& state) const { return cursor(state).set_up; }
+  virtual double progress(const PipelineState& state) const = 0;  // 0..1
+  // One line on what this stage's last step did and why, formatted from state.events (the error
+  // when the step failed; "" in batch mode, which records no events).
+  std::string narration(const PipelineState& state) const;
   virtual void draw(const PipelineState& state, SceneBuilder& out) const = 0;
-  virtual std::unique_ptr<Stage> clone() const = 0;
+
+ protected:
+  virtual void set_up(PipelineState& state) const = 0;   // the first step
+  virtual void advance(PipelineState& state) const = 0;  // every later step
+  // The narration of a successful step from its events (called only when there are some).
+  virtual std::string describe(const PipelineState& state) const = 0;
+  virtual StageCursor& cursor(PipelineState& state) const = 0;
+  virtual const StageCursor& cursor(const PipelineState& state) const = 0;
 };
+
+template <class S>
+class StageWithState : public Stage {
+ public:
+  using State = S;
+  StageStateBox initial_state() const override { return StageStateBox(S{}); }
+
+ protected:
+  static S& own(PipelineState& s) { return s.get<S>(); }
+  static const S& own(const PipelineState& s) { return s.get<S>(); }
+  StageCursor& cursor(PipelineState& s) const override { return own(s).cursor; }
+  const StageCursor& cursor(const PipelineState& s) const override { return own(s).cursor; }
+};
+
+// Formats narration (and any other message) with {fmt} specifications: narrate("{:.4g}", x).
+template <class... Args>
+std::string narrate(fmt::format_string<Args...> format, Args&&... args) {
+  return fmt::format(format, std::forward<Args>(args)...);
+}
 
 }  // namespace hymesh

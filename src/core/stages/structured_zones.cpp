@@ -3,23 +3,50 @@
 #include "stages/structured_zones.hpp"
 #include "geometry/predicates.hpp"
 #include <algorithm>
-#include <cstdio>
+#include "stages/sample_boundary.hpp"
 #include <stdexcept>
 
 namespace hymesh {
 
-StructuredZonesStage::StructuredZonesStage(const PipelineState& state) {
-  zone_count_ = state.domain->zones.size();
-  done_ = zone_count_ == 0;
+std::string StructuredZonesStage::describe(const PipelineState& state) const {
+  const Domain& d = *state.domain;
+  const StructuredState& st = own(state);
+  if (const auto* e = find_event<event::RingSetUp>(state.events)) {
+    const RingZone& ring = st.rings[size_t(e->zone)];
+    const ZoneSpec& z = d.zones[size_t(e->zone)];
+    return narrate("zone {} set up: r'(u) through the {} points of '{}' (m = {:.6g}), s'(u) {} the {} points of the "
+                   "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers",
+                   e->zone, ring.grid.ni, d.loops[size_t(z.inner_loop)].name, ring.map.inner_length(),
+                   ring.map.reading() == OuterReading::Interpolate ? "interpolating" : "with control points",
+                   ring.correspondence.outer.size(), ring.map.outer_length(), ring.correspondence.start_index,
+                   ring.correspondence.start_distance, ring.correspondence.reversed ? ", outer loop reversed" : "",
+                   z.layers, z.distribution);
+  }
+  if (const auto* e = find_event<event::NodeMapped>(state.events))
+    return narrate("zone {} node (i={}, j={}): u={:.6f} v={:.6f}, r'(u)=({:.6g}, {:.6g}), s'(u)=({:.6g}, {:.6g}) -> "
+                   "P_ij=({:.6g}, {:.6g})",
+                   e->zone, e->i, e->j, e->u, e->v, e->r.x, e->r.y, e->s.x, e->s.y, e->at.x, e->at.y);
+  if (const auto* e = find_event<event::RingChecked>(state.events)) {
+    const RingZone& ring = st.rings[size_t(e->zone)];
+    return narrate("zone {} checked: {} quads, none folded; scaled Jacobian {:.3f}..{:.3f}, edge ratio up to {:.3g}, "
+                   "skewness up to {:.3f}, layer growth {:.3f}..{:.3f}",
+                   e->zone, ring.grid.cell_count(), ring.quality.scaled_jacobian.min, ring.quality.scaled_jacobian.max,
+                   ring.quality.edge_ratio.max, ring.quality.skewness.max, ring.quality.growth_ratio.min,
+                   ring.quality.growth_ratio.max);
+  }
+  return {};
 }
 
-double StructuredZonesStage::progress() const {
-  return zone_count_ == 0 ? 1.0 : double(zone_) / double(zone_count_);
+double StructuredZonesStage::progress(const PipelineState& state) const {
+  const StructuredState& st = own(state);
+  const size_t zones = state.domain->zones.size();
+  return zones == 0 || st.cursor.done ? 1.0 : double(st.zone) / double(zones);
 }
 
-void StructuredZonesStage::step(PipelineState& state) {
-  if (state.rings.size() <= zone_) return set_up_zone(state);
-  RingZone& ring = state.rings[zone_];
+void StructuredZonesStage::advance(PipelineState& state) const {
+  StructuredState& st = own(state);
+  if (st.rings.size() <= st.zone) return set_up_zone(state);
+  RingZone& ring = st.rings[st.zone];
   if (ring.mapped < ring.grid.nodes.size()) return map_node(state);
   check_zone(state);
 }
@@ -36,24 +63,23 @@ static LayerSpec layer_spec(const ZoneSpec& z) {
   return spec;
 }
 
-void StructuredZonesStage::set_up_zone(PipelineState& state) {
+void StructuredZonesStage::set_up_zone(PipelineState& state) const {
   const Domain& d = *state.domain;
-  const ZoneSpec& z = d.zones[zone_];
-  auto fail = [&](const std::string& why) {
-    state.error = d.source_file + ": " + z.json_path + ": " + why;
-    narration_ = state.error;
-  };
+  StructuredState& st = own(state);
+  const std::vector<LoopSamples>& samples = state.get<SampleState>().loops;
+  const ZoneSpec& z = d.zones[st.zone];
+  auto fail = [&](const std::string& why) { state.fail(d.source_file + ": " + z.json_path + ": " + why); };
   RingZone ring;
-  ring.zone = int(zone_);
+  ring.zone = int(st.zone);
   const Loop& inner_loop = d.loops[size_t(z.inner_loop)];
   if (inner_loop.kind != LoopKind::Hole) return fail("the inner loop '" + inner_loop.name + "' of a ring must be a hole");
-  const std::vector<Vec2>& inner = state.samples[size_t(z.inner_loop)].points;
+  const std::vector<Vec2>& inner = samples[size_t(z.inner_loop)].points;
   std::vector<Vec2> outer;
   std::optional<int> start;
   if (z.outer_loop >= 0) {
     const Loop& outer_loop = d.loops[size_t(z.outer_loop)];
     if (outer_loop.kind == LoopKind::Hole) return fail("the outer loop '" + outer_loop.name + "' of a ring must not be a hole");
-    outer = state.samples[size_t(z.outer_loop)].points;
+    outer = samples[size_t(z.outer_loop)].points;
     ring.outer_is_domain_boundary = outer_loop.kind == LoopKind::Outer;
     if (z.outer_start >= 0) {
       if (size_t(z.outer_start) >= outer.size())
@@ -64,13 +90,11 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) {
   } else {
     OffsetLoop off = offset_loop(inner, z.offset_distance, 8);
     if (!off.ok()) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "the loop offset by %g from '%s' %s (segments %d and %d): use a smaller offset",
-                    z.offset_distance, inner_loop.name.c_str(),
-                    off.self_intersection ? "intersects itself" : "crosses the inner loop",
-                    off.self_intersection ? off.self_intersection->segment_a : off.inner_crossing->segment_a,
-                    off.self_intersection ? off.self_intersection->segment_b : off.inner_crossing->segment_b);
-      return fail(buf);
+      return fail(narrate("the loop offset by {} from '{}' {} (segments {} and {}): use a smaller offset",
+                          z.offset_distance, inner_loop.name,
+                          off.self_intersection ? "intersects itself" : "crosses the inner loop",
+                          off.self_intersection ? off.self_intersection->segment_a : off.inner_crossing->segment_a,
+                          off.self_intersection ? off.self_intersection->segment_b : off.inner_crossing->segment_b));
     }
     outer = off.points;
     start = 0;
@@ -93,22 +117,13 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) {
   ring.grid.periodic = true;
   ring.grid.inner_orientation = ring.map.inner_orientation();
   ring.grid.nodes.assign(size_t(ring.grid.ni) * size_t(z.layers + 1), Vec2{0, 0});
-  if (state.options.narrate) {
-    char buf[400];
-    std::snprintf(buf, sizeof buf,
-                  "zone %zu set up: r'(u) through the %d points of '%s' (m = %.6g), s'(u) %s the %zu points of the "
-                  "outer loop (M = %.6g), Q_0 = outer point %d (%.3g from P_0)%s; %d %s layers",
-                  zone_, ring.grid.ni, inner_loop.name.c_str(), ring.map.inner_length(),
-                  reading == OuterReading::Interpolate ? "interpolating" : "with control points", outer.size(),
-                  ring.map.outer_length(), ring.correspondence.start_index, ring.correspondence.start_distance,
-                  ring.correspondence.reversed ? ", outer loop reversed" : "", z.layers, z.distribution.c_str());
-    narration_ = buf;
-  }
-  state.rings.push_back(std::move(ring));
+  st.rings.push_back(std::move(ring));
+  state.record(event::RingSetUp{int(st.zone)});
 }
 
-void StructuredZonesStage::map_node(PipelineState& state) {
-  RingZone& ring = state.rings[zone_];
+void StructuredZonesStage::map_node(PipelineState& state) const {
+  StructuredState& st = own(state);
+  RingZone& ring = st.rings[st.zone];
   const int ni = ring.grid.ni;
   const int i = int(ring.mapped % size_t(ni)), j = int(ring.mapped / size_t(ni));
   double u = ring.map.inner_params()[size_t(i)], v = ring.v[size_t(i)][size_t(j)];
@@ -116,27 +131,21 @@ void StructuredZonesStage::map_node(PipelineState& state) {
   // recomputed, so the nodes shared with stage 1 are bit-identical.
   Vec2 p = j == 0 ? ring.map.inner()[size_t(i)] : ring.map.node(i, v);
   ring.grid.nodes[ring.mapped++] = p;
-  if (state.options.narrate) {
-    Vec2 r = ring.map.r(u), s = ring.map.s(u);
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "zone %zu node (i=%d, j=%d): u=%.6f v=%.6f, r'(u)=(%.6g, %.6g), s'(u)=(%.6g, %.6g) -> P_ij=(%.6g, %.6g)",
-                  zone_, i, j, u, v, r.x, r.y, s.x, s.y, p.x, p.y);
-    narration_ = buf;
-  }
+  if (state.recording()) state.record(event::NodeMapped{int(st.zone), i, j, u, v, ring.map.r(u), ring.map.s(u), p});
 }
 
-void StructuredZonesStage::check_zone(PipelineState& state) {
+void StructuredZonesStage::check_zone(PipelineState& state) const {
   const Domain& d = *state.domain;
-  const ZoneSpec& z = d.zones[zone_];
-  RingZone& ring = state.rings[zone_];
+  StructuredState& st = own(state);
+  const std::vector<LoopSamples>& samples = state.get<SampleState>().loops;
+  const size_t zone = st.zone;
+  const ZoneSpec& z = d.zones[zone];
+  RingZone& ring = st.rings[zone];
   ring.checked = true;
   ring.folded = find_folded_cells(ring.grid);
   ring.quality = grid_quality(ring.grid);
-  auto fail = [&](const std::string& why) {
-    state.error = d.source_file + ": " + z.json_path + ": " + why;
-    narration_ = state.error;
-  };
+  auto fail = [&](const std::string& why) { state.fail(d.source_file + ": " + z.json_path + ": " + why); };
+  state.record(event::RingChecked{int(zone), ring.folded.size()});
   if (!ring.folded.empty()) {
     std::string cells;
     for (size_t c = 0; c < ring.folded.size() && c < 5; ++c)
@@ -151,33 +160,25 @@ void StructuredZonesStage::check_zone(PipelineState& state) {
   if (!ring.outer_is_domain_boundary) {
     for (size_t l = 0; l < d.loops.size(); ++l) {
       if (int(l) == z.inner_loop || int(l) == z.outer_loop) continue;
-      if (auto c = find_loop_crossing(outer_row, state.samples[l].points))
+      if (auto c = find_loop_crossing(outer_row, samples[l].points))
         return fail("the ring around '" + d.loops[size_t(z.inner_loop)].name + "' crosses loop '" + d.loops[l].name +
                     "' (" + d.loops[l].json_path + ")");
     }
-    for (size_t o = 0; o < zone_; ++o) {
-      const RingZone& other = state.rings[o];
+    for (size_t o = 0; o < zone; ++o) {
+      const RingZone& other = st.rings[o];
       std::vector<Vec2> other_row(other.grid.nodes.end() - other.grid.ni, other.grid.nodes.end());
       if (find_loop_crossing(outer_row, other_row))
         return fail("the ring overlaps the ring of " + d.zones[o].json_path + " (around '" +
                     d.loops[size_t(d.zones[o].inner_loop)].name + "')");
     }
   }
-  if (state.options.narrate) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "zone %zu checked: %d quads, none folded; scaled Jacobian %.3f..%.3f, edge ratio up to %.3g, "
-                  "skewness up to %.3f, layer growth %.3f..%.3f",
-                  zone_, ring.grid.cell_count(), ring.quality.scaled_jacobian.min, ring.quality.scaled_jacobian.max,
-                  ring.quality.edge_ratio.max, ring.quality.skewness.max, ring.quality.growth_ratio.min,
-                  ring.quality.growth_ratio.max);
-    narration_ = buf;
-  }
-  if (++zone_ >= zone_count_) done_ = true;
+  if (++st.zone >= d.zones.size()) st.cursor.done = true;
 }
 
 void draw_rings(const PipelineState& state, SceneBuilder& out) {
-  for (const RingZone& ring : state.rings) {
+  const StructuredState* st = state.find<StructuredState>();
+  if (!st) return;
+  for (const RingZone& ring : st->rings) {
     const StructuredGrid& g = ring.grid;
     const size_t ni = size_t(g.ni);
     for (int j = 0; j < g.nk; ++j)
@@ -227,13 +228,12 @@ static void draw_unit_square(const RingZone& ring, SceneBuilder& out) {
 }
 
 void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) const {
-  for (const Loop& l : state.domain->loops)
-    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
+  const StructuredState& st = own(state);
+  draw_boundary(state, out);
   draw_rings(state, out);
-  for (const LoopSamples& s : state.samples)
-    for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
-  if (zone_ < state.rings.size()) {
-    const RingZone& ring = state.rings[zone_];
+  draw_sample_points(state, out);
+  if (st.zone < st.rings.size()) {
+    const RingZone& ring = st.rings[st.zone];
     // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
     std::vector<Vec2> s_curve;
     for (int k = 0; k <= 400; ++k) s_curve.push_back(ring.map.s(k / 400.0));
@@ -253,3 +253,4 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
 }
 
 }  // namespace hymesh
+

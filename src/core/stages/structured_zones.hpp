@@ -1,6 +1,6 @@
 // Stage 2 (paper §3.1): structured quadrilateral rings between two loops by the map
 // H(u,v) = r'(u)(1-v) + s'(u)v (see structured_map.hpp for the mathematics).
-// Steps, per zone: one set-up step (r' through the inner loop's sampled points, s' through the
+// Steps, per zone: one set-up step (the first zone's is the stage's set-up) (r' through the inner loop's sampled points, s' through the
 // outer loop's, u = 0 matched, layer parameters chosen), then one step per grid node P_ij (row by
 // row, j = 0 .. k), then one check step: every quad's corner Jacobians positive (a folded zone
 // stops the pipeline with an error naming its cells), the outer row crossing no other loop and no
@@ -8,29 +8,74 @@
 // outer row is s'(u_i) at the inner loop's parameters u_i = t_i / m.
 #pragma once
 #include "stages/stage.hpp"
+#include "stages/structured_map.hpp"
 
 namespace hymesh {
 
-class StructuredZonesStage final : public Stage {
+// One structured ring (paper §3.1) as it is being built: the map, the layer parameters per
+// column, and the grid whose nodes are filled one step at a time.
+struct RingZone {
+  int zone = -1;                  // index into Domain::zones
+  RingMap map;
+  Correspondence correspondence;  // how the outer loop was matched to the inner one
+  std::vector<std::vector<double>> v;  // v[i][j]: layer parameters of column i
+  StructuredGrid grid;            // nodes (i, j) at j * ni + i; valid for the first `mapped`
+  std::size_t mapped = 0;         // nodes mapped so far (row by row)
+  bool checked = false;           // fold and overlap checks done
+  bool outer_is_domain_boundary = false;  // pure structured mode: the outer row is the outer loop
+  std::vector<FoldedCell> folded;
+  GridQuality quality;
+
+  void fingerprint(StateHasher& h) const {
+    h.put(zone), h.put(map.inner()), h.put(map.outer()), h.put(map.inner_params()), h.put(map.outer_params());
+    h.put(map.inner_length()), h.put(map.outer_length()), h.put(int(map.reading()));
+    h.put(correspondence.outer), h.put(correspondence.start_index), h.put(int(correspondence.reversed));
+    h.put(correspondence.start_distance), h.put(v), h.put(grid.ni), h.put(grid.nk), h.put(grid.nodes);
+    h.put(grid.inner_orientation), h.put(mapped), h.put(int(checked) + 2 * int(outer_is_domain_boundary));
+    h.put(folded.size());
+    for (const FoldedCell& f : folded) h.put(f.i), h.put(f.j), h.put(f.worst_corner);
+    h.put(quality.scaled_jacobian.min), h.put(quality.scaled_jacobian.max);
+  }
+  std::size_t bytes() const {
+    return 2 * heap_bytes(map.inner()) + 2 * heap_bytes(map.outer()) + heap_bytes(correspondence.outer) + heap_bytes(v) +
+           heap_bytes(grid.nodes) + heap_bytes(folded);
+  }
+};
+
+// The structured stage's state: the rings (one per Domain::zones entry, once started) and the
+// zone being built.
+struct StructuredState {
+  StageCursor cursor;
+  std::vector<RingZone> rings;
+  std::size_t zone = 0;
+
+  void fingerprint(StateHasher& h) const { h.put(cursor), h.put(rings), h.put(zone); }
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for (const RingZone& r : rings) b += sizeof(RingZone) + r.bytes();
+    return b;
+  }
+};
+static_assert(sizeof(StructuredState) == 40, "StructuredState changed: hash the new field in fingerprint(), count it in bytes()");
+
+class StructuredZonesStage final : public StageWithState<StructuredState> {
  public:
-  explicit StructuredZonesStage(const PipelineState& state);
   std::string_view name() const override { return "structured"; }
   std::string_view title() const override { return "Structured zones H(u,v)"; }
-  void step(PipelineState& state) override;
-  bool done() const override { return done_; }
-  double progress() const override;
-  const std::string& narration() const override { return narration_; }
+  bool applies(const PipelineState& state) const override { return !state.domain->zones.empty(); }
+  double progress(const PipelineState& state) const override;
   void draw(const PipelineState& state, SceneBuilder& out) const override;
-  std::unique_ptr<Stage> clone() const override { return std::make_unique<StructuredZonesStage>(*this); }
+
+ protected:
+  // The stage's set-up is the first zone's; every later zone starts with a set-up step too.
+  void set_up(PipelineState& state) const override { set_up_zone(state); }
+  void advance(PipelineState& state) const override;
+  std::string describe(const PipelineState& state) const override;
 
  private:
-  void set_up_zone(PipelineState& state);
-  void map_node(PipelineState& state);
-  void check_zone(PipelineState& state);
-
-  std::size_t zone_ = 0, zone_count_ = 0;
-  bool done_ = false;
-  std::string narration_;
+  void set_up_zone(PipelineState& state) const;
+  void map_node(PipelineState& state) const;
+  void check_zone(PipelineState& state) const;
 };
 
 // Draws every ring as far as it is built: finished quads, mapped nodes, folded cells highlighted.

@@ -1,0 +1,166 @@
+// The advancing-front stage (see front_stage.hpp; paper §3.2).
+#include "stages/front_stage.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
+
+namespace hymesh {
+
+void FrontState::fingerprint(StateHasher& h) const {
+  h.put(cursor), h.put(boundary);
+  h.put(int(front.has_value()));
+  if (!front) return;
+  h.put(front->points());
+  for (const FrontEdge& e : front->front_edges()) h.put(e.a), h.put(e.b), h.put(e.id);
+  h.put(front->edges_processed()), h.put(front->edges_retired()), h.put(front->edges_closed());
+}
+
+std::size_t FrontState::bytes() const {
+  // Front: point (16), grid link (4), out edge target and id (8), two heap entries (2 x 24).
+  return boundary.bytes() + (front ? front->points().size() * (16 + 4 + 8 + 48) : 0);
+}
+static_assert(sizeof(FrontState) == 8 + sizeof(ZoneBoundary) + sizeof(std::optional<AdvancingFront>),
+              "FrontState changed: hash the new field in fingerprint(), count it in bytes()");
+
+const ZoneBoundary* zone_boundary(const PipelineState& state) {
+  const FrontState* f = state.find<FrontState>();
+  return f && f->cursor.set_up ? &f->boundary : nullptr;
+}
+
+namespace {
+
+// Which loops bound the unstructured zone, with the zone on their left, and where their points
+// come from.
+ZoneBoundary build_zone(PipelineState& state) {
+  ZoneBoundary u;
+  const Domain& d = *state.domain;
+  const std::vector<LoopSamples>& samples = state.get<SampleState>().loops;
+  const std::vector<RingZone>& rings = state.get<StructuredState>().rings;
+  u.exists = true;
+  std::vector<bool> has_ring(d.loops.size(), false), is_ring_outer(d.loops.size(), false);
+  for (const RingZone& r : rings) {
+    has_ring[size_t(d.zones[size_t(r.zone)].inner_loop)] = true;
+    if (d.zones[size_t(r.zone)].outer_loop >= 0) is_ring_outer[size_t(d.zones[size_t(r.zone)].outer_loop)] = true;
+  }
+  for (size_t l = 0; l < d.loops.size(); ++l) {
+    if (has_ring[l] || is_ring_outer[l]) continue;
+    if (d.loops[l].kind == LoopKind::Interior) {
+      state.warnings.push_back(d.source_file + ": " + d.loops[l].json_path + ": interior loop '" + d.loops[l].name +
+                               "' is the outer loop of no ring; it is left out of the mesh");
+      continue;
+    }
+    u.zone.loops.push_back(samples[l].points);
+    u.loop_tag.push_back(int(l));
+    for (size_t k = 0; k < samples[l].points.size(); ++k) u.ring_node.emplace_back(-1, -1);
+  }
+  for (size_t r = 0; r < rings.size(); ++r) {
+    const StructuredGrid& g = rings[r].grid;
+    // Row k runs like the inner loop (clockwise round a hole): the zone outside is on its left.
+    std::vector<Vec2> row;
+    for (int i = 0; i < g.ni; ++i) {
+      row.push_back(g.node(i, g.nk));
+      u.ring_node.emplace_back(int(r), g.index(i, g.nk));
+    }
+    u.zone.loops.push_back(std::move(row));
+    u.loop_tag.push_back(-1 - int(r));
+  }
+  for (const auto& loop : u.zone.loops) u.boundary_points += loop.size();
+  return u;
+}
+
+}  // namespace
+
+// Rings reaching the domain's outer loop leave no unstructured zone.
+bool FrontStage::applies(const PipelineState& state) const {
+  if (const StructuredState* s = state.find<StructuredState>())
+    for (const RingZone& r : s->rings)
+      if (r.outer_is_domain_boundary) return false;
+  return true;
+}
+
+void FrontStage::set_up(PipelineState& state) const {
+  FrontState& f = own(state);
+  f.boundary = build_zone(state);
+  f.front.emplace(f.boundary.zone, state.domain->density);
+  f.cursor.done = f.front->done();
+  state.record(event::SetUp{name()});
+}
+
+void FrontStage::advance(PipelineState& state) const {
+  FrontState& fs = own(state);
+  AdvancingFront& f = *fs.front;
+  f.step(state.domain->density);
+  fs.cursor.done = f.done();
+  if (f.limit_reached())
+    return state.fail(state.domain->source_file + ": density: the advancing front reached its limit of " +
+                      std::to_string(f.params().max_points) + " points");
+  if (!state.recording()) return;
+  const FrontStepRecord& r = f.last_step();
+  state.record(event::EdgeTaken{r.edge.id, r.edge.a, r.edge.b, r.edge_length, r.size});
+  for (const FrontCandidate& c : r.candidates)
+    state.record(event::CandidateTested{c.position, c.height_factor, c.outcome, c.blocker});
+  if (r.accepted)
+    state.record(event::PointAccepted{r.new_point, f.points()[r.new_point]});
+  else if (r.closing_point >= 0)
+    state.record(event::EdgeClosed{r.closing_point, r.cancelled_edges});
+  else
+    state.record(event::EdgeRetired{});
+}
+
+std::string FrontStage::describe(const PipelineState& state) const {
+  const FrontState& fs = own(state);
+  if (find_event<event::SetUp>(state.events))
+    return narrate("front set up: {} loops, {} boundary points, {} front edges (shortest first)",
+                   fs.boundary.zone.loops.size(), fs.boundary.boundary_points, fs.front->front_size());
+  const auto* edge = find_event<event::EdgeTaken>(state.events);
+  if (!edge) return {};
+  std::string out = narrate("edge {} ({}-{}, length {:.4g}): ideal side s={:.4g}; ", edge->id, edge->a, edge->b,
+                            edge->length, edge->size);
+  for (const StepEvent& e : state.events) {
+    if (const auto* c = std::get_if<event::CandidateTested>(&e)) {
+      out += narrate("({:.4g}, {:.4g}) x{:.1f} {}", c->at.x, c->at.y, c->height_factor, candidate_outcome_name(c->outcome));
+      if (c->blocker >= 0) out += narrate(" {}", c->blocker);
+      out += "; ";
+    } else if (const auto* a = std::get_if<event::PointAccepted>(&e)) {
+      out += narrate("point {} added", a->point);
+    } else if (const auto* cl = std::get_if<event::EdgeClosed>(&e)) {
+      out += narrate("closed with existing point {} ({} front edges cancelled)", cl->point, cl->cancelled);
+    } else if (std::holds_alternative<event::EdgeRetired>(e)) {
+      out += "edge retired";
+    }
+  }
+  return out;
+}
+
+double FrontStage::progress(const PipelineState& state) const {
+  const FrontState& fs = own(state);
+  return fs.cursor.done ? 1.0 : fs.front ? fs.front->progress() : 0.0;
+}
+
+void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  const FrontState& fs = own(state);
+  draw_boundary(state, out);
+  draw_rings(state, out);
+  if (!fs.front) {  // not set up yet: the sampled boundary is what there is
+    draw_sample_points(state, out);
+    return;
+  }
+  const AdvancingFront& f = *fs.front;
+  const auto& pts = f.points();
+  for (const FrontEdge& e : f.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
+  for (size_t i = 0; i < pts.size(); ++i) out.point(pts[i], i < f.boundary_point_count() ? Role::Sample : Role::Accepted);
+  const auto* edge = find_event<event::EdgeTaken>(state.events);
+  const FrontStepRecord& r = f.last_step();
+  if (edge && !fs.cursor.done) {
+    out.segment(pts[edge->a], pts[edge->b], Role::ActiveEdge);
+    Vec2 last = r.midpoint;
+    for (const StepEvent& e : state.events)
+      if (const auto* c = std::get_if<event::CandidateTested>(&e)) {
+        out.point(c->at, c->outcome == CandidateOutcome::Accepted ? Role::NewPoint : Role::Rejected);
+        last = c->at;
+      }
+    if (r.circle_radius > 0) out.circle(r.circle_centre, r.circle_radius, Role::ProximityCircle);
+    out.arrow(r.midpoint, last, Role::Candidate);
+  }
+}
+
+}  // namespace hymesh

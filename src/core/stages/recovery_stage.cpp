@@ -1,0 +1,179 @@
+// The recovery stage (see recovery_stage.hpp; paper §3.2).
+#include "stages/recovery_stage.hpp"
+#include "geometry/predicates.hpp"
+#include "stages/delaunay_stage.hpp"
+#include "stages/front_stage.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
+
+namespace hymesh {
+
+void RecoveryState::fingerprint(StateHasher& h) const {
+  h.put(cursor), h.put(segments), h.put(segments_done), h.put(int(active.has_value()));
+  if (active) {
+    h.put(active->a()), h.put(active->b()), h.put(int(active->done()));
+    for (const auto& e : active->crossing()) h.put(e);
+  }
+  h.put(flips), h.put(int(delaunay_restored));
+}
+static_assert(sizeof(RecoveryState) == 8 + 24 + 8 + sizeof(std::optional<EdgeRecovery>) + 8,
+              "RecoveryState changed: hash the new field in fingerprint(), count it in bytes()");
+
+namespace {
+
+// Whether some edge between two finite triangles fails the exact empty-circle test, tried from
+// the triangle and in the argument order restore_delaunay_except_constraints() uses (the one in
+// which the edge runs from its smaller end point to its larger). That pass flips only such edges,
+// so when there is none it would change nothing and is skipped. This is the usual case: the front
+// keeps its points clear of the boundary, so no recovery flip is needed, and Bowyer-Watson with
+// exact predicates leaves every edge locally Delaunay. One scan of the adjacency decides, several
+// times cheaper than the pass, which walks round an end point of every edge to find it.
+bool has_non_delaunay_edge(const Triangulation& t) {
+  const std::vector<Tri>& tris = t.raw_triangles();
+  const std::vector<Vec2>& p = t.points();
+  constexpr size_t kAhead = 8;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    if (i + kAhead < tris.size())  // the neighbours are where the cache misses are
+      for (int nb : tris[i + kAhead].nb)
+        if (nb >= 0) __builtin_prefetch(&tris[size_t(nb)]);
+    const Tri& tri = tris[i];
+    if (tri.is_ghost()) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = tri.v[size_t((k + 1) % 3)], w = tri.v[size_t((k + 2) % 3)], n = tri.nb[size_t(k)];
+      if (u > w || n < 0 || tris[size_t(n)].is_ghost()) continue;
+      const Tri& other = tris[size_t(n)];
+      int q = other.v[0];
+      for (int v : other.v)
+        if (v != u && v != w) q = v;
+      if (incircle(p[size_t(tri.v[0])], p[size_t(tri.v[1])], p[size_t(tri.v[2])], p[size_t(q)]) > 0) return true;
+    }
+  }
+  return false;
+}
+
+const char* recover_status_reason(RecoverStatus s) {
+  return s == RecoverStatus::VertexOnSegment     ? "a point lies on it"
+         : s == RecoverStatus::CrossesConstraint ? "it crosses another boundary segment"
+         : s == RecoverStatus::NotInserted       ? "an end point is not a vertex"
+                                                 : "no flip was possible";
+}
+
+}  // namespace
+
+// The Delaunay front triangulates the zone itself: nothing to recover or remove.
+bool RecoveryStage::applies(const PipelineState& state) const {
+  const ZoneBoundary* b = zone_boundary(state);
+  return b && b->exists && !state.get<TriangulationState>().result.complete;
+}
+
+void RecoveryStage::set_up(PipelineState& state) const {
+  RecoveryState& r = own(state);
+  int base = 0;
+  for (const auto& loop : zone_boundary(state)->zone.loops) {
+    const int n = int(loop.size());
+    for (int k = 0; k < n; ++k) r.segments.push_back({base + k, base + (k + 1) % n});
+    base += n;
+  }
+  state.record(event::SetUp{name()});
+}
+
+void RecoveryStage::advance(PipelineState& state) const {
+  RecoveryState& r = own(state);
+  TriangulationState& ts = state.get<TriangulationState>();
+  Triangulation& t = ts.triangulation;
+  if (r.segments_done < r.segments.size()) {
+    auto [a, b] = r.segments[r.segments_done];
+    if (!r.active) {
+      r.active = t.begin_recovery(a, b);
+      if (r.active->done())
+        state.record(event::SegmentPresent{r.segments_done, a, b});
+      else
+        state.record(event::SegmentMissing{r.segments_done, a, b, r.active->crossing().size()});
+    } else {
+      FlipEvent flip;
+      t.step_recovery(*r.active, &flip);
+      ++r.flips;
+      state.record(event::EdgeFlipped{r.segments_done, flip.removed, flip.added});
+    }
+    if (r.active->done()) {
+      const RecoverResult& res = r.active->result();
+      if (res.status != RecoverStatus::Recovered)
+        // Cannot happen for our zones (front points keep clear of boundary segments); reported, not hidden.
+        return state.fail(narrate("{}: boundary segment {}-{} of the unstructured zone could not be recovered: {} (point {}, "
+                                  "edge {}-{})",
+                                  state.domain->source_file, a, b, recover_status_reason(res.status), res.vertex,
+                                  res.blocking_edge[0], res.blocking_edge[1]),
+                          true);
+      r.active.reset();
+      ++r.segments_done;
+    }
+    return;
+  }
+  if (!r.delaunay_restored) {
+    r.delaunay_restored = true;
+    const int flips = has_non_delaunay_edge(t) ? t.restore_delaunay_except_constraints() : 0;
+    state.record(event::DelaunayRestored{r.flips, flips});
+    return;
+  }
+  const int removed = t.remove_outside();
+  ZoneMesh& m = ts.result;
+  m.points = t.points();
+  m.triangles.clear();
+  m.triangles.reserve(size_t(t.triangle_count()));
+  // The storage itself, compacted by remove_outside (no ghost left): triangles() would copy it
+  // whole, adjacency included, to hand out the same triangles in the same order.
+  for (const Tri& tri : t.raw_triangles())
+    if (!tri.is_ghost()) m.triangles.push_back(tri.v);
+  m.complete = true;
+  state.record(event::OutsideRemoved{removed, m.triangles.size()});
+  r.cursor.done = true;
+}
+
+std::string RecoveryStage::describe(const PipelineState& state) const {
+  const RecoveryState& r = own(state);
+  if (find_event<event::SetUp>(state.events))
+    return narrate("recovery set up: {} boundary segments of the zone to find among the triangulation's edges",
+                   r.segments.size());
+  if (const auto* e = find_event<event::SegmentPresent>(state.events))
+    return narrate("segment {} ({}-{}): already an edge, marked as a constraint", e->segment, e->a, e->b);
+  if (const auto* e = find_event<event::SegmentMissing>(state.events))
+    return narrate("segment {} ({}-{}): {} edges cross it: flipping", e->segment, e->a, e->b, e->crossing);
+  if (const auto* e = find_event<event::EdgeFlipped>(state.events)) {
+    auto [a, b] = r.segments[e->segment];
+    return narrate("segment {} ({}-{}): flipped edge {}-{} to {}-{}", e->segment, a, b, e->removed[0], e->removed[1],
+                   e->added[0], e->added[1]);
+  }
+  if (const auto* e = find_event<event::DelaunayRestored>(state.events))
+    return narrate("every boundary segment is an edge ({} flips); {} Lawson flips restore the constrained Delaunay property",
+                   e->recovery_flips, e->lawson_flips);
+  if (const auto* e = find_event<event::OutsideRemoved>(state.events))
+    return narrate("{} triangles outside the zone (beyond the outer loop, in holes and rings) removed; {} remain",
+                   e->removed, e->kept);
+  return {};
+}
+
+double RecoveryStage::progress(const PipelineState& state) const {
+  const RecoveryState& r = own(state);
+  if (r.cursor.done) return 1;
+  if (r.segments_done < r.segments.size() || r.segments.empty())
+    return r.segments.empty() ? 0 : 0.9 * double(r.segments_done) / double(r.segments.size());
+  return r.delaunay_restored ? 0.95 : 0.9;
+}
+
+void RecoveryStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  const RecoveryState& r = own(state);
+  const Triangulation& t = state.get<TriangulationState>().triangulation;
+  draw_rings(state, out);
+  draw_triangulation(t, out, Role::Triangle);
+  const auto& pts = t.points();
+  if (r.active) {
+    auto [a, b] = r.segments[r.segments_done];
+    out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
+    for (const auto& e : r.active->crossing()) out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
+  }
+  if (const auto* flip = find_event<event::EdgeFlipped>(state.events); flip && flip->added[0] >= 0 && !r.cursor.done)
+    out.segment(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])], Role::NewTriangle);
+  draw_boundary(state, out);
+}
+
+}  // namespace hymesh

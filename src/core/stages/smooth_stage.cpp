@@ -1,0 +1,114 @@
+// The smoothing stage (see smooth_stage.hpp; paper §3.2, step 5).
+#include "stages/smooth_stage.hpp"
+#include "mesh/hybrid_mesh.hpp"
+#include "stages/front_stage.hpp"
+#include "stages/recovery_stage.hpp"
+#include "stages/sample_boundary.hpp"
+#include "stages/structured_zones.hpp"
+#include <algorithm>
+
+namespace hymesh {
+
+const ZoneMesh* zone_mesh(const PipelineState& state) {
+  if (const SmoothingState* s = state.find<SmoothingState>(); s && s->cursor.set_up) return &s->mesh;
+  if (const TriangulationState* t = state.find<TriangulationState>(); t && t->result.complete) return &t->result;
+  return nullptr;
+}
+
+bool SmoothStage::applies(const PipelineState& state) const {
+  return state.options.smoothing_sweeps > 0 && zone_mesh(state) != nullptr;
+}
+
+void SmoothStage::set_up(PipelineState& state) const {
+  SmoothingState& s = own(state);
+  TriangulationState& t = state.get<TriangulationState>();
+  s.mesh = std::move(t.result);
+  t.result = ZoneMesh{};
+  t.release();
+  state.get<FrontState>().release();
+  if (RecoveryState* r = state.find<RecoveryState>()) r->release();
+  s.stars = build_star_rows(s.mesh.triangles, zone_boundary(state)->boundary_points, s.mesh.points.size());
+  state.record(event::SetUp{name()});
+}
+
+namespace {
+
+struct ZoneQuality {
+  double min_angle = 180, mean_radius_ratio = 1;
+};
+ZoneQuality zone_quality(const ZoneMesh& m) {
+  ZoneQuality q;
+  double rr = 0;
+  for (const auto& t : m.triangles) {
+    TriangleQuality tq = triangle_quality(m.points[size_t(t[0])], m.points[size_t(t[1])], m.points[size_t(t[2])]);
+    q.min_angle = std::min(q.min_angle, tq.min_angle_deg);
+    rr += tq.radius_ratio;
+  }
+  if (!m.triangles.empty()) q.mean_radius_ratio = rr / double(m.triangles.size());
+  return q;
+}
+
+}  // namespace
+
+void SmoothStage::advance(PipelineState& state) const {
+  SmoothingState& s = own(state);
+  const bool recording = state.recording();
+  const ZoneQuality before = recording ? zone_quality(s.mesh) : ZoneQuality{};
+  std::vector<NodeMoveRecord> moves;
+  const SweepSummary sum =
+      laplacian_sweep(s.mesh.points, s.stars, zone_boundary(state)->boundary_points, recording ? &moves : nullptr);
+  ++s.sweeps_done;
+  // Stop early once nothing moves any more (relative to the domain's size).
+  const double tolerance = 1e-9 * state.domain->bounds().diagonal();
+  s.cursor.done = s.sweeps_done >= state.options.smoothing_sweeps || sum.largest_move <= tolerance;
+  if (s.cursor.done) s.stars = StarRows{};
+  if (!recording) return;
+  for (const NodeMoveRecord& m : moves) {
+    if (m.move == SmoothingMove::Moved)
+      state.record(event::NodeMoved{m.node, m.from, m.mean});
+    else
+      state.record(event::MoveRefused{m.node, m.from, m.mean,
+                                      m.move == SmoothingMove::RefusedInverted ? event::Refusal::Inverted
+                                                                               : event::Refusal::AngleWorse});
+    if (m.optimised) state.record(event::StarOptimised{m.node, m.move == SmoothingMove::Moved ? m.mean : m.from, m.to});
+  }
+  const ZoneQuality after = zone_quality(s.mesh);
+  state.record(event::SweepDone{s.sweeps_done, state.options.smoothing_sweeps, sum.moved, sum.refused, sum.optimised,
+                                sum.largest_move, before.min_angle, after.min_angle, before.mean_radius_ratio,
+                                after.mean_radius_ratio});
+}
+
+std::string SmoothStage::describe(const PipelineState& state) const {
+  const SmoothingState& s = own(state);
+  if (find_event<event::SetUp>(state.events))
+    return narrate("smoothing set up: {} triangles, {} interior nodes (the {} boundary and ring nodes never move), their "
+                   "stars built; the front and the triangulation's adjacency released",
+                   s.mesh.triangles.size(), s.mesh.points.size() - zone_boundary(state)->boundary_points,
+                   zone_boundary(state)->boundary_points);
+  const auto* e = find_event<event::SweepDone>(state.events);
+  if (!e) return {};
+  return narrate("sweep {} of {}: {} interior nodes moved to the mean of their neighbours (largest move {:.3g}), {} kept "
+                 "(the move would invert a triangle or make an angle worse below {:.0f} deg), {} still below it moved by "
+                 "max-min angle search; min angle {:.2f} -> {:.2f} deg, mean radius ratio {:.4f} -> {:.4f}",
+                 e->sweep, e->of, e->moved, e->largest_move, e->refused, kSmoothingAngleBound, e->optimised,
+                 e->min_angle_before, e->min_angle_after, e->radius_ratio_before, e->radius_ratio_after);
+}
+
+double SmoothStage::progress(const PipelineState& state) const {
+  const SmoothingState& s = own(state);
+  return s.cursor.done ? 1.0 : double(s.sweeps_done) / double(std::max(1, state.options.smoothing_sweeps));
+}
+
+void draw_unstructured(const PipelineState& state, SceneBuilder& out) {
+  if (const ZoneMesh* m = zone_mesh(state))
+    for (const auto& t : m->triangles)
+      out.triangle(m->points[size_t(t[0])], m->points[size_t(t[1])], m->points[size_t(t[2])], Role::Triangle);
+}
+
+void SmoothStage::draw(const PipelineState& state, SceneBuilder& out) const {
+  draw_rings(state, out);
+  draw_unstructured(state, out);
+  draw_boundary(state, out);
+}
+
+}  // namespace hymesh
