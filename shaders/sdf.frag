@@ -18,7 +18,8 @@ const uint kCircle = 1u;
 const uint kMarker = 2u;
 const uint kArrow = 3u;
 
-float arrow_head_length(float line_px) { return 4.0 * line_px + 6.0; }
+// The figure geometry is #defined by the renderer from scene/figure_geometry.hpp.
+float arrow_head_length(float line_px) { return ARROW_HEAD_PER_LINE * line_px + ARROW_HEAD_BASE_PX; }
 
 vec4 over(vec4 top, vec4 bottom) {
   float a = top.a + bottom.a * (1.0 - top.a);
@@ -62,12 +63,12 @@ void main() {
     float radius = 0.5 * u_point_px[role];
     int marker = u_marker[role];
     if (marker == 2) {  // cross: two diagonal capsules inside the marker circle
-      float k = max(radius - half_line, 0.0) * 0.7071;
+      float k = max(radius - half_line, 0.0) * CROSS_ARM;
       float d = min(segment_distance(q, vec2(-k, -k), vec2(k, k)),
                     segment_distance(q, vec2(-k, k), vec2(k, -k)));
       color = vec4(stroke.rgb, stroke.a * coverage(d - half_line));
     } else if (marker == 3) {  // square of the same area as the disc
-      float s = radius * 0.8862;
+      float s = radius * SQUARE_HALF_SIDE;
       color = filled_outlined(max(abs(q.x), abs(q.y)) - s, fill, stroke, line_px);
     } else {
       color = filled_outlined(length(q) - radius, fill, stroke, line_px);
@@ -77,8 +78,8 @@ void main() {
     float len = length(d);
     vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
     float head = min(arrow_head_length(line_px), len);
-    float half_head = 0.4 * head;
-    float shaft = segment_distance(v_pixel, v_p0, v_p1 - dir * 0.8 * head) - half_line;
+    float half_head = ARROW_HALF_WIDTH * head;
+    float shaft = segment_distance(v_pixel, v_p0, v_p1 - dir * ARROW_SHAFT_END * head) - half_line;
     vec2 rel = v_pixel - v_p1;
     float u = -dot(rel, dir);                 // distance behind the tip
     float v = abs(dot(rel, vec2(-dir.y, dir.x)));

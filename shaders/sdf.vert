@@ -21,7 +21,8 @@ const uint kCircle = 1u;
 const uint kMarker = 2u;
 const uint kArrow = 3u;
 
-float arrow_head_length(float line_px) { return 4.0 * line_px + 6.0; }
+// The figure geometry is #defined by the renderer from scene/figure_geometry.hpp.
+float arrow_head_length(float line_px) { return ARROW_HEAD_PER_LINE * line_px + ARROW_HEAD_BASE_PX; }
 
 void main() {
   uint role = a_packed & 255u;

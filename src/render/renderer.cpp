@@ -8,6 +8,7 @@
 #include <GL/glext.h>
 
 #include "render/renderer.hpp"
+#include "scene/figure_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +38,7 @@ constexpr std::uint32_t kHideEdge1 = 2, kHideEdge2 = 4;
 constexpr std::uint32_t kSolidStroke = 8, kSolidBackground = 16;
 // Kinds of shape instances (packed << 8).
 constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
-// Items further than this outside the viewport are culled (covers line widths and markers).
-constexpr double kCullPad = 64.0;
+using figure::kCullPadPx;
 
 std::uint32_t pack(Role r, std::uint32_t high) {
   return static_cast<std::uint32_t>(r) | (high << 8);
@@ -54,6 +54,14 @@ std::string with_defines(std::string_view source) {
       1 + std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(split), '\n');
   std::string out(source.substr(0, split));
   out += "#define ROLE_COUNT " + std::to_string(kRoleCount) + "\n";
+  // The figure geometry the SVG writer shares (scene/figure_geometry.hpp).
+  auto real = [](double v) { return std::to_string(v); };
+  out += "#define ARROW_HEAD_PER_LINE " + real(figure::kArrowHeadPerLine) + "\n";
+  out += "#define ARROW_HEAD_BASE_PX " + real(figure::kArrowHeadBasePx) + "\n";
+  out += "#define ARROW_HALF_WIDTH " + real(figure::kArrowHalfWidth) + "\n";
+  out += "#define ARROW_SHAFT_END " + real(figure::kArrowShaftEnd) + "\n";
+  out += "#define SQUARE_HALF_SIDE " + real(figure::kSquareHalfSide) + "\n";
+  out += "#define CROSS_ARM " + real(figure::kCrossArm) + "\n";
   out += "#line " + std::to_string(line_after) + "\n";
   out += source.substr(split);
   return out;
@@ -173,7 +181,6 @@ void push_shape(std::vector<Renderer::ShapeInstance>& out, Vec2 a, Vec2 b, doubl
                  static_cast<float>(b.y), static_cast<float>(radius), packed});
 }
 
-float text_height(const RoleStyle& s) { return s.point_px > 0 ? s.point_px : 14.0f; }
 
 // Glyph rectangles of one text whose top-left corner is at the pixel (x, y), over a one-pixel
 // halo of the background colour that keeps labels legible on top of a dense mesh.
@@ -326,13 +333,13 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
   triangles_.data.reserve(3 * scene.triangles.size());
   for (const SceneTriangle& t : scene.triangles) {
     const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
-    if (map.outside(px, 3, kCullPad)) continue;
+    if (map.outside(px, 3, kCullPadPx)) continue;
     push_fill_triangle(triangles_.data, px[0], px[1], px[2], pack(t.role, 0));
   }
   quads_.data.reserve(6 * scene.quads.size());
   for (const SceneQuad& q : scene.quads) {
     Vec2 px[4] = {map(q.v[0]), map(q.v[1]), map(q.v[2]), map(q.v[3])};
-    if (map.outside(px, 4, kCullPad)) continue;
+    if (map.outside(px, 4, kCullPadPx)) continue;
     // Split along the diagonal that separates the other two corners (right for non-convex quads
     // too) and hide that diagonal: the edge opposite corner 1 of the first triangle and
     // opposite corner 2 of the second.
@@ -349,41 +356,41 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
   for (const SceneCircle& c : scene.circles) {
     const Vec2 center = map(c.center);
     const double r = c.radius * map.ppu;
-    const double dx = std::max({-kCullPad - center.x, 0.0, center.x - map.w - kCullPad});
-    const double dy = std::max({-kCullPad - center.y, 0.0, center.y - map.h - kCullPad});
+    const double dx = std::max({-kCullPadPx - center.x, 0.0, center.x - map.w - kCullPadPx});
+    const double dy = std::max({-kCullPadPx - center.y, 0.0, center.y - map.h - kCullPadPx});
     if (std::hypot(dx, dy) > r) continue;  // entirely outside
     const bool no_fill = palette.style(c.role).fill.a <= 0;
     const double farthest = std::hypot(std::max(center.x, map.w - center.x),
                                        std::max(center.y, map.h - center.y));
-    if (no_fill && r > farthest + kCullPad && r > viewport_diag) continue;  // ring is off-screen
+    if (no_fill && r > farthest + kCullPadPx && r > viewport_diag) continue;  // ring is off-screen
     push_shape(circles_.data, center, center, r, pack(c.role, kCircle));
   }
   for (const SceneSegment& s : scene.segments) {
     Vec2 a = map(s.a), b = map(s.b);
-    if (!clip_segment(a, b, map, kCullPad)) continue;
+    if (!clip_segment(a, b, map, kCullPadPx)) continue;
     push_shape(segments_.data, a, b, 0, pack(s.role, kCapsule));
   }
   for (const SceneArrow& ar : scene.arrows) {
     const Vec2 px[2] = {map(ar.from), map(ar.to)};
-    if (map.outside(px, 2, kCullPad)) continue;
+    if (map.outside(px, 2, kCullPadPx)) continue;
     push_shape(arrows_.data, px[0], px[1], 0, pack(ar.role, kArrow));
   }
   for (const ScenePoint& p : scene.points) {
     const Vec2 px = map(p.p);
-    if (map.outside(&px, 1, kCullPad)) continue;
+    if (map.outside(&px, 1, kCullPadPx)) continue;
     push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
   }
   // Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp.
   for (const SceneLabel& l : scene.labels) {
     const Vec2 px = map(l.p);
-    if (map.outside(&px, 1, kCullPad + 200)) continue;
-    const TextLayout layout = layout_text(l.text, text_height(palette.style(l.role)));
+    if (map.outside(&px, 1, figure::kLabelCullPadPx)) continue;
+    const TextLayout layout = layout_text(l.text, figure::text_height(palette.style(l.role)));
     push_text(labels_.data, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
               static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role);
   }
   if (options_.draw_title && !scene.title.empty()) {
-    const TextLayout layout = layout_text(scene.title, text_height(palette.style(Role::Label)));
-    push_text(labels_.data, layout, 10.0f, 10.0f, Role::Label);
+    const TextLayout layout = layout_text(scene.title, figure::text_height(palette.style(Role::Label)));
+    push_text(labels_.data, layout, figure::kTitleInsetPx, figure::kTitleInsetPx, Role::Label);
   }
   stats_.glyph_rects = labels_.data.size() / 12;
 

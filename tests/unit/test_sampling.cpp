@@ -3,7 +3,6 @@
 #include "io/domain_json.hpp"
 #include "stages/pipeline.hpp"
 #include "stages/sample_boundary.hpp"
-#include "stages/sample_boundary.hpp"
 #include <catch2/catch.hpp>
 #include <random>
 

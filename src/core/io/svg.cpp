@@ -2,6 +2,7 @@
 // costs one <path> per run, not one element per triangle. Coordinates are pixels with at most
 // three decimals, printed with std::to_chars (locale-independent, deterministic).
 #include "io/svg.hpp"
+#include "scene/figure_geometry.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -69,11 +70,10 @@ void escape_xml(std::string& out, const std::string& text) {
   }
 }
 
-// The same culling as the GL renderer: items entirely beyond 64 px of the viewport are dropped.
+// The same culling as the GL renderer (scene/figure_geometry.hpp).
 struct View {
   const Camera& cam;
-  bool outside(const Vec2* px, int n) const {
-    const double pad = 64;
+  bool outside(const Vec2* px, int n, double pad = figure::kCullPadPx) const {
     bool l = true, r = true, t = true, b = true;
     for (int i = 0; i < n; ++i) {
       l = l && px[i].x < -pad;
@@ -123,7 +123,7 @@ void text_path(std::string& out, const TextLayout& layout, double x, double y, d
 
 void text_block(std::string& out, const std::string& text, double x, double y,
                 const RoleStyle& style, const Rgba& background) {
-  const TextLayout layout = layout_text(text, style.point_px > 0 ? style.point_px : 14.0f);
+  const TextLayout layout = layout_text(text, figure::text_height(style));
   out += "<g><title>";
   escape_xml(out, text);
   out += "</title>\n";
@@ -217,12 +217,12 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     const double len = dist(p0, p1);
     const Vec2 dir = len > 1e-9 ? (p1 - p0) / len : Vec2{1, 0};
     const Vec2 nrm = perp_left(dir);
-    const double head = std::min(4.0 * line_px + 6.0, len);  // as in shaders/sdf.frag
-    const double half_head = 0.4 * head;
+    const double head = std::min(figure::arrow_head_length(line_px), len);
+    const double half_head = figure::kArrowHalfWidth * head;
     out += "<path d=\"M";
     xy(out, p0);
     out += 'L';
-    xy(out, p1 - dir * (0.8 * head));
+    xy(out, p1 - dir * (figure::kArrowShaftEnd * head));
     out += "\"/>\n<polygon stroke=\"none\"";
     colour_attr(out, "fill", palette.style(a.role).stroke);
     out += " points=\"";
@@ -246,7 +246,7 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     const double radius = 0.5 * s.point_px;
     const double half_line = 0.5 * s.line_px;
     if (s.marker == Marker::Cross) {
-      const double k = std::max(radius - half_line, 0.0) * 0.7071;
+      const double k = std::max(radius - half_line, 0.0) * figure::kCrossArm;
       out += "<path fill=\"none\" stroke-linecap=\"round\"";
       colour_attr(out, "stroke", s.stroke);
       width_attr(out, s.line_px);
@@ -262,7 +262,7 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
       return;
     }
     // The outline lies inside the marker's radius, as in the GL renderer.
-    const double inner = (s.marker == Marker::Square ? radius * 0.8862 : radius) - half_line;
+    const double inner = (s.marker == Marker::Square ? radius * figure::kSquareHalfSide : radius) - half_line;
     if (s.marker == Marker::Square) {
       out += "<rect x=\"";
       num(out, p.x - inner);
@@ -292,14 +292,14 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
 
   for (const SceneLabel& l : scene.labels) {
     const Vec2 p = cam.to_pixel(l.p);
-    if (view.outside(&p, 1)) continue;
+    if (view.outside(&p, 1, figure::kLabelCullPadPx)) continue;
     const RoleStyle& s = palette.style(l.role);
-    const TextLayout layout = layout_text(l.text, s.point_px > 0 ? s.point_px : 14.0f);
+    const TextLayout layout = layout_text(l.text, figure::text_height(s));
     text_block(out, l.text, std::round(p.x - 0.5 * layout.width),
                std::round(p.y - 0.5 * layout.height), s, palette.background);
   }
   if (!scene.title.empty())
-    text_block(out, scene.title, 10, 10, palette.style(Role::Label), palette.background);
+    text_block(out, scene.title, figure::kTitleInsetPx, figure::kTitleInsetPx, palette.style(Role::Label), palette.background);
   out += "</svg>\n";
   return out;
 }

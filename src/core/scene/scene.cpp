@@ -187,77 +187,79 @@ constexpr Rgba kBlue = rgb(0, 114, 178);
 constexpr Rgba kVermillion = rgb(213, 94, 0);
 constexpr Rgba kReddishPurple = rgb(204, 121, 167);
 
-void set(Palette& p, Role r, RoleStyle s) { p.styles[static_cast<size_t>(r)] = s; }
+// One row per role: its style on the light palette (print) and on the dark one (screen).
+struct PaletteRow {
+  Role role;
+  RoleStyle light, dark;
+};
+constexpr Rgba kInkLight = rgb(25, 25, 25), kInkDark = rgb(235, 235, 235);
+const PaletteRow kPaletteTable[] = {
+    {Role::Boundary, {kNone, kInkLight, 2.5f, 0, Marker::Disc},
+     {kNone, kInkDark, 2.5f, 0, Marker::Disc}},
+    {Role::ControlPolygon, {kNone, with_alpha(kReddishPurple, 0.9f), 1.0f, 0, Marker::Disc},
+     {kNone, kReddishPurple, 1.0f, 0, Marker::Disc}},
+    {Role::Sample, {kBlue, kNone, 0, 6, Marker::Disc},
+     {kSkyBlue, kNone, 0, 6, Marker::Disc}},
+    {Role::Corner, {kInkLight, kNone, 0, 8, Marker::Square},
+     {kInkDark, kNone, 0, 8, Marker::Square}},
+    {Role::NewPoint, {kVermillion, kInkLight, 1.5f, 11, Marker::Disc},
+     {kVermillion, kInkDark, 1.5f, 11, Marker::Disc}},
+    {Role::StructuredGrid, {kNone, kBlue, 1.0f, 0, Marker::Disc},
+     {kNone, kSkyBlue, 1.0f, 0, Marker::Disc}},
+    {Role::Quad, {rgb(204, 231, 247), kBlue, 1.2f, 0, Marker::Disc},
+     {rgb(24, 62, 88), kSkyBlue, 1.2f, 0, Marker::Disc}},
+    {Role::Triangle, {rgb(253, 248, 214), rgb(90, 90, 90), 1.0f, 0, Marker::Disc},
+     {rgb(52, 56, 66), rgb(160, 160, 160), 1.0f, 0, Marker::Disc}},
+    {Role::FrontEdge, {kNone, kOrange, 3.0f, 0, Marker::Disc},
+     {kNone, kOrange, 3.0f, 0, Marker::Disc}},
+    {Role::ActiveEdge, {kNone, kVermillion, 5.0f, 0, Marker::Disc},
+     {kNone, kVermillion, 5.0f, 0, Marker::Disc}},
+    {Role::Candidate, {kNone, kBlue, 2.0f, 11, Marker::Ring},
+     {kNone, kSkyBlue, 2.0f, 11, Marker::Ring}},
+    {Role::Accepted, {kBluishGreen, kInkLight, 1.2f, 11, Marker::Disc},
+     {kBluishGreen, kInkDark, 1.2f, 11, Marker::Disc}},
+    {Role::Rejected, {kNone, kVermillion, 2.5f, 11, Marker::Cross},
+     {kNone, kVermillion, 2.5f, 11, Marker::Cross}},
+    {Role::ProximityCircle, {with_alpha(kSkyBlue, 0.12f), kSkyBlue, 1.5f, 0, Marker::Disc},
+     {with_alpha(kSkyBlue, 0.15f), kSkyBlue, 1.5f, 0, Marker::Disc}},
+    {Role::Circumcircle, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc},
+     {kNone, kReddishPurple, 1.0f, 0, Marker::Disc}},
+    {Role::Cavity, {with_alpha(kVermillion, 0.35f), kVermillion, 1.5f, 0, Marker::Disc},
+     {with_alpha(kVermillion, 0.40f), kVermillion, 1.5f, 0, Marker::Disc}},
+    {Role::NewTriangle, {with_alpha(kBluishGreen, 0.40f), kBluishGreen, 1.5f, 0, Marker::Disc},
+     {with_alpha(kBluishGreen, 0.45f), kBluishGreen, 1.5f, 0, Marker::Disc}},
+    {Role::Located, {with_alpha(kYellow, 0.65f), kOrange, 2.0f, 0, Marker::Disc},
+     {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc}},
+    {Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring},
+     {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring}},
+    {Role::Label, {kNone, kInkLight, 0, 14, Marker::Disc},
+     {kNone, kInkDark, 0, 14, Marker::Disc}},
+    {Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), kInkLight, 0.8f, 0, Marker::Disc},
+     {with_alpha(kBluishGreen, 0.35f), kInkDark, 0.8f, 0, Marker::Disc}},
+    {Role::QualityFair, {with_alpha(kYellow, 0.75f), kInkLight, 0.8f, 0, Marker::Disc},
+     {with_alpha(kYellow, 0.75f), kInkDark, 0.8f, 0, Marker::Disc}},
+    {Role::QualityPoor, {with_alpha(kVermillion, 0.85f), kInkLight, 0.8f, 0, Marker::Disc},
+     {with_alpha(kVermillion, 0.85f), kInkDark, 0.8f, 0, Marker::Disc}},
+    {Role::Axis, {kNone, kInkLight, 1.5f, 0, Marker::Disc},
+     {kNone, kInkDark, 1.5f, 0, Marker::Disc}},
+    {Role::Threshold, {kNone, rgb(90, 90, 90), 1.5f, 0, Marker::Disc},
+     {kNone, rgb(170, 170, 170), 1.5f, 0, Marker::Disc}},
+    {Role::Bar, {with_alpha(kSkyBlue, 0.55f), kInkLight, 0.8f, 0, Marker::Disc},
+     {with_alpha(kSkyBlue, 0.45f), kInkDark, 0.8f, 0, Marker::Disc}},
+};
+
+Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {
+  Palette p;
+  p.name = name;
+  p.background = background;
+  for (const PaletteRow& row : kPaletteTable) p.styles[static_cast<size_t>(row.role)] = row.*column;
+  return p;
+}
 
 }  // namespace
 
-Palette light_palette() {
-  Palette p;
-  p.name = "light";
-  p.background = rgb(255, 255, 255);
-  const Rgba ink = rgb(25, 25, 25);
-  set(p, Role::Boundary, {kNone, ink, 2.5f, 0, Marker::Disc});
-  set(p, Role::ControlPolygon, {kNone, with_alpha(kReddishPurple, 0.9f), 1.0f, 0, Marker::Disc});
-  set(p, Role::Sample, {kBlue, kNone, 0, 6, Marker::Disc});
-  set(p, Role::Corner, {ink, kNone, 0, 8, Marker::Square});
-  set(p, Role::NewPoint, {kVermillion, ink, 1.5f, 11, Marker::Disc});
-  set(p, Role::StructuredGrid, {kNone, kBlue, 1.0f, 0, Marker::Disc});
-  set(p, Role::Quad, {rgb(204, 231, 247), kBlue, 1.2f, 0, Marker::Disc});
-  set(p, Role::Triangle, {rgb(253, 248, 214), rgb(90, 90, 90), 1.0f, 0, Marker::Disc});
-  set(p, Role::FrontEdge, {kNone, kOrange, 3.0f, 0, Marker::Disc});
-  set(p, Role::ActiveEdge, {kNone, kVermillion, 5.0f, 0, Marker::Disc});
-  set(p, Role::Candidate, {kNone, kBlue, 2.0f, 11, Marker::Ring});
-  set(p, Role::Accepted, {kBluishGreen, ink, 1.2f, 11, Marker::Disc});
-  set(p, Role::Rejected, {kNone, kVermillion, 2.5f, 11, Marker::Cross});
-  set(p, Role::ProximityCircle, {with_alpha(kSkyBlue, 0.12f), kSkyBlue, 1.5f, 0, Marker::Disc});
-  set(p, Role::Circumcircle, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
-  set(p, Role::Cavity, {with_alpha(kVermillion, 0.35f), kVermillion, 1.5f, 0, Marker::Disc});
-  set(p, Role::NewTriangle, {with_alpha(kBluishGreen, 0.40f), kBluishGreen, 1.5f, 0, Marker::Disc});
-  set(p, Role::Located, {with_alpha(kYellow, 0.65f), kOrange, 2.0f, 0, Marker::Disc});
-  set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
-  set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
-  set(p, Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::QualityFair, {with_alpha(kYellow, 0.75f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::QualityPoor, {with_alpha(kVermillion, 0.85f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::Axis, {kNone, ink, 1.5f, 0, Marker::Disc});
-  set(p, Role::Threshold, {kNone, rgb(90, 90, 90), 1.5f, 0, Marker::Disc});
-  set(p, Role::Bar, {with_alpha(kSkyBlue, 0.55f), ink, 0.8f, 0, Marker::Disc});
-  return p;
-}
-
-Palette dark_palette() {
-  Palette p;
-  p.name = "dark";
-  p.background = rgb(28, 30, 36);
-  const Rgba ink = rgb(235, 235, 235);
-  set(p, Role::Boundary, {kNone, ink, 2.5f, 0, Marker::Disc});
-  set(p, Role::ControlPolygon, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
-  set(p, Role::Sample, {kSkyBlue, kNone, 0, 6, Marker::Disc});
-  set(p, Role::Corner, {ink, kNone, 0, 8, Marker::Square});
-  set(p, Role::NewPoint, {kVermillion, ink, 1.5f, 11, Marker::Disc});
-  set(p, Role::StructuredGrid, {kNone, kSkyBlue, 1.0f, 0, Marker::Disc});
-  set(p, Role::Quad, {rgb(24, 62, 88), kSkyBlue, 1.2f, 0, Marker::Disc});
-  set(p, Role::Triangle, {rgb(52, 56, 66), rgb(160, 160, 160), 1.0f, 0, Marker::Disc});
-  set(p, Role::FrontEdge, {kNone, kOrange, 3.0f, 0, Marker::Disc});
-  set(p, Role::ActiveEdge, {kNone, kVermillion, 5.0f, 0, Marker::Disc});
-  set(p, Role::Candidate, {kNone, kSkyBlue, 2.0f, 11, Marker::Ring});
-  set(p, Role::Accepted, {kBluishGreen, ink, 1.2f, 11, Marker::Disc});
-  set(p, Role::Rejected, {kNone, kVermillion, 2.5f, 11, Marker::Cross});
-  set(p, Role::ProximityCircle, {with_alpha(kSkyBlue, 0.15f), kSkyBlue, 1.5f, 0, Marker::Disc});
-  set(p, Role::Circumcircle, {kNone, kReddishPurple, 1.0f, 0, Marker::Disc});
-  set(p, Role::Cavity, {with_alpha(kVermillion, 0.40f), kVermillion, 1.5f, 0, Marker::Disc});
-  set(p, Role::NewTriangle, {with_alpha(kBluishGreen, 0.45f), kBluishGreen, 1.5f, 0, Marker::Disc});
-  set(p, Role::Located, {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc});
-  set(p, Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring});
-  set(p, Role::Label, {kNone, ink, 0, 14, Marker::Disc});
-  set(p, Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::QualityFair, {with_alpha(kYellow, 0.75f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::QualityPoor, {with_alpha(kVermillion, 0.85f), ink, 0.8f, 0, Marker::Disc});
-  set(p, Role::Axis, {kNone, ink, 1.5f, 0, Marker::Disc});
-  set(p, Role::Threshold, {kNone, rgb(170, 170, 170), 1.5f, 0, Marker::Disc});
-  set(p, Role::Bar, {with_alpha(kSkyBlue, 0.45f), ink, 0.8f, 0, Marker::Disc});
-  return p;
-}
+Palette light_palette() { return palette_from_table("light", rgb(255, 255, 255), &PaletteRow::light); }
+Palette dark_palette() { return palette_from_table("dark", rgb(28, 30, 36), &PaletteRow::dark); }
 
 Palette palette_by_name(const std::string& name) {
   if (name == "light") return light_palette();

@@ -47,6 +47,7 @@ struct LoopSamples {
            heap_bytes(edge_curve);
   }
 };
+static_assert(sizeof(LoopSamples) == 136, "LoopSamples changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The sampling stage's state: the result (one LoopSamples per domain loop) and the cursor.
 struct SampleState {

@@ -1,5 +1,5 @@
 // Structured zones stage (see structured_zones.hpp; paper §3.1, eqs. 1-17 as corrected in
-// NOTES.md: u_i = t_i / m, not t_i / N1).
+// docs/paper-notes.md: u_i = t_i / m, not t_i / N1).
 #include "stages/structured_zones.hpp"
 #include "geometry/predicates.hpp"
 #include <algorithm>

@@ -41,6 +41,7 @@ struct RingZone {
            heap_bytes(grid.nodes) + heap_bytes(folded);
   }
 };
+static_assert(sizeof(RingZone) == 488, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.

@@ -1,0 +1,36 @@
+// The geometry of a figure in pixels, shared by the GL renderer (render/renderer.cpp and, through
+// #defines it injects, shaders/sdf.*), the SVG writer (io/svg.cpp) and the histogram figure, so
+// that a Scene looks the same on screen, in a PNG and in an SVG: how far outside the viewport an
+// item is still drawn, the label text height and anchors, the arrow heads and the marker shapes.
+// No paper equation: presentation only.
+#pragma once
+#include "scene/scene.hpp"
+
+namespace hymesh::figure {
+
+// Items entirely further than this outside the viewport are culled (covers line widths and
+// markers); labels, whose text reaches further from their anchor, get kLabelCullPadPx.
+constexpr double kCullPadPx = 64.0;
+constexpr double kLabelCullPadPx = kCullPadPx + 200.0;
+
+// Text height of a role whose style gives no point size, and the title's inset from the top left.
+constexpr float kDefaultTextPx = 14.0f;
+constexpr float kTitleInsetPx = 10.0f;
+inline float text_height(const RoleStyle& s) { return s.point_px > 0 ? s.point_px : kDefaultTextPx; }
+
+// An arrow: a shaft of the role's line width ending kArrowShaftEnd head lengths before the tip,
+// under a solid triangular head of length kArrowHeadPerLine * line + kArrowHeadBasePx (at most the
+// arrow's length) and half width kArrowHalfWidth head lengths.
+constexpr double kArrowHeadPerLine = 4.0;
+constexpr double kArrowHeadBasePx = 6.0;
+constexpr double kArrowHalfWidth = 0.4;
+constexpr double kArrowShaftEnd = 0.8;
+inline double arrow_head_length(double line_px) { return kArrowHeadPerLine * line_px + kArrowHeadBasePx; }
+
+// Markers of point size d (radius r = d / 2): a disc of radius r; a square of the same area
+// (half side r sqrt(pi) / 2); a cross whose arms end kCrossArm (1 / sqrt 2) of the way to the
+// circle, inside it by half the line width.
+constexpr double kSquareHalfSide = 0.8862;
+constexpr double kCrossArm = 0.7071;
+
+}  // namespace hymesh::figure
