@@ -12,6 +12,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(HYMESH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 option(HYMESH_WERROR "Treat warnings as errors" OFF)
+option(HYMESH_BUILD_VIEWER "Build the interactive viewer hymesh-view (GLFW, Dear ImGui)" ON)
+option(HYMESH_BUILD_BENCH "Build the benchmark programs of bench/" ON)
 if(HYMESH_WERROR)
   list(APPEND HYMESH_WARNINGS -Werror)
 endif()
@@ -35,9 +37,8 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-find_package(Catch2 REQUIRED)
+# CLI11 (Debian libcli11-dev, header-only) reads the command line of the hymesh program.
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
 # ---- core: geometry, domain, sizing, stages, mesh, io, scene (no GL) ----
 file(GLOB_RECURSE HYMESH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -77,13 +78,15 @@ add_executable(hymesh ${HYMESH_CLI_SOURCES})
 # giflib (Debian libgif-dev) encodes `hymesh animate` GIFs; it ships no CMake or pkg-config file.
 find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
 find_library(GIF_LIBRARY gif REQUIRED)
-target_include_directories(hymesh PRIVATE ${GIF_INCLUDE_DIR})
+target_include_directories(hymesh PRIVATE ${GIF_INCLUDE_DIR} ${CLI11_INCLUDE_DIR})
 target_link_libraries(hymesh PRIVATE hymesh_headless ${GIF_LIBRARY})
 target_compile_options(hymesh PRIVATE ${HYMESH_WARNINGS})
 
-# ---- viewer: GLFW + Dear ImGui window (added when src/viewer has sources) ----
+# ---- viewer: GLFW + Dear ImGui window (with HYMESH_BUILD_VIEWER, when src/viewer has sources) ----
 file(GLOB HYMESH_VIEWER_SOURCES CONFIGURE_DEPENDS src/viewer/*.cpp)
-if(HYMESH_VIEWER_SOURCES)
+if(HYMESH_BUILD_VIEWER AND HYMESH_VIEWER_SOURCES)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
   add_executable(hymesh-view ${HYMESH_VIEWER_SOURCES}
                  ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
@@ -100,13 +103,16 @@ endif()
 # ---- tests ----
 include(CTest)
 if(BUILD_TESTING)
+  find_package(Catch2 REQUIRED)
   include(Catch)
   add_library(hymesh_catch_main STATIC tests/catch_main.cpp)
   target_link_libraries(hymesh_catch_main PUBLIC Catch2::Catch2)
 
   file(GLOB HYMESH_UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
-  add_executable(hymesh_unit_tests ${HYMESH_UNIT_TESTS})
+  # The exit-status helper of the program (src/cli/report.cpp) is tested here too: it needs only the core.
+  add_executable(hymesh_unit_tests ${HYMESH_UNIT_TESTS} src/cli/report.cpp)
   target_link_libraries(hymesh_unit_tests PRIVATE hymesh_core hymesh_catch_main)
+  target_compile_options(hymesh_unit_tests PRIVATE ${HYMESH_WARNINGS})
   target_compile_definitions(hymesh_unit_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   catch_discover_tests(hymesh_unit_tests TEST_PREFIX "unit: ")
 
@@ -114,6 +120,7 @@ if(BUILD_TESTING)
   if(HYMESH_SNAPSHOT_TESTS)
     add_executable(hymesh_snapshot_tests ${HYMESH_SNAPSHOT_TESTS})
     target_link_libraries(hymesh_snapshot_tests PRIVATE hymesh_headless hymesh_catch_main)
+    target_compile_options(hymesh_snapshot_tests PRIVATE ${HYMESH_WARNINGS})
     target_compile_definitions(hymesh_snapshot_tests PRIVATE
       HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HYMESH_BINARY_DIR="${CMAKE_BINARY_DIR}")
     catch_discover_tests(hymesh_snapshot_tests TEST_PREFIX "snapshot: ")
@@ -133,6 +140,9 @@ if(BUILD_TESTING)
   file(GLOB HYMESH_CLI_TESTS CONFIGURE_DEPENDS tests/cli/*.sh)
   foreach(script ${HYMESH_CLI_TESTS})
     get_filename_component(tname ${script} NAME_WE)
+    if(tname MATCHES "^viewer_" AND NOT TARGET hymesh-view)
+      continue()  # the viewer's tests, without the viewer
+    endif()
     add_test(NAME "cli: ${tname}" COMMAND bash ${script} $<TARGET_FILE:hymesh> ${CMAKE_SOURCE_DIR}
              WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()
@@ -150,12 +160,15 @@ if(HYMESH_FUZZ)
   endforeach()
 endif()
 
-# ---- benchmarks (programs that report figures; not tests) ----
-file(GLOB HYMESH_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+# ---- benchmarks (programs that report figures; not tests), with HYMESH_BUILD_BENCH ----
+if(HYMESH_BUILD_BENCH)
+  file(GLOB HYMESH_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+endif()
 foreach(src ${HYMESH_BENCH_SOURCES})
   get_filename_component(bname ${src} NAME_WE)
   add_executable(${bname} ${src})
   target_link_libraries(${bname} PRIVATE hymesh_headless)
+  target_compile_options(${bname} PRIVATE ${HYMESH_WARNINGS})
 endforeach()
 # CGAL (header-only, Debian libcgal-dev) is the side-by-side reference of delaunay_bench only.
 if(TARGET delaunay_bench AND EXISTS /usr/include/CGAL/Delaunay_triangulation_2.h)

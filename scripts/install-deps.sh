@@ -3,12 +3,13 @@
 # As root it runs apt-get itself; otherwise it prints the exact apt-get line and stops.
 # Usage: scripts/install-deps.sh [--all]   (--all adds what only the tests use: clang and its
 #        sanitizer/libFuzzer runtime for the hardening runs,
-#        xvfb for the viewer under a virtual display, gmsh and python3-meshio to read our meshes)
+#        xvfb for the viewer under a virtual display, gmsh and python3-meshio to read our meshes,
+#        ffmpeg for the MP4 animations)
 set -euo pipefail
 
 build_pkgs=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev catch2 libstb-dev
-            libosmesa6-dev libglfw3-dev libimgui-dev libgl-dev libgif-dev)
-test_pkgs=(xvfb xauth gmsh python3-meshio clang libclang-rt-14-dev)
+            libosmesa6-dev libglfw3-dev libimgui-dev libgl-dev libgif-dev libcli11-dev libfmt-dev)
+test_pkgs=(xvfb xauth gmsh python3-meshio clang libclang-rt-14-dev ffmpeg)
 
 want=("${build_pkgs[@]}")
 if [[ "${1:-}" == "--all" ]]; then want+=("${test_pkgs[@]}"); fi

@@ -5,9 +5,14 @@
 # directory, and each libFuzzer target (clang) for a bounded time on its committed seed corpus.
 # Ends with CTest's summary line of the main build. Usage: scripts/test.sh   (from anywhere)
 # Environment: HYMESH_BUILD_DIR (main build), HYMESH_HARDENING=0 skips the sanitizer and fuzz
-# runs, HYMESH_FUZZ_SECONDS (default 60) per fuzz target.
+# runs, HYMESH_FUZZ_SECONDS (default 60) per fuzz target. HYMESH_UPDATE_SNAPSHOTS (rewrite the
+# snapshot goldens) is refused when CI is set.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+if [[ -n "${CI:-}" && -n "${HYMESH_UPDATE_SNAPSHOTS:-}" ]]; then
+  echo "scripts/test.sh: HYMESH_UPDATE_SNAPSHOTS is refused when CI is set (goldens are updated by hand)" >&2
+  exit 1
+fi
 "$root/scripts/install-deps.sh" --all
 build="${HYMESH_BUILD_DIR:-$root/build}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DHYMESH_WERROR=ON >/dev/null

@@ -1,75 +1,83 @@
 // `hymesh check` (validate and summarise a domain) and `hymesh steps` (the narration of every
 // step: the debugging view of every stage).
 #include "cli/commands.hpp"
+#include "cli/report.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 
 namespace hymesh {
 
-int cmd_check(const std::vector<std::string>& argv) {
-  Args args(argv, {}, {"--help"}, {"--set"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh check DOMAIN.json [--set PATH=VALUE ...]\n"
-              "Validates the domain (closed loops, no crossings, one outer loop, holes inside it,\n"
-              "orientation, density positive) and prints a summary. Exit 0 when valid, 2 otherwise.");
+CommandRun setup_check(CLI::App& cmd) {
+  cmd.footer("Validates the domain (closed loops, no crossings, one outer loop, holes inside it, orientation, "
+                  "density positive) and prints a summary. Exit 0 when valid, 2 otherwise.");
+  auto args = std::make_shared<DomainArgs>();
+  add_domain_args(cmd, *args);
+  return [args] {
+    auto d = load_domain(*args);
+    print_warnings(*d);
+    std::printf("%s: domain '%s' is valid\n", args->file.c_str(), d->name.c_str());
+    for (const Loop& l : d->loops) {
+      std::vector<Vec2> poly = loop_polygon(l, 64);
+      double a = polygon_signed_area(poly);
+      std::printf("  %-10s %-9s %zu curve%s, %s, enclosed area %.6g\n", l.name.c_str(), loop_kind_name(l.kind),
+                  l.curves.size(), l.curves.size() == 1 ? "" : "s", a > 0 ? "counter-clockwise" : "clockwise",
+                  std::abs(a));
+    }
+    BBox b = d->bounds();
+    std::printf("  domain area %.6g, bounding box [%.6g, %.6g] x [%.6g, %.6g]\n", domain_area(*d), b.lo.x, b.hi.x,
+                b.lo.y, b.hi.y);
+    std::printf("  density: %zu term%s, h >= %.6g\n", d->density.terms.size(), d->density.terms.size() == 1 ? "" : "s",
+                d->density.lower_bound());
+    std::printf("  structured zones: %zu\n", d->zones.size());
     return 0;
-  }
-  std::string file = args.one_positional("DOMAIN.json");
-  auto d = load_domain(file, args.values("--set"));
-  std::printf("%s: domain '%s' is valid\n", file.c_str(), d->name.c_str());
-  for (const Loop& l : d->loops) {
-    std::vector<Vec2> poly = loop_polygon(l, 64);
-    double a = polygon_signed_area(poly);
-    std::printf("  %-10s %-9s %zu curve%s, %s, enclosed area %.6g\n", l.name.c_str(), loop_kind_name(l.kind),
-                l.curves.size(), l.curves.size() == 1 ? "" : "s", a > 0 ? "counter-clockwise" : "clockwise",
-                std::abs(a));
-  }
-  BBox b = d->bounds();
-  std::printf("  domain area %.6g, bounding box [%.6g, %.6g] x [%.6g, %.6g]\n", domain_area(*d), b.lo.x, b.hi.x,
-              b.lo.y, b.hi.y);
-  std::printf("  density: %zu term%s, h >= %.6g\n", d->density.terms.size(), d->density.terms.size() == 1 ? "" : "s",
-              d->density.lower_bound());
-  std::printf("  structured zones: %zu\n", d->zones.size());
-  return 0;
+  };
 }
 
-int cmd_steps(const std::vector<std::string>& argv) {
-  std::vector<std::string> value_options = {"--stage", "--from", "--count"};
-  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
-  Args args(argv, value_options, {"--help"}, {"--set"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh steps DOMAIN.json [--stage NAME] [--from N] [--count K] [--set PATH=VALUE ...]\n"
-              "Prints the narration of each step, numbered by the global step counter.\n"
-              "--stage limits the listing to one stage; --from starts at global step N (1 = first);\n"
-              "--count prints at most K lines.");
-    std::fputs(kPipelineOptionsHelp, stdout);
-    return 0;
-  }
-  std::string file = args.one_positional("DOMAIN.json");
-  auto d = load_domain(file, args.values("--set"));
-  auto stage = args.value("--stage");
-  if (stage) {
-    bool known = false;
-    for (const auto& n : Pipeline::stage_names()) known |= n == *stage;
-    if (!known) {
-      std::string list;
-      for (const auto& n : Pipeline::stage_names()) list += (list.empty() ? "" : ", ") + n;
-      throw UsageError("unknown stage '" + *stage + "' (stages: " + list + ")");
+namespace {
+
+struct StepsArgs {
+  DomainArgs domain;
+  PipelineArgs pipeline;
+  std::string stage, from;
+  long count = -1;
+};
+
+}  // namespace
+
+CommandRun setup_steps(CLI::App& cmd) {
+  cmd.footer("Prints the narration of each step, numbered by the global step counter: line N is the step that "
+                  "reaches position N.");
+  auto args = std::make_shared<StepsArgs>();
+  add_domain_args(cmd, args->domain);
+  cmd.add_option("--stage", args->stage, "list the steps of this stage only");
+  cmd.add_option("--from", args->from,
+                 std::string("start with the step that reaches this position: N (1 = the first step), STAGE:N (1 = the "
+                             "stage's first step); ") + kPositionHelp)
+      ->type_name("POS");
+  cmd.add_option("--count", args->count, "print at most K lines")->type_name("K")->check(CLI::NonNegativeNumber);
+  add_pipeline_args(cmd, args->pipeline);
+  return [args] {
+    if (!args->stage.empty()) check_stage_arg(args->stage, "--stage");
+    const StagePosition from = args->from.empty() ? StagePosition{} : parse_position_arg(args->from, "--from");
+    auto d = load_domain(args->domain);
+    Pipeline p(d, pipeline_options(args->pipeline, true));
+    if (!args->from.empty()) p.seek(std::max<std::uint64_t>(1, resolve_position(p, from, "--from")) - 1);
+    const std::uint64_t count = args->count < 0 ? ~std::uint64_t{0} : std::uint64_t(args->count);
+    std::uint64_t printed = 0;
+    while (printed < count && !p.finished()) {
+      const std::string name = current_stage(p)->name;
+      p.step();
+      if (!args->stage.empty() && name != args->stage) continue;
+      std::printf("%8llu %-10s %s\n", static_cast<unsigned long long>(p.step_count()), name.c_str(),
+                  p.narration().c_str());
+      ++printed;
     }
-  }
-  long from = args.integer("--from", 1, 1, 1L << 60);
-  long count = args.integer("--count", 1L << 60, 0, 1L << 60);
-  Pipeline p(d, pipeline_options(args, true));
-  long printed = 0;
-  while (printed < count && !p.finished()) {
-    std::string name(p.current_stage()->name());
-    p.step();
-    if (long(p.step_count()) < from || (stage && name != *stage)) continue;
-    std::printf("%8llu %-10s %s\n", static_cast<unsigned long long>(p.step_count()), name.c_str(),
-                p.narration().c_str());
-    ++printed;
-  }
-  return 0;
+    if (!args->stage.empty() && printed == 0 && p.finished() && !p.failed())
+      resolve_position(p, StagePosition{args->stage, 0, true}, "--stage");  // a stage without steps: an error
+    print_warnings(p);
+    throw_if_failed(p);
+    return 0;
+  };
 }
 
 }  // namespace hymesh

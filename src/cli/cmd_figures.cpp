@@ -3,8 +3,8 @@
 // the front mid-way, a Bowyer-Watson cavity, before and after smoothing) and the histogram of the
 // triangles' minimum angles of Fig. 4's mesh (scene/histogram_figure.hpp).
 #include "cli/commands.hpp"
+#include "cli/report.hpp"
 #include "headless/headless.hpp"
-#include "io/input_error.hpp"
 #include "io/lesson.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/pipeline.hpp"
@@ -45,19 +45,7 @@ std::function<void(Pipeline&)> part_of(const char* stage, double fraction) {
   };
 }
 
-}  // namespace
-
-int cmd_figures(const std::vector<std::string>& argv) {
-  Args args(argv, {"--out", "--domains"}, {"--help"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh figures [--out DIR] [--domains DIR]\n"
-              "Regenerates the figures of screenshots/ (default --out screenshots, --domains\n"
-              "lessons/domains, both relative to the working directory: run it from the repository root).");
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  std::filesystem::path out = args.value("--out").value_or("screenshots");
-  std::filesystem::path domains = args.value("--domains").value_or("lessons/domains");
+int run_figures(const std::filesystem::path& out, const std::filesystem::path& domains) {
   std::filesystem::create_directories(out);
 
   auto to_end = [](Pipeline& p) { p.run_to_end(); };
@@ -90,7 +78,8 @@ int cmd_figures(const std::vector<std::string>& argv) {
     auto d = load_domain((domains / (std::string(f.domain) + ".json")).string(), f.overrides);
     Pipeline p(d);  // narrating: a step records what it did (cavities, circles), so it can be drawn
     f.place(p);
-    if (p.failed()) throw InputError(p.state().error);
+    print_warnings(p);
+    throw_if_failed(p);
     std::string path = (out / f.file).string();
     if (f.histogram) {
       const HistogramFigure h = pipeline_histogram(p, parse_histogram_name(f.histogram), 1200, 900);
@@ -114,11 +103,27 @@ int cmd_figures(const std::vector<std::string>& argv) {
     const size_t k = std::min<size_t>(1, lesson.beats.size() - 1);
     Pipeline p(lesson.beats[k].domain);
     p.seek(steps[k]);
+    print_warnings(p);
     std::string path = (out / ("lesson-" + file.stem().string().substr(0, 2) + ".png")).string();
     headless::render_scene_to_file(beat_scene(p, lesson.beats[k]), path, 480, 360, light, lesson.beats[k].view);
     std::printf("%s\n", path.c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+CommandRun setup_figures(CLI::App& cmd) {
+  cmd.footer("Regenerates the figures of screenshots/ (the paper's figures, the stage figures, one thumbnail per "
+                  "lesson). The default folders are relative to the working directory: run it from the repository "
+                  "root.");
+  auto out_dir = std::make_shared<std::string>("screenshots");
+  auto domains_dir = std::make_shared<std::string>("lessons/domains");
+  cmd.add_option("--out", *out_dir, "where to write the figures")->type_name("DIR")->capture_default_str();
+  cmd.add_option("--domains", *domains_dir, "the shipped domains (the lessons are in its parent folder)")
+      ->type_name("DIR")
+      ->capture_default_str();
+  return [out_dir, domains_dir] { return run_figures(*out_dir, *domains_dir); };
 }
 
 }  // namespace hymesh

@@ -1,8 +1,8 @@
 // `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
 // (.msh, .vtu or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
 #include "cli/commands.hpp"
+#include "cli/report.hpp"
 #include "io/atomic_file.hpp"
-#include "io/input_error.hpp"
 #include "io/mesh_writers.hpp"
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
@@ -15,34 +15,23 @@
 
 namespace hymesh {
 
-int cmd_mesh(const std::vector<std::string>& argv) {
-  std::vector<std::string> value_options = {"-o", "--stats", "--max-elements"};
-  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
-  Args args(argv, value_options, {"--help"}, {"--set"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg [--stats FILE|-] [--set PATH=VALUE ...]\n"
-              "                   [--max-elements N]\n"
-              "Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical\n"
-              "group per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.\n"
-              "--stats writes JSON: nodes, quads, triangles, min_scaled_jacobian, max_aspect_ratio,\n"
-              "max_skewness, min_angle_deg, max_angle_deg, mean_radius_ratio, min_angle_histogram (triangles\n"
-              "by smallest angle in bins of 10 degrees), conforming, area, the quality of each structured\n"
-              "zone, and per stage its steps and seconds.\n"
-              "--max-elements N (default 20000000): refuse, before meshing, a density whose estimated\n"
-              "element count (the integral of 4 / (sqrt(3) h^2) over the domain) exceeds N.");
-    std::fputs(kPipelineOptionsHelp, stdout);
-    return 0;
-  }
-  std::string file = args.one_positional("DOMAIN.json");
-  auto out = args.value("-o");
-  if (!out) throw UsageError("missing -o OUT.msh|OUT.vtu|OUT.svg");
-  std::string ext = std::filesystem::path(*out).extension().string();
-  if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + *out + "'");
-  const long max_elements = args.integer("--max-elements", 20000000, 1, 1000000000000L);
-  auto d = load_domain(file, args.values("--set"));
-  enforce_element_budget(*d, double(max_elements));
+namespace {
 
-  Pipeline p(d, pipeline_options(args, false));
+struct MeshArgs {
+  DomainArgs domain;
+  PipelineArgs pipeline;
+  std::string out, stats;
+  long max_elements = 20000000;
+};
+
+int run_mesh(const MeshArgs& args) {
+  const std::string& out = args.out;
+  std::string ext = std::filesystem::path(out).extension().string();
+  if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + out + "'");
+  auto d = load_domain(args.domain);
+  enforce_element_budget(*d, double(args.max_elements));
+
+  Pipeline p(d, pipeline_options(args.pipeline, false));
   nlohmann::json stages = nlohmann::json::array();
   const bool show_progress = ::isatty(2);
   for (const std::string& name : Pipeline::stage_names()) {
@@ -55,13 +44,13 @@ int cmd_mesh(const std::vector<std::string>& argv) {
                                     static_cast<unsigned long long>(p.step_count() - s0), secs);
     if (p.failed()) break;
   }
-  for (const std::string& w : p.state().warnings) std::fprintf(stderr, "hymesh: warning: %s\n", w.c_str());
-  if (p.failed()) throw InputError(p.state().error);
+  print_warnings(p);
+  throw_if_failed(p);
   HybridMesh m = assemble_mesh(p.state());
   MeshStats s = mesh_stats(m);
-  if (!s.conforming) throw std::runtime_error("internal error: the assembled mesh is not valid: " + s.problem);
-  write_mesh_file(m, *out);
-  if (auto st = args.value("--stats")) {
+  if (!s.conforming) throw InternalError("the assembled mesh is not valid: " + s.problem);
+  write_mesh_file(m, out);
+  if (!args.stats.empty()) {
     nlohmann::json zones = nlohmann::json::array();
     for (const RingZone& r : p.state().rings) {
       const GridQuality& q = r.quality;
@@ -90,10 +79,34 @@ int cmd_mesh(const std::vector<std::string>& argv) {
                         {"zones", zones},
                         {"stages", stages}};
     std::string text = j.dump(2) + "\n";
-    if (*st == "-") std::fputs(text.c_str(), stdout);
-    else write_file_atomically(*st, text);
+    if (args.stats == "-") std::fputs(text.c_str(), stdout);
+    else write_file_atomically(args.stats, text);
   }
   return 0;
+}
+
+}  // namespace
+
+CommandRun setup_mesh(CLI::App& cmd) {
+  cmd.footer("Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical group "
+                  "per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.");
+  auto args = std::make_shared<MeshArgs>();
+  add_domain_args(cmd, args->domain);
+  cmd.add_option("-o", args->out, "the mesh to write")->type_name("OUT.msh|OUT.vtu|OUT.svg")->required();
+  cmd.add_option("--stats", args->stats,
+                 "write JSON statistics (- for stdout): nodes, quads, triangles, min_scaled_jacobian, "
+                 "max_aspect_ratio, max_skewness, min_angle_deg, max_angle_deg, mean_radius_ratio, "
+                 "min_angle_histogram (10-degree bins), conforming, area, the quality of each structured zone, and "
+                 "per stage its steps and seconds")
+      ->type_name("FILE|-");
+  cmd.add_option("--max-elements", args->max_elements,
+                 "refuse, before meshing, a density whose estimated element count (the integral of 4 / (sqrt(3) h^2) "
+                 "over the domain) exceeds N")
+      ->type_name("N")
+      ->check(CLI::Range(1L, 1000000000000L))
+      ->capture_default_str();
+  add_pipeline_args(cmd, args->pipeline);
+  return [args] { return run_mesh(*args); };
 }
 
 }  // namespace hymesh

@@ -1,63 +1,14 @@
 // `hymesh render`: the state of the pipeline after N steps, as PNG through OSMesa or as SVG.
 #include "cli/commands.hpp"
+#include "cli/report.hpp"
 #include "headless/headless.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 namespace hymesh {
-
-namespace {
-
-std::pair<int, int> parse_size(const std::string& s) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 ||
-      h < 16 || w > 16384 || h > 16384)
-    throw UsageError("--size expects WxH with 16 <= W, H <= 16384, got '" + s + "'");
-  return {w, h};
-}
-
-BBox parse_view(const std::string& s) {
-  double v[4];
-  char extra = 0;
-  if (std::sscanf(s.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &extra) != 4 || !(v[2] > v[0]) ||
-      !(v[3] > v[1]))
-    throw UsageError("--view expects XMIN,YMIN,XMAX,YMAX with XMIN < XMAX and YMIN < YMAX, got '" + s + "'");
-  BBox b;
-  b.add({v[0], v[1]});
-  b.add({v[2], v[3]});
-  return b;
-}
-
-void check_stage_name(const std::string& name) {
-  for (const auto& n : Pipeline::stage_names())
-    if (n == name) return;
-  std::string list;
-  for (const auto& n : Pipeline::stage_names()) list += (list.empty() ? "" : ", ") + n;
-  throw UsageError("unknown stage '" + name + "' (stages: " + list + ")");
-}
-
-// Moves p to the requested position: global step N, step N within a stage, or a stage's end.
-void position(Pipeline& p, const std::optional<std::string>& stage, std::optional<long> step) {
-  if (!stage) {
-    if (step) p.seek(std::uint64_t(*step));
-    else p.run_to_end();
-    return;
-  }
-  check_stage_name(*stage);
-  if (step) {
-    p.run_to_stage(*stage);
-    for (long k = 0; k < *step && p.current_stage() && p.current_stage()->name() == *stage; ++k) p.step();
-  } else {
-    p.run_to_stage_end(*stage);
-  }
-}
-
-}  // namespace
 
 const QualityMeasureInfo& parse_histogram_name(const std::string& name) {
   if (const QualityMeasureInfo* m = find_quality_measure(name)) return *m;
@@ -75,8 +26,8 @@ HistogramFigure pipeline_histogram(const Pipeline& p, const QualityMeasureInfo& 
   std::string where = "final mesh" + step;
   if (!p.finished()) {
     const auto& info = p.stages();
-    int k = p.current_stage_index();
-    where = std::string(p.current_stage()->title()) + step;
+    int k = int(current_stage(p) - info.data());
+    where = current_stage_title(p) + step;
     if (info[size_t(k)].steps == 0) {
       while (k > 0 && info[size_t(k - 1)].steps == 0) --k;  // stages with nothing to do (no rings)
       if (k > 0) where = "end of " + info[size_t(k - 1)].title + step;
@@ -85,70 +36,92 @@ HistogramFigure pipeline_histogram(const Pipeline& p, const QualityMeasureInfo& 
   return histogram_figure(measure, h, std::string(measure.title) + ": " + p.state().domain->name, where, width, height);
 }
 
-int cmd_render(const std::vector<std::string>& argv) {
-  std::vector<std::string> value_options = {"-o", "--stage", "--step", "--size", "--palette", "--view", "--histogram"};
-  value_options.insert(value_options.end(), kPipelineOptionNames.begin(), kPipelineOptionNames.end());
-  Args args(argv, value_options, {"--help", "--labels", "--quality"}, {"--set"});
-  if (args.flag("--help")) {
-    std::puts("usage: hymesh render DOMAIN.json -o OUT.png|OUT.svg [--stage NAME] [--step N]\n"
-              "                     [--size WxH] [--palette light|dark] [--view X0,Y0,X1,Y1] [--labels] [--quality]\n"
-              "                     [--histogram min-angle|max-angle|radius-ratio|jacobian] [--set PATH=VALUE ...]\n"
-              "Draws the pipeline state after N global steps (--step N), after N steps of a stage\n"
-              "(--stage NAME --step N), at the end of a stage (--stage NAME), or at the end (default).\n"
-              "PNG is rendered headless with OSMesa (no display needed); SVG comes from the same Scene.\n"
-              "--view zooms to a world box (default: the whole scene). Default size 1600x1200.\n"
-              "--labels numbers the boundary points (their index in their loop).\n"
-              "--quality colours the elements by quality: triangles by their smallest angle (green >= 30,\n"
-              "yellow >= 20 degrees, red below), quads by their scaled Jacobian (0.7, 0.4).\n"
-              "--histogram NAME draws, instead of the mesh, a bar chart filling the image of one quality\n"
-              "measure of the mesh at that step: min-angle or max-angle of the triangles (degrees), their\n"
-              "radius-ratio 2 r_in / r_circ, or the scaled jacobian of the quads; the count above each bar,\n"
-              "min, mean and max, and for min-angle and jacobian the --quality classes (bars in their colours,\n"
-              "dashed thresholds, the count of each class). Not with --view, --labels or --quality.");
-    std::fputs(kPipelineOptionsHelp, stdout);
-    return 0;
-  }
-  std::string file = args.one_positional("DOMAIN.json");
-  auto out = args.value("-o");
-  if (!out) throw UsageError("missing -o OUT.png|OUT.svg");
-  std::string ext = std::filesystem::path(*out).extension().string();
-  if (ext != ".png" && ext != ".svg") throw UsageError("-o must end in .png or .svg, got '" + *out + "'");
-  auto [w, h] = parse_size(args.value("--size").value_or("1600x1200"));
-  Palette palette;
-  try {
-    palette = palette_by_name(args.value("--palette").value_or("light"));
-  } catch (const std::invalid_argument&) {
-    throw UsageError("--palette expects light or dark");
-  }
-  std::optional<BBox> view;
-  if (auto v = args.value("--view")) view = parse_view(*v);
-  std::optional<long> step;
-  if (args.value("--step")) step = args.integer("--step", 0, 0, 1L << 60);
-  auto stage = args.value("--stage");
-  if (stage) check_stage_name(*stage);
-  const QualityMeasureInfo* histogram = nullptr;
-  if (auto name = args.value("--histogram")) {
-    histogram = &parse_histogram_name(*name);
-    for (const char* other : {"--view", "--labels", "--quality"})
-      if (args.value(other) || args.flag(other))
-        throw UsageError(std::string(other) + " does not apply to --histogram (the chart fills the image)");
-  }
+namespace {
 
-  auto d = load_domain(file, args.values("--set"));
-  Pipeline p(d, pipeline_options(args, true));
-  position(p, stage, step);
-  if (histogram) {
-    const HistogramFigure f = pipeline_histogram(p, *histogram, w, h);
-    headless::render_scene_to_file(f.scene, *out, w, h, palette, f.view);
-  } else {
-    Pipeline::DrawOptions draw_options;
-    draw_options.labels = args.flag("--labels");
-    draw_options.quality = args.flag("--quality");
-    headless::render_scene_to_file(p.draw(draw_options), *out, w, h, palette, view);
+struct RenderArgs {
+  DomainArgs domain;
+  PipelineArgs pipeline;
+  FigureArgs figure;
+  std::string out, at, stage, histogram;
+  std::optional<std::uint64_t> step;
+  bool quality = false;
+};
+
+// --at POS, or its older spelling --stage NAME [--step N] (NAME:N) and --step N alone (N).
+std::optional<StagePosition> render_position(const RenderArgs& a) {
+  if (!a.at.empty()) {
+    if (!a.stage.empty() || a.step) throw UsageError("give --at or --stage/--step, not both");
+    return parse_position_arg(a.at, "--at");
   }
-  std::printf("%s: step %llu, %s\n", out->c_str(), static_cast<unsigned long long>(p.step_count()),
-              p.finished() ? "pipeline finished" : std::string(p.current_stage()->title()).c_str());
-  return 0;
+  if (a.stage.empty()) {
+    if (!a.step) return std::nullopt;
+    return StagePosition{std::nullopt, *a.step, false};
+  }
+  check_stage_arg(a.stage, "--stage");
+  if (!a.step) return StagePosition{a.stage, 0, true};
+  return StagePosition{a.stage, *a.step, false};
+}
+
+}  // namespace
+
+CommandRun setup_render(CLI::App& cmd) {
+  cmd.footer("Draws the pipeline state at a position (default: the end). PNG is rendered headless with OSMesa "
+                  "(no display needed); SVG comes from the same Scene.");
+  auto args = std::make_shared<RenderArgs>();
+  add_domain_args(cmd, args->domain);
+  cmd.add_option("-o", args->out, "the figure to write")->type_name("OUT.png|OUT.svg")->required();
+  cmd.add_option("--at", args->at, kPositionHelp)->type_name("POS");
+  cmd.add_option("--stage", args->stage, "the same as --at NAME, or with --step N as --at NAME:N")->type_name("NAME");
+  cmd.add_option("--step", args->step, "with --stage: --at NAME:N; alone: --at N")->type_name("N");
+  add_figure_args(cmd, args->figure, "1600x1200", true);
+  cmd.add_flag("--quality", args->quality,
+               "colour the elements by quality: triangles by their smallest angle (green >= 30, yellow >= 20 degrees, "
+               "red below), quads by their scaled Jacobian (0.7, 0.4)");
+  cmd.add_option("--histogram", args->histogram,
+                 "draw, instead of the mesh, a bar chart filling the image of one quality measure of the mesh at that "
+                 "position: min-angle or max-angle of the triangles (degrees), their radius-ratio 2 r_in / r_circ, or "
+                 "the scaled jacobian of the quads; with the --quality classes for min-angle and jacobian. Not with "
+                 "--view, --labels or --quality")
+      ->type_name("NAME");
+  add_pipeline_args(cmd, args->pipeline);
+  return [args] {
+    const std::string& out = args->out;
+    std::string ext = std::filesystem::path(out).extension().string();
+    if (ext != ".png" && ext != ".svg") throw UsageError("-o must end in .png or .svg, got '" + out + "'");
+    const ImageSize size = args->figure.image();
+    const Palette palette = parse_palette(args->figure.palette);
+    const std::optional<BBox> view = args->figure.view_box();
+    const std::optional<StagePosition> at = render_position(*args);
+    const QualityMeasureInfo* histogram = nullptr;
+    if (!args->histogram.empty()) {
+      histogram = &parse_histogram_name(args->histogram);
+      const std::pair<const char*, bool> others[] = {
+          {"--view", view.has_value()}, {"--labels", args->figure.labels}, {"--quality", args->quality}};
+      for (const auto& [other, given] : others)
+        if (given) throw UsageError(std::string(other) + " does not apply to --histogram (the chart fills the image)");
+    }
+
+    auto d = load_domain(args->domain);
+    Pipeline p(d, pipeline_options(args->pipeline, true));
+    if (at) seek_position(p, *at, args->at.empty() ? (args->stage.empty() ? "--step" : "--stage") : "--at");
+    else p.run_to_end();
+    print_warnings(p);
+    if (p.failed() && failure_is_input_fault(failed_stage(p)))
+      print_warning("the pipeline stopped: " + p.state().error + " (drawn as it stopped)");
+    if (histogram) {
+      const HistogramFigure f = pipeline_histogram(p, *histogram, size.width, size.height);
+      headless::render_scene_to_file(f.scene, out, size.width, size.height, palette, f.view);
+    } else {
+      Pipeline::DrawOptions draw_options;
+      draw_options.labels = args->figure.labels;
+      draw_options.quality = args->quality;
+      headless::render_scene_to_file(p.draw(draw_options), out, size.width, size.height, palette, view);
+    }
+    std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),
+                current_stage_title(p).c_str());
+    throw_if_failed_internally(p);
+    return 0;
+  };
 }
 
 }  // namespace hymesh

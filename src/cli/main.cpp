@@ -1,66 +1,88 @@
-// hymesh: the command-line program. Subcommands:
-//   check DOMAIN         validate a domain file and print a summary
-//   steps DOMAIN         print the narration of every step (the debugging view of every stage)
-//   render DOMAIN -o F   render the state after N steps to PNG (headless OSMesa) or SVG
-//   figures              regenerate the figures in screenshots/
-//   lesson LESSON        render a lesson's beats and an index.html
-//   animate DOMAIN       a GIF or MP4 of the steps between two positions
-// Bad input: one line "hymesh: FILE: PLACE: reason" on stderr, exit status 2, no output file.
+// hymesh: the command-line program (commands.hpp lists the subcommands). The command line is
+// read by CLI11, which generates each command's --help. Every failure is one line on stderr and
+// an exit status (cli/report.hpp, README "Exit codes"): bad usage or input 2 ("hymesh: FILE:
+// PLACE: reason", and no output file), an internal error 3, an output that cannot be written 4.
 #include "cli/commands.hpp"
+#include "cli/report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
-#include <vector>
 
 using namespace hymesh;
 
-static const char* kUsage =
-    "usage: hymesh <command> [options]\n"
-    "\n"
-    "Step-by-step 2-D hybrid mesh generation after J. Kucwaj, \"Generation of hybrid grids over\n"
-    "plane domains\" (CAMES, 2000).\n"
-    "\n"
-    "commands:\n"
-    "  check DOMAIN.json        validate a domain file and print a summary\n"
-    "  steps DOMAIN.json        print one narration line per step of the pipeline\n"
-    "  render DOMAIN.json -o OUT.png|OUT.svg   draw the pipeline state after some steps\n"
-    "  mesh DOMAIN.json -o OUT.msh|OUT.vtu|OUT.svg   run the pipeline, write the mesh\n"
-    "  figures [--out DIR]      regenerate the figures of screenshots/\n"
-    "  lesson LESSON.json --out DIR [--svg]   render a lesson's beats and an index.html\n"
-    "  animate DOMAIN.json --from A --to B -o OUT.gif|OUT.mp4   animate the steps between two positions\n"
-    "\n"
-    "  hymesh <command> --help  options of a command\n"
-    "  hymesh --version         print the version\n";
+namespace hymesh {
+
+const std::vector<CommandSpec>& commands() {
+  static const std::vector<CommandSpec> list = {
+      {"check", "validate a domain file and print a summary", setup_check},
+      {"steps", "print one narration line per step of the pipeline", setup_steps},
+      {"render", "draw the pipeline state at a position, to PNG or SVG", setup_render},
+      {"mesh", "run the pipeline, write the mesh (.msh, .vtu or .svg)", setup_mesh},
+      {"figures", "regenerate the figures of screenshots/", setup_figures},
+      {"lesson", "render a lesson's beats and an index.html", setup_lesson},
+      {"animate", "a GIF or MP4 of the steps between two positions", setup_animate},
+  };
+  return list;
+}
+
+}  // namespace hymesh
 
 int main(int argc, char** argv) {
   install_output_cleanup_on_signals();
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
+  CLI::App app("Step-by-step 2-D hybrid mesh generation after J. Kucwaj, \"Generation of hybrid grids over plane "
+               "domains\" (CAMES, 2000).",
+               "hymesh");
+  app.set_version_flag("--version", std::string("hymesh ") + HYMESH_VERSION);
+  app.require_subcommand(1);
+  app.footer("hymesh COMMAND --help lists the options of a command.");
+  std::vector<std::pair<CLI::App*, CommandRun>> runs;
+  for (const CommandSpec& c : commands()) {
+    CLI::App* cmd = app.add_subcommand(c.name, c.summary);
+    cmd->footer("");
+    runs.emplace_back(cmd, c.setup(*cmd));
   }
-  if (args[0] == "--version") {
-    std::printf("hymesh %s\n", HYMESH_VERSION);
-    return 0;
+  std::string command, names;
+  for (const CommandSpec& c : commands()) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  if (argc < 2) {
+    std::fprintf(stderr, "hymesh: a command is needed: %s (see hymesh --help)\n", names.c_str());
+    return kExitBadInput;
   }
-  std::string cmd = args[0];
-  args.erase(args.begin());
+  if (argv[1][0] != '-') {
+    command = argv[1];
+    if (std::none_of(commands().begin(), commands().end(), [&](const CommandSpec& c) { return command == c.name; })) {
+      std::fprintf(stderr, "hymesh: unknown command '%s' (commands: %s)\n", argv[1], names.c_str());
+      return kExitBadInput;
+    }
+  }
   try {
-    for (const Command& c : commands())
-      if (cmd == c.name) return c.run(args);
-    std::fprintf(stderr, "hymesh: unknown command '%s' (see hymesh --help)\n", cmd.c_str());
-    return 2;
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+      throw UsageError(e.what());
+    }
+    for (auto& [cmd, run] : runs)
+      if (cmd->parsed()) return run();
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    if (command.empty()) std::fprintf(stderr, "hymesh: %s (see hymesh --help)\n", e.what());
+    else std::fprintf(stderr, "hymesh %s: %s (see hymesh %s --help)\n", command.c_str(), e.what(), command.c_str());
+    return kExitBadInput;
   } catch (const InputError& e) {
     std::fprintf(stderr, "hymesh: %s\n", e.what());
-    return 2;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "hymesh %s: %s (see hymesh %s --help)\n", cmd.c_str(), e.what(), cmd.c_str());
-    return 2;
+    return kExitBadInput;
+  } catch (const InternalError& e) {
+    std::fprintf(stderr, "hymesh: internal error: %s\n", e.what());
+    return kExitInternal;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "hymesh: %s\n", e.what());
+    return kExitOutput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hymesh: %s: %s\n", cmd.c_str(), e.what());
-    return 1;
+    std::fprintf(stderr, "hymesh: %s: %s\n", command.empty() ? "error" : command.c_str(), e.what());
+    return kExitFailure;
   }
 }

@@ -17,10 +17,8 @@
 #include <cctype>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace hymesh::headless {
 
@@ -129,8 +127,13 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, i
   if (rgba.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4)
     throw std::runtime_error("write_png: " + path + ": pixel buffer does not match " +
                              std::to_string(width) + "x" + std::to_string(height));
-  if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
-    throw std::runtime_error("cannot write PNG " + path);
+  std::string bytes;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, width, height, 4, rgba.data(), width * 4))
+    throw std::runtime_error("cannot encode PNG " + path);
+  write_file_atomically(path, bytes);
 }
 
 std::vector<std::uint8_t> read_png(const std::string& path, int& width, int& height) {
@@ -174,28 +177,8 @@ void render_scene_to_file(const Scene& scene, const std::string& path, int width
     throw std::invalid_argument("image size must be positive, got " + std::to_string(width) +
                                 "x" + std::to_string(height));
   const Camera camera = figure_camera(scene, width, height, view);
-  std::string temp_name(".");
-  temp_name += target.filename().string();
-  temp_name += ".tmp";
-  temp_name += std::to_string(getpid());
-  const fs::path temp = target.parent_path() / temp_name;
-  PendingOutput pending(temp.string());
-  try {
-    if (ext == ".png") {
-      write_png(temp.string(), shared_context().render_rgba(scene, camera, palette), width, height);
-    } else {
-      const std::string svg = scene_to_svg(scene, camera, palette);
-      std::ofstream out(temp, std::ios::binary);
-      out << svg;
-      out.close();
-      if (!out) throw std::runtime_error("cannot write SVG " + path);
-    }
-    fs::rename(temp, target);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw;
-  }
+  if (ext == ".png") write_png(path, shared_context().render_rgba(scene, camera, palette), width, height);
+  else write_file_atomically(path, scene_to_svg(scene, camera, palette));
 }
 
 }  // namespace hymesh::headless

@@ -39,15 +39,16 @@ class HeadlessContext {
   int samples_ = 0;
 };
 
-// Writes rgba (top-down rows) as PNG; throws std::runtime_error naming the path on failure.
+// Writes rgba (top-down rows) as PNG through io/atomic_file.hpp; throws std::runtime_error
+// naming the path on failure (OutputError when the file cannot be written).
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width,
                int height);
 // Reads a PNG as RGBA; throws std::runtime_error if it cannot.
 std::vector<std::uint8_t> read_png(const std::string& path, int& width, int& height);
 
 // Renders scene to path: ".png" through OSMesa (one shared context per process), ".svg" through
-// io/svg.hpp. The view box defaults to the scene bounds. The file is written under a temporary
-// name in the same directory and renamed, so a failure leaves no partial file. Throws
+// io/svg.hpp. The view box defaults to the scene bounds. The file is written through
+// io/atomic_file.hpp (a temporary renamed into place), so a failure leaves no partial file. Throws
 // std::invalid_argument for an unknown extension, std::runtime_error for I/O or GL failures.
 void render_scene_to_file(const Scene& scene, const std::string& path, int width, int height,
                           const Palette& palette, std::optional<BBox> view = std::nullopt);

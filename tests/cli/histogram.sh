@@ -24,10 +24,10 @@ expect_usage_error() {
 expect_usage_error "--histogram expects min-angle, max-angle, radius-ratio or jacobian, got 'scaled-jacobian'" \
   --histogram scaled-jacobian
 expect_usage_error "got 'min_angle'" --histogram min_angle
-expect_usage_error "option --histogram needs a value" --histogram
+expect_usage_error "--histogram: 1 required NAME missing" --histogram
 expect_usage_error "--view does not apply to --histogram" --histogram min-angle --view 0,0,1,1
 expect_usage_error "--quality does not apply to --histogram" --histogram min-angle --quality
-expect_usage_error "--histogram given twice" --histogram min-angle --histogram max-angle
+expect_usage_error "--histogram: At Most 1 required but received 2" --histogram min-angle --histogram max-angle
 
 # A good name: the PNG and the SVG of the same chart.
 if ! timeout 120 "$hymesh" render "$domain" -o "$out_dir/min.png" --histogram min-angle --size 800x600 >/dev/null; then

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace hymesh::snapshot {
 namespace fs = std::filesystem;
@@ -26,7 +27,11 @@ std::vector<std::uint8_t> render_figure(const Scene& scene, int width, int heigh
 
 bool update_requested() {
   const char* v = std::getenv("HYMESH_UPDATE_SNAPSHOTS");
-  return v && std::string(v) == "1";
+  if (!v || std::string(v) != "1") return false;
+  // Goldens rewritten in CI would make every snapshot test pass whatever the drawing.
+  const char* ci = std::getenv("CI");
+  if (ci && *ci) throw std::runtime_error("HYMESH_UPDATE_SNAPSHOTS=1 is refused when CI is set: update goldens by hand");
+  return true;
 }
 
 std::string golden_path(const std::string& file_name) {

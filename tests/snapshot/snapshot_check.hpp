@@ -22,7 +22,7 @@ headless::HeadlessContext& test_context();
 std::vector<std::uint8_t> render_figure(const Scene& scene, int width, int height,
                                         const Palette& palette, std::optional<BBox> view);
 
-bool update_requested();                 // HYMESH_UPDATE_SNAPSHOTS=1
+bool update_requested();                 // HYMESH_UPDATE_SNAPSHOTS=1; throws if CI is set too
 std::string golden_path(const std::string& file_name);    // tests/snapshots/<file_name>
 std::string failure_path(const std::string& file_name);   // <build>/snapshot_failures/<file_name>
 

@@ -90,9 +90,10 @@ Scene mixed_mesh_labels() {
   b.circle({1.25, 1.2}, 0.32, Role::Circumcircle);
   b.polyline({node(0, 0), node(cols, 0), node(cols, 2), {3.0, 1.45}, {0.0, 1.45}, node(0, 2)},
              Role::Boundary, true);
+  // append(), not "n" + std::string: GCC 12 warns falsely (-Wrestrict) about the latter here.
   for (int j = 0; j <= 2; ++j)
     for (int i = 0; i <= cols; i += 3)
-      b.label(node(i, j) + Vec2{0.13, 0.07}, "n" + std::to_string(j * (cols + 1) + i));
+      b.label(node(i, j) + Vec2{0.13, 0.07}, std::string("n").append(std::to_string(j * (cols + 1) + i)));
   return std::move(b).build();
 }
 

@@ -55,12 +55,15 @@ uint64_t box_key(Vec2 p, Vec2 lo, Vec2 extent) {
   return hilbert_reference(q(p.x, lo.x, extent.x), q(p.y, lo.y, extent.y), 24);
 }
 
-int sign_of(__int128 v) { return (v > 0) - (v < 0); }
+// __extension__: a GCC/Clang type, not ISO C++ (-Wpedantic).
+__extension__ typedef __int128 int128;
+
+int sign_of(int128 v) { return (v > 0) - (v < 0); }
 
 // Exact incircle sign of integer points (|coordinates| < 2^20: every term fits in 128 bits).
 int incircle_int(const int64_t (&a)[2], const int64_t (&b)[2], const int64_t (&c)[2], const int64_t (&d)[2]) {
-  const __int128 adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0], bdy = b[1] - d[1];
-  const __int128 cdx = c[0] - d[0], cdy = c[1] - d[1];
+  const int128 adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0], bdy = b[1] - d[1];
+  const int128 cdx = c[0] - d[0], cdy = c[1] - d[1];
   return sign_of((adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) + (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
                  (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady));
 }

@@ -142,17 +142,9 @@ TEST_CASE("filter_scene drops exactly the hidden roles", "[lesson]") {
   CHECK(to_text(filter_scene(s, {})) == to_text(s));
 }
 
-TEST_CASE("role names round-trip and positions parse from text", "[lesson]") {
+TEST_CASE("role names round-trip", "[lesson]") {
   for (int k = 0; k < int(Role::Count); ++k) CHECK(role_from_name(role_name(Role(k))) == Role(k));
   CHECK(!role_from_name("nonsense"));
-  LessonPosition a = parse_position("delaunay:40", "--from");
-  CHECK((a.stage == std::string("delaunay") && a.step == 40 && !a.end));
-  LessonPosition b = parse_position("smooth:end", "--to");
-  CHECK((b.stage == std::string("smooth") && b.end));
-  LessonPosition c = parse_position("123", "--to");
-  CHECK((!c.stage && c.step == 123));
-  CHECK_THROWS_WITH(parse_position("mesh:3", "--from"), Catch::StartsWith("--from: unknown stage 'mesh'"));
-  CHECK_THROWS_AS(parse_position("front:x", "--from"), InputError);
 }
 
 TEST_CASE("Markdown-lite: paragraphs, lists, emphasis, code, escaping", "[lesson]") {

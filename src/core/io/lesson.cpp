@@ -1,6 +1,6 @@
-// Lesson files: parsing with errors that name the file and the JSON path, resolution of each
-// beat's position against a finished pipeline, and the layer filter (see lesson.hpp and
-// lessons/README.md). No paper equation: this is the teaching layer over the pipeline.
+// Lesson files: parsing with errors that name the file and the JSON path, and the resolution of
+// each beat's position against a finished pipeline (see lesson.hpp and lessons/README.md). No
+// paper equation: this is the teaching layer over the pipeline.
 #include "io/lesson.hpp"
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
@@ -81,12 +81,7 @@ class LessonParser {
     LessonPosition at;
     if (j.contains("stage")) {
       std::string name = string(j["stage"], path + ".stage");
-      const auto& names = Pipeline::stage_names();
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        std::string list;
-        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-        fail(path + ".stage", "unknown stage '" + name + "' (stages: " + list + ")");
-      }
+      check_stage_name(name, file_ + ": " + path + ".stage");
       at.stage = name;
     }
     bool has_step = j.contains("step");
@@ -173,12 +168,6 @@ class LessonParser {
 
 }  // namespace
 
-std::optional<Role> role_from_name(const std::string& name) {
-  for (int k = 0; k < int(Role::Count); ++k)
-    if (name == role_name(Role(k))) return Role(k);
-  return std::nullopt;
-}
-
 Lesson parse_lesson(const json& doc, const std::string& file_name, const std::string& base_dir) {
   LessonParser p(file_name);
   p.object(doc, "");
@@ -234,65 +223,6 @@ Lesson read_lesson_file(const std::string& path) {
   return parse_lesson(doc, path, base.empty() ? "." : base);
 }
 
-std::uint64_t resolve_position(const LessonPosition& at, const std::vector<StageInfo>& stages,
-                               std::uint64_t total_steps, bool failed, const std::string& where) {
-  const std::string stopped =
-      failed ? " (the pipeline stopped with an error at step " + std::to_string(total_steps) + ")" : "";
-  if (!at.stage) {
-    if (at.end) {
-      if (failed) throw InputError(where + ".end: the pipeline does not reach its end" + stopped);
-      return total_steps;
-    }
-    if (at.step > total_steps)
-      throw InputError(where + ".step: step " + std::to_string(at.step) + " is beyond the end of the pipeline (" +
-                       std::to_string(total_steps) + " steps)" + stopped);
-    return at.step;
-  }
-  auto it = std::find_if(stages.begin(), stages.end(), [&](const StageInfo& s) { return s.name == *at.stage; });
-  if (it == stages.end()) throw InputError(where + ".stage: unknown stage '" + *at.stage + "'");
-  if (!it->started) throw InputError(where + ".stage: the pipeline never reaches stage '" + *at.stage + "'" + stopped);
-  if (at.end) {
-    if (!it->finished) throw InputError(where + ".end: stage '" + *at.stage + "' never finishes" + stopped);
-    return it->first_step + it->steps;
-  }
-  if (at.step > it->steps)
-    throw InputError(where + ".step: step " + std::to_string(at.step) + " is beyond the end of stage '" + *at.stage +
-                     "' (" + std::to_string(it->steps) + " steps)" + stopped);
-  return it->first_step + at.step;
-}
-
-LessonPosition parse_position(const std::string& text, const std::string& what) {
-  auto whole_number = [&](const std::string& s) -> std::optional<std::uint64_t> {
-    if (s.empty() || s.size() > 18 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
-      return std::nullopt;
-    return std::stoull(s);
-  };
-  LessonPosition at;
-  if (text == "end") {
-    at.end = true;
-    return at;
-  }
-  if (auto n = whole_number(text)) {
-    at.step = *n;
-    return at;
-  }
-  auto colon = text.find(':');
-  std::string stage = text.substr(0, colon);
-  const auto& names = Pipeline::stage_names();
-  if (std::find(names.begin(), names.end(), stage) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(what + ": unknown stage '" + stage + "' (stages: " + list + ")");
-  }
-  at.stage = stage;
-  if (colon == std::string::npos) return at;
-  std::string rest = text.substr(colon + 1);
-  if (rest == "end") at.end = true;
-  else if (auto n = whole_number(rest)) at.step = *n;
-  else throw InputError(what + ": expected STAGE:N or STAGE:end, got '" + text + "'");
-  return at;
-}
-
 std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
   PipelineOptions options;
   options.narrate = false;
@@ -313,148 +243,10 @@ std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
   return steps;
 }
 
-Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
-  Scene out;
-  out.title = scene.title;
-  auto keep = [&](const auto& from, auto& to) {
-    for (const auto& item : from)
-      if (!hidden.count(item.role)) to.push_back(item);
-  };
-  keep(scene.triangles, out.triangles);
-  keep(scene.quads, out.quads);
-  keep(scene.circles, out.circles);
-  keep(scene.segments, out.segments);
-  keep(scene.arrows, out.arrows);
-  keep(scene.points, out.points);
-  keep(scene.labels, out.labels);
-  return out;
-}
-
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
   Pipeline::DrawOptions options;
   options.labels = beat.labels;
   return filter_scene(pipeline.draw(options), beat.hidden);
-}
-
-namespace {
-
-bool is_blank(const std::string& line) {
-  return std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r'; });
-}
-
-std::string trim(const std::string& s) {
-  size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-bool is_list_paragraph(const std::string& paragraph) {
-  size_t start = 0;
-  while (start <= paragraph.size()) {
-    size_t end = paragraph.find('\n', start);
-    std::string line = paragraph.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (line.rfind("- ", 0) != 0) return false;
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return true;
-}
-
-void append_escaped(std::string& out, char c) {
-  switch (c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    default: out += c;
-  }
-}
-
-// A run of n stars opens emphasis when followed by a non-space and closed later by the same run
-// preceded by a non-space; otherwise the stars are literal (so "a * b" stays as written).
-size_t closing_stars(const std::string& s, size_t open, size_t n) {
-  if (open + n >= s.size() || s[open + n] == ' ') return std::string::npos;
-  for (size_t k = open + n + 1; k + n <= s.size(); ++k) {
-    if (s.compare(k, n, std::string(n, '*')) != 0 || s[k - 1] == ' ') continue;
-    if (n == 1 && k + 1 < s.size() && s[k + 1] == '*') { ++k; continue; }
-    return k;
-  }
-  return std::string::npos;
-}
-
-std::string inline_html(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size(); ++i) {
-    char c = s[i];
-    if (c == '`') {
-      size_t close = s.find('`', i + 1);
-      if (close != std::string::npos) {
-        out += "<code>";
-        for (size_t k = i + 1; k < close; ++k) append_escaped(out, s[k]);
-        out += "</code>";
-        i = close;
-        continue;
-      }
-    }
-    if (c == '*') {
-      size_t n = (i + 1 < s.size() && s[i + 1] == '*') ? 2 : 1;
-      size_t close = closing_stars(s, i, n);
-      if (close != std::string::npos) {
-        const char* tag = n == 2 ? "strong" : "em";
-        out += std::string("<") + tag + ">" + inline_html(s.substr(i + n, close - i - n)) + "</" + tag + ">";
-        i = close + n - 1;
-        continue;
-      }
-    }
-    append_escaped(out, c);
-  }
-  return out;
-}
-
-}  // namespace
-
-std::vector<std::string> markdown_lite_paragraphs(const std::string& text) {
-  std::vector<std::string> out;
-  std::vector<std::string> lines;
-  auto flush = [&] {
-    if (lines.empty()) return;
-    bool list = std::all_of(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("- ", 0) == 0; });
-    std::string p;
-    for (const std::string& l : lines) p += (p.empty() ? "" : (list ? "\n" : " ")) + l;
-    out.push_back(p);
-    lines.clear();
-  };
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find('\n', start);
-    std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (is_blank(line)) flush();
-    else lines.push_back(trim(line));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  flush();
-  return out;
-}
-
-std::string markdown_lite_to_html(const std::string& text) {
-  std::string html;
-  for (const std::string& p : markdown_lite_paragraphs(text)) {
-    if (is_list_paragraph(p)) {
-      html += "<ul>\n";
-      size_t start = 0;
-      while (start < p.size()) {
-        size_t end = p.find('\n', start);
-        std::string item = p.substr(start + 2, end == std::string::npos ? std::string::npos : end - start - 2);
-        html += "<li>" + inline_html(item) + "</li>\n";
-        if (end == std::string::npos) break;
-        start = end + 1;
-      }
-      html += "</ul>\n";
-    } else {
-      html += "<p>" + inline_html(p) + "</p>\n";
-    }
-  }
-  return html;
 }
 
 }  // namespace hymesh

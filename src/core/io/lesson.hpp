@@ -2,13 +2,17 @@
 // file names a domain file (with overrides, as `--set`) and a list of beats; each beat has a title,
 // Markdown-lite text, a pipeline position (a step within a stage, the end of a stage, or a global
 // step), the layers to hide, and an optional camera box. The text cites the paper's equations; the
-// code here follows no equation, it only positions the Pipeline and filters its Scene.
+// code here follows no equation, it only positions the Pipeline and filters its Scene. The
+// positions, the scene filter and the Markdown-lite reader have files of their own, included here.
 // Every error is an InputError naming the file and the JSON path, e.g.
 //   "lessons/04-mapping.json: beats[2].at.step: step 900 is beyond the end of stage 'structured' (640 steps)".
 #pragma once
 #include "domain/domain.hpp"
 #include "geometry/vec.hpp"
 #include "scene/scene.hpp"
+#include "io/markdown_lite.hpp"
+#include "io/scene_filter.hpp"
+#include "io/stage_position.hpp"
 #include "stages/pipeline.hpp"
 #include <nlohmann/json.hpp>
 #include <cstdint>
@@ -20,15 +24,8 @@
 
 namespace hymesh {
 
-// Where a beat puts the pipeline. Exactly one of the three forms:
-//   stage + step   after `step` steps of that stage (0: the stage's start)
-//   stage + end    when that stage has finished
-//   step (global)  after `step` global steps;  end alone: the end of the whole pipeline
-struct LessonPosition {
-  std::optional<std::string> stage;
-  std::uint64_t step = 0;
-  bool end = false;
-};
+// Where a beat puts the pipeline (io/stage_position.hpp).
+using LessonPosition = StagePosition;
 
 struct LessonBeat {
   std::string title;
@@ -59,33 +56,12 @@ struct Lesson {
 Lesson read_lesson_file(const std::string& path);
 Lesson parse_lesson(const nlohmann::json& doc, const std::string& file_name, const std::string& base_dir);
 
-// The global step a position names, from the stage table of a pipeline that has run to its end
-// (stages(), step_count() and failed() after run_to_end()). Throws InputError "WHERE.step: ..."
-// for a step beyond the end of its stage or of the pipeline, or a position the pipeline never
-// reaches because it failed; where is the place to name, e.g. "lesson.json: beats[2].at".
-std::uint64_t resolve_position(const LessonPosition& at, const std::vector<StageInfo>& stages,
-                               std::uint64_t total_steps, bool failed, const std::string& where);
-// Parses the command-line form of a position: "N" (global step), "STAGE" (its start),
-// "STAGE:N" or "STAGE:end", or "end". Throws InputError naming what for a malformed one.
-LessonPosition parse_position(const std::string& text, const std::string& what);
 // Runs the pipeline of each of the lesson's domains once to its end (no narration) and resolves
 // every beat; this is the full validation of a lesson. Seek a Pipeline of the beat's domain to
 // its step to show it.
 std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson);
 
-// The scene without the items whose role is hidden (title kept).
-Scene filter_scene(const Scene& scene, const std::set<Role>& hidden);
 // The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers.
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat);
-
-// Markdown-lite, the beats' text: paragraphs separated by blank lines, a paragraph whose lines all
-// start with "- " is a list, *emphasis*, **strong**, `code`. Everything else is literal text.
-// paragraphs() splits a text into its paragraphs (lines joined by spaces, list lines kept apart
-// with their "- "); to_html() gives escaped HTML (<p>, <ul>, <em>, <strong>, <code>).
-std::vector<std::string> markdown_lite_paragraphs(const std::string& text);
-std::string markdown_lite_to_html(const std::string& text);
-
-// Role from its role_name ("front_edge", ...); nullopt for an unknown name.
-std::optional<Role> role_from_name(const std::string& name);
 
 }  // namespace hymesh

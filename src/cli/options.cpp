@@ -1,0 +1,113 @@
+// The shared options of the subcommands (see options.hpp).
+#include "cli/options.hpp"
+#include "io/domain_json.hpp"
+#include "io/input_error.hpp"
+#include <cstdio>
+#include <filesystem>
+
+namespace hymesh {
+
+void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional) {
+  cmd.add_option(positional, args.file, "the file to read")->required();
+  cmd.add_option("--set", args.overrides,
+                 "override a scalar of the domain file by its JSON path, e.g. density.h=0.05 or zones[0].layers=12 "
+                 "(repeatable)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+}
+
+std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides) {
+  nlohmann::json doc = read_json_file(path);
+  for (const std::string& o : overrides) apply_override(doc, o, path);
+  std::string base = std::filesystem::path(path).parent_path().string();
+  return std::make_shared<Domain>(parse_domain(doc, path, base.empty() ? "." : base));
+}
+
+std::shared_ptr<const Domain> load_domain(const DomainArgs& args) { return load_domain(args.file, args.overrides); }
+
+void add_pipeline_args(CLI::App& cmd, PipelineArgs& args) {
+  cmd.add_option("--triangulator", args.triangulator,
+                 "bowyer-watson: Delaunay insertion then boundary recovery (default); delaunay-front: Lo's Delaunay "
+                 "advancing front, the paper's own triangulator")
+      ->check(CLI::IsMember({"bowyer-watson", "delaunay-front"}));
+  cmd.add_option("--smoothing-sweeps", args.smoothing_sweeps, "Laplacian sweeps over the triangles (0 for none)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+}
+
+PipelineOptions pipeline_options(const PipelineArgs& args, bool narrate) {
+  PipelineOptions o;
+  o.narrate = narrate;
+  o.triangulator = args.triangulator == "delaunay-front" ? PipelineOptions::Triangulator::DelaunayFront
+                                                         : PipelineOptions::Triangulator::BowyerWatson;
+  o.smoothing_sweeps = args.smoothing_sweeps;
+  return o;
+}
+
+ImageSize parse_size(const std::string& text, bool even) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 ||
+      w > kMaxImageSide || h > kMaxImageSide)
+    throw UsageError("--size expects WxH with 16 <= W, H <= " + std::to_string(kMaxImageSide) + ", got '" + text + "'");
+  if (even && (w % 2 || h % 2)) throw UsageError("--size must be even in both directions for MP4, got '" + text + "'");
+  return {w, h};
+}
+
+BBox parse_view(const std::string& text) {
+  double v[4];
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &extra) != 4 || !(v[2] > v[0]) ||
+      !(v[3] > v[1]))
+    throw UsageError("--view expects XMIN,YMIN,XMAX,YMAX with XMIN < XMAX and YMIN < YMAX, got '" + text + "'");
+  BBox b;
+  b.add({v[0], v[1]});
+  b.add({v[2], v[3]});
+  return b;
+}
+
+Palette parse_palette(const std::string& text) {
+  try {
+    return palette_by_name(text);
+  } catch (const std::invalid_argument&) {
+    throw UsageError("--palette expects light or dark, got '" + text + "'");
+  }
+}
+
+std::optional<BBox> FigureArgs::view_box() const {
+  if (view.empty()) return std::nullopt;
+  return parse_view(view);
+}
+
+void add_figure_args(CLI::App& cmd, FigureArgs& args, const char* default_size, bool with_view) {
+  args.size = default_size;
+  cmd.add_option("--size", args.size, "image size in pixels, 16 to " + std::to_string(kMaxImageSide) + " each way")
+      ->type_name("WxH")
+      ->capture_default_str();
+  cmd.add_option("--palette", args.palette, "the colours")->type_name("light|dark")->capture_default_str();
+  if (!with_view) return;
+  cmd.add_option("--view", args.view, "zoom to a world box (default: the whole scene)")->type_name("X0,Y0,X1,Y1");
+  cmd.add_flag("--labels", args.labels, "number the boundary points (their index in their loop)");
+}
+
+const char* const kPositionHelp =
+    "a position: STAGE (its end), STAGE:N (after N steps of it, 0 its start), N (after N global steps) or end; "
+    "stages: sample, structured, front, delaunay, recover, smooth";
+
+StagePosition parse_position_arg(const std::string& text, const std::string& what) {
+  try {
+    return parse_stage_position(text, what);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+void check_stage_arg(const std::string& name, const std::string& what) {
+  try {
+    check_stage_name(name, what);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace hymesh

@@ -1,0 +1,72 @@
+// The options the subcommands share, registered on a CLI11 subcommand in one place each with one
+// help text and one set of limits: the domain file and --set, the pipeline options
+// (--triangulator, --smoothing-sweeps), the figure options (--size, --palette, --view, --labels)
+// and stage positions. The registered values are text; the parse_* functions turn them into
+// values after CLI11 has read the command line, throwing UsageError with one clear line.
+#pragma once
+#include "domain/domain.hpp"
+#include "io/stage_position.hpp"
+#include "scene/camera.hpp"
+#include "stages/pipeline.hpp"
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hymesh {
+
+// A command line that cannot be run: printed as "hymesh CMD: MESSAGE (see hymesh CMD --help)".
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// DOMAIN.json (or LESSON.json) and --set PATH=VALUE ... .
+struct DomainArgs {
+  std::string file;
+  std::vector<std::string> overrides;
+};
+void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional = "DOMAIN.json");
+// Reads the domain file with the --set overrides applied. Its warnings are printed by
+// print_warnings (cli/report.hpp) once the pipeline has run.
+std::shared_ptr<const Domain> load_domain(const DomainArgs& args);
+std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides);
+
+// --triangulator bowyer-watson|delaunay-front and --smoothing-sweeps N.
+struct PipelineArgs {
+  std::string triangulator = "bowyer-watson";
+  int smoothing_sweeps = PipelineOptions{}.smoothing_sweeps;
+};
+void add_pipeline_args(CLI::App& cmd, PipelineArgs& args);
+PipelineOptions pipeline_options(const PipelineArgs& args, bool narrate);
+
+// The largest image side any command renders.
+inline constexpr int kMaxImageSide = 16384;
+struct ImageSize {
+  int width = 0, height = 0;
+};
+// --size WxH with 16 <= W, H <= kMaxImageSide (even when `even`, for MP4).
+ImageSize parse_size(const std::string& text, bool even = false);
+// --view XMIN,YMIN,XMAX,YMAX.
+BBox parse_view(const std::string& text);
+Palette parse_palette(const std::string& text);
+
+// --size, --palette and (with_view) --view, --labels: the figure options of render and animate
+// (lesson: size and palette).
+struct FigureArgs {
+  std::string size, palette = "light", view;
+  bool labels = false;
+  ImageSize image(bool even = false) const { return parse_size(size, even); }
+  std::optional<BBox> view_box() const;
+};
+void add_figure_args(CLI::App& cmd, FigureArgs& args, const char* default_size, bool with_view);
+
+// The help text of a stage position, for the options that take one.
+extern const char* const kPositionHelp;
+// parse_stage_position, with a malformed position reported as a UsageError.
+StagePosition parse_position_arg(const std::string& text, const std::string& what);
+// A stage name (not a position), or a UsageError naming the stages.
+void check_stage_arg(const std::string& name, const std::string& what);
+
+}  // namespace hymesh

@@ -1,0 +1,54 @@
+// Warnings, failures and stage titles of a pipeline run (see report.hpp).
+#include "cli/report.hpp"
+#include "io/input_error.hpp"
+#include <cstdio>
+#include <set>
+
+namespace hymesh {
+
+void print_warning(const std::string& warning) {
+  static std::set<std::string> printed;
+  if (printed.insert(warning).second) std::fprintf(stderr, "hymesh: warning: %s\n", warning.c_str());
+}
+
+void print_warnings(const Domain& domain) {
+  for (const std::string& w : domain.warnings) print_warning(w);
+}
+
+void print_warnings(const Pipeline& p) {
+  print_warnings(*p.state().domain);
+  for (const std::string& w : p.state().warnings) print_warning(w);
+}
+
+bool failure_is_input_fault(std::string_view failed_stage) {
+  return failed_stage == "sample" || failed_stage == "structured" || failed_stage == "front";
+}
+
+std::string failed_stage(const Pipeline& p) {
+  if (!p.failed()) return "";
+  for (const StageInfo& s : p.stages())
+    if (s.started && !s.finished) return s.name;
+  return "";
+}
+
+void throw_if_failed(const Pipeline& p) {
+  if (!p.failed()) return;
+  print_warnings(p);
+  if (failure_is_input_fault(failed_stage(p))) throw InputError(p.state().error);
+  throw InternalError(p.state().error);
+}
+
+const StageInfo* current_stage(const Pipeline& p) {
+  return p.finished() ? nullptr : &p.stages()[size_t(p.current_stage_index())];
+}
+
+void throw_if_failed_internally(const Pipeline& p) {
+  if (p.failed() && !failure_is_input_fault(failed_stage(p))) throw_if_failed(p);
+}
+
+std::string current_stage_title(const Pipeline& p) {
+  const StageInfo* s = current_stage(p);
+  return s ? s->title : "pipeline finished";
+}
+
+}  // namespace hymesh

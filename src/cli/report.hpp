@@ -1,0 +1,51 @@
+// What the program tells the user about a pipeline run, in one place: its warnings (each printed
+// once per run, on stderr), its failure (bad input, or an internal error that is not the input's
+// fault), the exit statuses, and the one helper that reads the pipeline beyond its public API
+// (which stage is current).
+#pragma once
+#include "stages/pipeline.hpp"
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace hymesh {
+
+// The exit statuses of hymesh (README "Exit codes"). A run killed by a signal dies of it.
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitFailure = 1,   // anything else that went wrong (e.g. no OpenGL context)
+  kExitBadInput = 2,  // a bad command line or a bad input file: the user's to fix
+  kExitInternal = 3,  // a broken invariant inside the pipeline: a bug to report
+  kExitOutput = 4,    // an output file could not be written
+};
+
+// A failure that is not the input's fault: printed as "hymesh: internal error: ...", exit 3.
+struct InternalError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Prints "hymesh: warning: W" on stderr unless W was printed before in this run.
+void print_warning(const std::string& warning);
+// The domain's warnings and the pipeline's (state().warnings), each once.
+void print_warnings(const Domain& domain);
+void print_warnings(const Pipeline& p);
+
+// Is a failure in this stage the input's fault? Structured zones (folds, crossings), the
+// front's density limit and the sampling are the input's; a stuck Delaunay front, a boundary
+// segment that cannot be recovered, smoothing, are broken invariants. To be replaced by the
+// pipeline's own word on it when the state carries one.
+bool failure_is_input_fault(std::string_view failed_stage);
+// The stage a failed pipeline stopped in (the started stage that did not finish), or "".
+std::string failed_stage(const Pipeline& p);
+// If p failed: prints its warnings, then throws InputError or InternalError with state().error.
+void throw_if_failed(const Pipeline& p);
+// The same for an internal error only (render draws a state the input's fault stopped).
+void throw_if_failed_internally(const Pipeline& p);
+
+// The only place that reads the pipeline beyond its public API (current_stage_index()): the entry of
+// stages() of the current stage (nullptr when finished), and its title ("Delaunay insertion",
+// or "pipeline finished" at the end).
+const StageInfo* current_stage(const Pipeline& p);
+std::string current_stage_title(const Pipeline& p);
+
+}  // namespace hymesh
