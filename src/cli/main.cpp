@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hymesh: a command is needed: %s (see hymesh --help)\n", names.c_str());
     return kExitBadInput;
   }
+  if (std::strcmp(argv[1], "help") == 0) argv[1] = const_cast<char*>("--help");
   if (argv[1][0] != '-') {
     command = argv[1];
     if (std::none_of(commands().begin(), commands().end(), [&](const CommandSpec& c) { return command == c.name; })) {
