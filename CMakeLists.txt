@@ -82,13 +82,19 @@ target_link_libraries(hymesh PRIVATE hymesh_headless ${GIF_LIBRARY})
 target_compile_options(hymesh PRIVATE ${HYMESH_WARNINGS})
 
 # ---- viewer: GLFW + Dear ImGui window (added when src/viewer has sources) ----
-file(GLOB HYMESH_VIEWER_SOURCES CONFIGURE_DEPENDS src/viewer/*.cpp)
+file(GLOB HYMESH_VIEWER_SOURCES CONFIGURE_DEPENDS src/viewer/*.cpp src/viewer/panels/*.cpp)
 if(HYMESH_VIEWER_SOURCES)
+  # The viewer's GUI-free session (src/viewer/session): unit-tested without a window.
+  file(GLOB HYMESH_VIEWER_SESSION_SOURCES CONFIGURE_DEPENDS src/viewer/session/*.cpp)
+  add_library(hymesh_viewer_session STATIC ${HYMESH_VIEWER_SESSION_SOURCES})
+  target_link_libraries(hymesh_viewer_session PUBLIC hymesh_core)
+  target_compile_options(hymesh_viewer_session PRIVATE ${HYMESH_WARNINGS})
+  target_compile_definitions(hymesh_viewer_session PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
   add_executable(hymesh-view ${HYMESH_VIEWER_SOURCES}
                  ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
   target_include_directories(hymesh-view PRIVATE /usr/include/imgui /usr/include/imgui/backends)
-  target_link_libraries(hymesh-view PRIVATE hymesh_render PkgConfig::GLFW PkgConfig::IMGUI GL stb)
+  target_link_libraries(hymesh-view PRIVATE hymesh_viewer_session hymesh_render PkgConfig::GLFW PkgConfig::IMGUI GL stb)
   target_compile_options(hymesh-view PRIVATE ${HYMESH_WARNINGS})
   target_compile_definitions(hymesh-view PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # The OpenGL3 backend calls GL directly (prototypes from a force-included header), not its own loader.
@@ -109,6 +115,15 @@ if(BUILD_TESTING)
   target_link_libraries(hymesh_unit_tests PRIVATE hymesh_core hymesh_catch_main)
   target_compile_definitions(hymesh_unit_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   catch_discover_tests(hymesh_unit_tests TEST_PREFIX "unit: ")
+
+  if(TARGET hymesh_viewer_session)
+    file(GLOB HYMESH_VIEWER_TESTS CONFIGURE_DEPENDS tests/viewer/*.cpp)
+    add_executable(hymesh_viewer_tests ${HYMESH_VIEWER_TESTS})
+    target_link_libraries(hymesh_viewer_tests PRIVATE hymesh_viewer_session hymesh_catch_main)
+    target_compile_options(hymesh_viewer_tests PRIVATE ${HYMESH_WARNINGS})
+    target_compile_definitions(hymesh_viewer_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    catch_discover_tests(hymesh_viewer_tests TEST_PREFIX "viewer: ")
+  endif()
 
   file(GLOB HYMESH_SNAPSHOT_TESTS CONFIGURE_DEPENDS tests/snapshot/*.cpp)
   if(HYMESH_SNAPSHOT_TESTS)

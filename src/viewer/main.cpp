@@ -129,39 +129,41 @@ float setup_imgui(GLFWwindow* window) {
 ViewerApp* g_app = nullptr;
 
 void on_drop(GLFWwindow*, int count, const char** paths) {
-  if (g_app && count > 0) g_app->open(paths[0]);
+  if (g_app && count > 0) g_app->session().open(paths[0]);
 }
 
 // Runs one script command; returns how many frames show its effect.
 int run_command(ViewerApp& app, const ScriptCommand& c) {
+  hymesh::viewer::Session& s = app.session();
+  hymesh::viewer::ViewTarget& v = app.view();
   const auto n = static_cast<std::uint64_t>(c.a);
   switch (c.op) {
-    case ScriptOp::Step: app.step_forward(n); return 1;
-    case ScriptOp::Back: app.step_back(n); return 1;
-    case ScriptOp::Seek: app.seek(n); return 1;
-    case ScriptOp::Play: app.set_playing(true); return std::max(1, int(c.a));
-    case ScriptOp::Speed: app.set_speed(c.text == "max" ? 30 : c.a, c.text == "max"); return 1;
-    case ScriptOp::Stage: app.run_to_stage(c.text); return 1;
-    case ScriptOp::Layer: app.set_layer(hymesh::viewer::find_layer(c.text), c.on); return 1;
-    case ScriptOp::Zoom: app.zoom(c.a); return 1;
-    case ScriptOp::Pan: app.pan(c.a, c.b); return 1;
+    case ScriptOp::Step: s.step_forward(n); return 1;
+    case ScriptOp::Back: s.step_back(n); return 1;
+    case ScriptOp::Seek: s.seek(n); return 1;
+    case ScriptOp::Play: s.set_playing(true); return std::max(1, int(c.a));
+    case ScriptOp::Speed: s.set_speed(c.text == "max" ? 30 : c.a, c.text == "max"); return 1;
+    case ScriptOp::Stage: s.run_to_stage(c.text); return 1;
+    case ScriptOp::Layer: v.set_layer(hymesh::viewer::find_layer(c.text), c.on); return 1;
+    case ScriptOp::Zoom: v.zoom(c.a); return 1;
+    case ScriptOp::Pan: v.pan(c.a, c.b); return 1;
     case ScriptOp::Click: app.inject_click(c.a, c.b); return 3;
     case ScriptOp::Key: app.press_key(hymesh::viewer::parse_key_chord(c.text)); return 1;
     case ScriptOp::Frames: return std::max(1, int(c.a));
-    case ScriptOp::Open: app.open(c.text); return 1;
-    case ScriptOp::Reload: app.reload(); return 1;
-    case ScriptOp::Palette: app.set_palette(c.text == "dark"); return 1;
-    case ScriptOp::Export: app.export_view(c.text); return 1;
-    case ScriptOp::Set: app.set_parameter(c.text, c.value); return 1;
-    case ScriptOp::ResetParameters: app.reset_parameters(); return 1;
-    case ScriptOp::Histogram: app.select_histogram_bin(hymesh::viewer::MeshInspector::find_histogram(c.text), int(c.a)); return 1;
+    case ScriptOp::Open: s.open(c.text); return 1;
+    case ScriptOp::Reload: s.reload(); return 1;
+    case ScriptOp::Palette: v.set_palette(c.text == "dark"); return 1;
+    case ScriptOp::Export: v.export_file(c.text); return 1;
+    case ScriptOp::Set: s.set_parameter(c.text, c.value); return 1;
+    case ScriptOp::ResetParameters: s.reset_parameters(); return 1;
+    case ScriptOp::Histogram: s.select_histogram_bin(hymesh::viewer::MeshInspector::find_histogram(c.text), int(c.a)); return 1;
     case ScriptOp::ClickBar:
       if (!app.click_histogram_bar(hymesh::viewer::MeshInspector::find_histogram(c.text), int(c.a)))
         throw std::runtime_error("line " + std::to_string(c.line) + ": click-bar: that bar is not on screen");
       return 3;
-    case ScriptOp::Beat: app.go_to_beat(int(c.a) - 1); return 1;
-    case ScriptOp::NextBeat: app.next_beat(); return 1;
-    case ScriptOp::PreviousBeat: app.previous_beat(); return 1;
+    case ScriptOp::Beat: s.go_to_beat(int(c.a) - 1); return 1;
+    case ScriptOp::NextBeat: s.next_beat(); return 1;
+    case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
   }
   return 1;
 }
@@ -209,8 +211,8 @@ int main(int argc, char** argv) {
       ViewerApp app(window, scripted, ui_scale);
       g_app = &app;
       glfwSetDropCallback(window, on_drop);
-      if (opt.lesson) app.open_lesson(*opt.lesson);
-      else if (!opt.file.empty()) app.open(opt.file);
+      if (opt.lesson) app.session().open_lesson(*opt.lesson);
+      else if (!opt.file.empty()) app.session().open(opt.file);
       if (scripted) {
         for (int i = 0; i < 2; ++i) app.frame(), glfwSwapBuffers(window), glfwPollEvents();  // settle the layout
         for (const ScriptCommand& c : script) {
@@ -220,15 +222,15 @@ int main(int argc, char** argv) {
             app.frame();
             glfwSwapBuffers(window);
           }
-          if (c.op == ScriptOp::Play) app.set_playing(false);
-          if ((c.op == ScriptOp::Export && app.status().rfind("export failed", 0) == 0) ||
-              (c.op == ScriptOp::Set && app.status().rfind("set failed", 0) == 0))
-            throw std::runtime_error(*opt.script + ":" + std::to_string(c.line) + ": " + app.status());
+          if (c.op == ScriptOp::Play) app.session().set_playing(false);
+          if ((c.op == ScriptOp::Export && app.session().status().rfind("export failed", 0) == 0) ||
+              (c.op == ScriptOp::Set && app.session().status().rfind("set failed", 0) == 0))
+            throw std::runtime_error(*opt.script + ":" + std::to_string(c.line) + ": " + app.session().status());
         }
         app.frame();  // the final frame is read back before it is swapped
         if (opt.screenshot) app.save_window_png(*opt.screenshot);
         glfwSwapBuffers(window);
-        std::printf("hymesh-view: %s\n", app.summary().c_str());
+        std::printf("hymesh-view: %s\n", app.session().summary().c_str());
       } else {
         while (!glfwWindowShouldClose(window)) {
           if (app.animating()) glfwPollEvents();

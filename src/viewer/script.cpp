@@ -2,8 +2,8 @@
 // Pipeline::stage_names() and the layer groups here, so a typo fails before any frame is drawn.
 // No paper equation.
 #include "viewer/script.hpp"
-#include "viewer/inspector.hpp"
-#include "viewer/layers.hpp"
+#include "viewer/session/inspector.hpp"
+#include "viewer/session/layers.hpp"
 #include "stages/pipeline.hpp"
 
 #include <GLFW/glfw3.h>

@@ -1,6 +1,6 @@
 // The Parameters panel model (see parameters.hpp): collecting the editable values of a Domain and
 // of the PipelineOptions, and setting options from text. No paper equation.
-#include "viewer/parameters.hpp"
+#include "viewer/session/parameters.hpp"
 
 #include "io/input_error.hpp"
 
@@ -59,13 +59,19 @@ const OptionField* find_option(const std::string& name) {
   return nullptr;
 }
 
-Parameter real(const std::string& group, const std::string& path, const char* key, double v, const char* help) {
+// The parameter named PATH.KEY, shown as KEY under group.
+Parameter field(Parameter::Kind kind, const std::string& group, const std::string& path, const char* key, const char* help) {
   Parameter p;
-  p.kind = Parameter::Kind::Real;
+  p.kind = kind;
   p.group = group;
   p.name = path + "." + key;
   p.label = key;
   p.help = help;
+  return p;
+}
+
+Parameter real(const std::string& group, const std::string& path, const char* key, double v, const char* help) {
+  Parameter p = field(Parameter::Kind::Real, group, path, key, help);
   p.value = v;
   return p;
 }
@@ -93,20 +99,10 @@ std::vector<Parameter> domain_parameters(const Domain& domain) {
   }
   for (const ZoneSpec& z : domain.zones) {
     const std::string g = z.json_path + " (ring)";
-    Parameter layers;
-    layers.kind = Parameter::Kind::Integer;
-    layers.group = g;
-    layers.name = z.json_path + ".layers";
-    layers.label = "layers";
-    layers.help = "number k of quadrilateral layers of the ring";
+    Parameter layers = field(Parameter::Kind::Integer, g, z.json_path, "layers", "number k of quadrilateral layers of the ring");
     layers.value = z.layers;
     out.push_back(layers);
-    Parameter dist;
-    dist.kind = Parameter::Kind::Choice;
-    dist.group = g;
-    dist.name = z.json_path + ".distribution";
-    dist.label = "distribution";
-    dist.help = "spacing of the layers across the ring";
+    Parameter dist = field(Parameter::Kind::Choice, g, z.json_path, "distribution", "spacing of the layers across the ring");
     dist.choices = {"uniform", "geometric", "tanh"};
     for (size_t i = 0; i < dist.choices.size(); ++i)
       if (dist.choices[i] == z.distribution) dist.choice = int(i);

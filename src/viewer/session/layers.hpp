@@ -1,11 +1,11 @@
-// The viewer's layer toggles: named groups of Scene roles (boundary, samples, structured grid,
-// quads, front, candidates, circumcircles, triangles, labels) and the filter that removes the
-// items of switched-off groups from a Scene before it is drawn or exported. Presentation only;
+// The viewer's layer toggles: named groups of Scene roles (boundary, samples, quads, front,
+// candidates, circumcircles, triangles, labels) and the roles a set of toggles hides, for the
+// core's filter_scene (io/lesson.hpp) before the Scene is drawn or exported. Presentation only;
 // no paper equation.
 #pragma once
 #include "scene/scene.hpp"
 
-#include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,7 +17,8 @@ struct LayerGroup {
   std::vector<Role> roles;
 };
 
-// All groups in panel order; every Role except Highlight belongs to exactly one.
+// All groups in panel order; every Role except Highlight and StructuredGrid (which no stage
+// draws) belongs to exactly one.
 const std::vector<LayerGroup>& layer_groups();
 // Index into layer_groups(), or -1 for an unknown name.
 int find_layer(const std::string& name);
@@ -31,12 +32,11 @@ class LayerSet {
   void set(int group, bool value) { on_[size_t(group)] = value; }
   bool role_visible(Role r) const;
   bool labels_on() const;
+  // The roles of the groups switched off.
+  std::set<Role> hidden_roles() const;
 
  private:
   std::vector<bool> on_;
 };
-
-// scene without the items whose role is switched off.
-Scene filter_scene(const Scene& scene, const LayerSet& layers);
 
 }  // namespace hymesh::viewer

@@ -1,5 +1,5 @@
-// Layer groups and the Scene filter of the viewer (see layers.hpp). No paper equation.
-#include "viewer/layers.hpp"
+// Layer groups of the viewer and the roles they hide (see layers.hpp). No paper equation.
+#include "viewer/session/layers.hpp"
 
 #include <algorithm>
 
@@ -9,7 +9,6 @@ const std::vector<LayerGroup>& layer_groups() {
   static const std::vector<LayerGroup> groups = {
       {"boundary", "Boundary curves", {Role::Boundary, Role::ControlPolygon, Role::Corner}},
       {"samples", "Boundary samples", {Role::Sample, Role::NewPoint}},
-      {"grid", "Structured grid lines", {Role::StructuredGrid}},
       {"quads", "Quadrilaterals", {Role::Quad}},
       {"front", "Advancing front", {Role::FrontEdge, Role::ActiveEdge}},
       {"candidates", "Candidates, proximity", {Role::Candidate, Role::Accepted, Role::Rejected, Role::ProximityCircle}},
@@ -46,23 +45,12 @@ bool LayerSet::role_visible(Role r) const {
 
 bool LayerSet::labels_on() const { return on(find_layer("labels")); }
 
-namespace {
-template <class T>
-void keep_visible(std::vector<T>& items, const LayerSet& layers) {
-  std::erase_if(items, [&](const T& item) { return !layers.role_visible(item.role); });
-}
-}  // namespace
-
-Scene filter_scene(const Scene& scene, const LayerSet& layers) {
-  Scene out = scene;
-  keep_visible(out.triangles, layers);
-  keep_visible(out.quads, layers);
-  keep_visible(out.circles, layers);
-  keep_visible(out.segments, layers);
-  keep_visible(out.arrows, layers);
-  keep_visible(out.points, layers);
-  keep_visible(out.labels, layers);
-  return out;
+std::set<Role> LayerSet::hidden_roles() const {
+  std::set<Role> hidden;
+  const auto& g = layer_groups();
+  for (size_t i = 0; i < g.size(); ++i)
+    if (!on_[i]) hidden.insert(g[i].roles.begin(), g[i].roles.end());
+  return hidden;
 }
 
 }  // namespace hymesh::viewer

@@ -1,6 +1,6 @@
 // The mesh inspector of the viewer (see inspector.hpp): assembly, per-element quality, histograms
 // and the element locator. No paper equation.
-#include "viewer/inspector.hpp"
+#include "viewer/session/inspector.hpp"
 
 #include "stages/assemble.hpp"
 #include "stages/structured_map.hpp"

@@ -1,0 +1,44 @@
+// The Lesson panel: the lesson's title, the beat's title and text (Markdown-lite, shown plain),
+// Previous / Next, and Back to the beat once the pipeline has moved away from it. No paper
+// equation.
+#include "viewer/panels/panels.hpp"
+#include "viewer/viewer_app.hpp"
+
+#include <imgui.h>
+
+namespace hymesh::viewer {
+
+void draw_lesson_panel(ViewerApp& app) {
+  Session& s = app.session();
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("Lesson")) return;
+  const Lesson& lesson = *s.lesson();
+  const int beat = s.beat();
+  const LessonBeat& b = lesson.beats[size_t(beat)];
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("%s", lesson.title.c_str());
+  ImGui::TextColored(ImVec4(0.35f, 0.71f, 0.91f, 1), "%d/%zu  %s", beat + 1, lesson.beats.size(), b.title.c_str());
+  // Markdown-lite paragraphs; the emphasis and code marks are dropped (one font).
+  for (const std::string& para : markdown_lite_paragraphs(b.text)) {
+    std::string plain;
+    for (char c : para)
+      if (c != '*' && c != '`') plain += c;
+    ImGui::TextUnformatted(plain.c_str());
+  }
+  ImGui::PopTextWrapPos();
+  ImGui::BeginDisabled(beat == 0);
+  if (ImGui::Button("< Previous (PgUp)")) s.previous_beat();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(beat + 1 >= int(lesson.beats.size()));
+  if (ImGui::Button("Next (PgDn) >")) s.next_beat();
+  ImGui::EndDisabled();
+  const std::uint64_t at = s.beat_step();
+  if (s.loaded() && s.step() != at) {
+    if (ImGui::Button(("Back to the beat (step " + std::to_string(at) + ")").c_str())) s.go_to_beat(s.beat());
+  } else {
+    ImGui::TextDisabled("at the beat's step %llu", static_cast<unsigned long long>(at));
+  }
+}
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,35 @@
+// The viewer's panels, one file each, every one an ImGui section drawn inside the current window
+// that reads the session and the view of the ViewerApp and commands them. The three fixed
+// windows (windows.cpp) hold them: left Domain, Layers, View, Export and Warnings; bottom the
+// Timeline and the Narration; right Lesson, Quality, Element and Parameters. The Error panel and
+// the hover readout float over the view. Presentation only; no paper equation.
+#pragma once
+
+namespace hymesh::viewer {
+
+class ViewerApp;
+
+// The windows around the view (windows.cpp).
+void draw_left_window(ViewerApp& app);
+void draw_bottom_window(ViewerApp& app);
+void draw_right_window(ViewerApp& app);
+
+// Sections of the left window.
+void draw_domain_panel(ViewerApp& app);
+void draw_layers_panel(ViewerApp& app);
+void draw_view_panel(ViewerApp& app);
+void draw_export_panel(ViewerApp& app);
+void draw_warnings_panel(ViewerApp& app);  // nothing when there are no warnings
+// Sections of the bottom window (a domain is loaded).
+void draw_timeline_panel(ViewerApp& app);
+void draw_narration_panel(ViewerApp& app);
+// Sections of the right window.
+void draw_lesson_panel(ViewerApp& app);  // in a lesson
+void draw_quality_panel(ViewerApp& app);
+void draw_element_panel(ViewerApp& app);
+void draw_parameters_panel(ViewerApp& app);
+// Floating over the view.
+void draw_error_panel(ViewerApp& app);
+void draw_hover_overlay(ViewerApp& app);
+
+}  // namespace hymesh::viewer

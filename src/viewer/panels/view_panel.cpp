@@ -1,0 +1,34 @@
+// The View panel: the palette, Fit, the view's size and scale, the cursor's and the pinned
+// point's world coordinates. No paper equation.
+#include "viewer/panels/panels.hpp"
+#include "viewer/viewer_app.hpp"
+
+#include <imgui.h>
+
+namespace hymesh::viewer {
+
+void draw_view_panel(ViewerApp& app) {
+  ViewTarget& view = app.view();
+  const UiState& ui = app.ui();
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (!ImGui::CollapsingHeader("View")) return;
+  int pal = view.dark() ? 0 : 1;
+  ImGui::TextUnformatted("Palette");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("dark", &pal, 0)) view.set_palette(true);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("light (P)", &pal, 1)) view.set_palette(false);
+  if (ImGui::Button("Fit (F)")) view.fit();
+  ImGui::SameLine();
+  const Camera& c = view.camera();
+  ImGui::Text("%d x %d px, %.4g px/unit", c.width, c.height, c.pixels_per_unit);
+  if (ui.hover_world) ImGui::Text("cursor  (%.6g, %.6g)", ui.hover_world->x, ui.hover_world->y);
+  else ImGui::TextDisabled("cursor  outside the view");
+  if (const auto& pinned = app.session().pinned()) {
+    ImGui::Text("pinned  (%.6g, %.6g)", pinned->x, pinned->y);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("unpin")) app.session().pin(std::nullopt);
+  }
+}
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,513 @@
+// The viewer's session (see session.hpp): loading files and lessons on copies so that a failure
+// keeps the last good state, the parameter overrides, stepping with the narration ring, the play
+// clock, and the inspector cache. No paper equation: presentation only.
+#include "viewer/session/session.hpp"
+
+#include "io/domain_json.hpp"
+#include "io/input_error.hpp"
+#include "io/mesh_writers.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+namespace hymesh::viewer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uint64_t kRecordedSeekDistance = 1000;  // forward seeks up to this step one by one
+constexpr double kScriptFrameSeconds = 1.0 / 60.0;
+constexpr int kScriptMaxStepsPerFrame = 2000;          // "as fast as possible" in a script
+constexpr double kPollSeconds = 1.0;
+constexpr double kInspectorPlayInterval = 0.25;        // seconds between rebuilds while playing
+
+std::optional<fs::file_time_type> modification_time(const std::string& path) {
+  std::error_code ec;
+  auto t = fs::last_write_time(path, ec);
+  if (ec) return std::nullopt;
+  return t;
+}
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+Session::Session(bool scripted, std::function<double()> clock)
+    : scripted_(scripted), clock_(clock ? std::move(clock) : std::function<double()>(steady_seconds)) {
+  last_time_ = clock_();
+  refresh_domain_list();
+}
+
+// ---------------------------------------------------------------- files
+
+std::unique_ptr<Pipeline> Session::make_pipeline(const std::map<std::string, std::string>& overrides,
+                                                 const PipelineOptions& options, std::uint64_t step) const {
+  nlohmann::json doc = doc_;
+  for (const std::string& o : base_overrides_) apply_override(doc, o, path_);
+  for (const auto& [name, value] : overrides) apply_override(doc, name + "=" + value, path_);
+  auto domain = std::make_shared<const Domain>(parse_domain(doc, path_, base_dir_));
+  auto p = std::make_unique<Pipeline>(domain, options);
+  if (step > 0) p->seek(step);
+  return p;
+}
+
+void Session::open(const std::string& path, bool keep_step) {
+  const bool lesson_domain = lesson_ && keep_step && path == path_;
+  if (!lesson_domain) lesson_.reset();  // another file: the lesson ends
+  load(path, keep_step, lesson_domain ? base_overrides_ : std::vector<std::string>{});
+}
+
+void Session::load(const std::string& path, bool keep_step, std::vector<std::string> base_overrides) {
+  const std::uint64_t old_step = step();
+  auto time = modification_time(path);
+  const bool same_file = path == path_;
+  // Built on copies: nothing of the current state changes unless the new one is good.
+  const std::string old_path = path_, old_base = base_dir_;
+  nlohmann::json old_doc = doc_;
+  std::vector<std::string> old_base_overrides = std::move(base_overrides_);
+  bool ok = false;
+  try {
+    doc_ = read_json_file(path);
+    path_ = path;
+    const std::string base = fs::path(path).parent_path().string();
+    base_dir_ = base.empty() ? "." : base;
+    base_overrides_ = std::move(base_overrides);
+    const std::map<std::string, std::string> overrides = same_file && keep_step ? overrides_ : std::map<std::string, std::string>{};
+    auto p = make_pipeline(overrides, options_, keep_step ? old_step : 0);
+    overrides_ = overrides;
+    pipeline_ = std::move(p);
+    ++pipeline_serial_;
+    parameters_ = domain_parameters(*pipeline_->state().domain);
+    domain_name_ = pipeline_->state().domain->name;
+    error_.clear();
+    status_ = (keep_step ? "reloaded " : "opened ") + path;
+    narration_.clear();
+    if (pipeline_->step_count() > 0) record_step();
+    if (!same_file) select_histogram_bin(-1, -1);
+    playing_ = false;
+    changed();
+    ok = true;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    error_is_parameter_ = false;
+    if (pipeline_) {  // keep the last good state and the file it came from
+      path_ = old_path;
+      base_dir_ = old_base;
+      doc_ = std::move(old_doc);
+      base_overrides_ = std::move(old_base_overrides);
+    }
+  }
+  if (path == path_) mtime_ = time;
+  refresh_domain_list();
+  if (on_load) on_load(path, ok, ok && !same_file);
+}
+
+void Session::reload() {
+  if (!path_.empty()) open(path_, true);
+}
+
+void Session::poll_file() {
+  if (scripted_ || !watch_file || path_.empty()) return;
+  const double now = clock_();
+  if (now < next_poll_) return;
+  next_poll_ = now + kPollSeconds;
+  auto t = modification_time(path_);
+  if (t && t != mtime_) open(path_, true);  // open() stores the new time even if the file is bad
+}
+
+void Session::refresh_domain_list() {
+  std::vector<fs::path> dirs{"lessons/domains"};
+#ifdef HYMESH_SOURCE_DIR
+  dirs.push_back(fs::path(HYMESH_SOURCE_DIR) / "lessons/domains");
+#endif
+  if (!path_.empty()) dirs.push_back(fs::path(path_).parent_path());  // the open file's neighbours
+  std::vector<std::string> found;
+  std::vector<fs::path> seen;
+  for (const fs::path& d : dirs) {
+    std::error_code ec;
+    fs::path canon = fs::weakly_canonical(d.empty() ? fs::path(".") : d, ec);
+    if (ec || std::find(seen.begin(), seen.end(), canon) != seen.end()) continue;
+    seen.push_back(canon);
+    std::vector<std::string> here;
+    for (fs::directory_iterator it(d.empty() ? fs::path(".") : d, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".json") here.push_back(it->path().string());
+    std::sort(here.begin(), here.end());
+    found.insert(found.end(), here.begin(), here.end());
+  }
+  domain_list_ = std::move(found);
+}
+
+// ---------------------------------------------------------------- parameters
+
+void Session::replace_pipeline(std::unique_ptr<Pipeline> p, std::map<std::string, std::string> overrides,
+                               const PipelineOptions& options, std::string status) {
+  const std::uint64_t from = pipeline_->step_count();
+  pipeline_ = std::move(p);
+  ++pipeline_serial_;
+  overrides_ = std::move(overrides);
+  options_ = options;
+  parameters_ = domain_parameters(*pipeline_->state().domain);
+  error_.clear();
+  status_ = std::move(status);
+  narration_.clear();
+  after_move(from);
+  if (lesson_) resolve_beats();
+}
+
+bool Session::set_parameter(const std::string& name, const std::string& value) {
+  if (!pipeline_) {
+    status_ = "set failed: no domain loaded";
+    return false;
+  }
+  std::map<std::string, std::string> overrides = overrides_;
+  PipelineOptions options = options_;
+  try {
+    if (is_pipeline_option(name)) set_pipeline_option(options, name, value);
+    else overrides[name] = value;
+    auto p = make_pipeline(overrides, options, pipeline_->step_count());
+    if (p->failed() && !pipeline_->failed()) {
+      const size_t index = size_t(p->current_stage_index());
+      const std::string stage = index < p->stages().size() ? p->stages()[index].name : std::string("last");
+      throw InputError(name + "=" + value + ": the " + stage + " stage stops at step " + std::to_string(p->step_count()) +
+                       ": " + p->state().error);
+    }
+    std::string status = "set " + name + " = " + value + ", re-ran to step " + std::to_string(p->step_count());
+    replace_pipeline(std::move(p), std::move(overrides), options, std::move(status));
+    return true;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    error_is_parameter_ = true;
+    return false;
+  }
+}
+
+void Session::reset_parameters() {
+  auto option_values = [](const PipelineOptions& o) {
+    std::vector<std::string> v;
+    for (const Parameter& p : option_parameters(o)) v.push_back(p.value_text());
+    return v;
+  };
+  if (!pipeline_ || (overrides_.empty() && option_values(options_) == option_values(PipelineOptions{}))) return;
+  try {
+    auto p = make_pipeline({}, PipelineOptions{}, pipeline_->step_count());
+    replace_pipeline(std::move(p), {}, PipelineOptions{}, "parameters reset to the file's values");
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    error_is_parameter_ = true;
+  }
+}
+
+std::vector<Parameter> Session::parameters() const {
+  std::vector<Parameter> all = parameters_;
+  for (Parameter& p : option_parameters(options_)) all.push_back(std::move(p));
+  return all;
+}
+
+// ---------------------------------------------------------------- lessons
+
+void Session::open_lesson(const std::string& path) {
+  try {
+    Lesson lesson = read_lesson_file(path);
+    std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+    lesson_.reset();
+    overrides_.clear();
+    options_ = PipelineOptions{};
+    load(lesson.domain_file, false, lesson.overrides);
+    if (!pipeline_ || path_ != lesson.domain_file) return;  // load() shows why
+    lesson_ = std::move(lesson);
+    beat_steps_ = std::move(steps);
+    status_ = "lesson " + path;
+    go_to_beat(0);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Session::resolve_beats() {
+  // The beats name stage-relative positions: find their global steps for the current parameters.
+  PipelineOptions batch = options_;
+  batch.narrate = false;
+  Pipeline full(pipeline_->state().domain, batch);
+  full.run_to_end();
+  try {
+    for (size_t i = 0; i < lesson_->beats.size(); ++i)
+      beat_steps_[i] = resolve_position(lesson_->beats[i].at, full.stages(), full.step_count(), full.failed(),
+                                        lesson_->file + ": beats[" + std::to_string(i) + "].at");
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Session::go_to_beat(int index) {
+  if (!lesson_ || !pipeline_) return;
+  beat_ = std::clamp(index, 0, int(lesson_->beats.size()) - 1);
+  seek(beat_steps_[size_t(beat_)]);
+  playing_ = false;
+  changed();
+  if (on_beat) on_beat();
+}
+
+// ---------------------------------------------------------------- stepping
+
+void Session::record_step() {
+  const std::uint64_t s = pipeline_->step_count();
+  if (!narration_.empty() && narration_.front().step == s) return;
+  narration_.push_front({s, pipeline_->narration()});
+  if (narration_.size() > kNarrationLines) narration_.pop_back();
+}
+
+template <class Pred>
+void Session::step_while(Pred keep_going) {
+  if (!pipeline_) return;
+  while (!pipeline_->finished() && keep_going()) {
+    pipeline_->step();
+    record_step();
+  }
+  changed();
+}
+
+void Session::after_move(std::uint64_t from) {
+  const std::uint64_t now = pipeline_->step_count();
+  if (now < from) {
+    while (!narration_.empty() && narration_.front().step > now) narration_.pop_front();
+  } else if (now > from) {
+    narration_.clear();
+  }
+  if (now > 0) record_step();
+  changed();
+}
+
+void Session::step_forward(std::uint64_t n) {
+  std::uint64_t k = 0;
+  step_while([&] { return k++ < n; });
+}
+
+void Session::step_back(std::uint64_t n) {
+  if (!pipeline_) return;
+  const std::uint64_t from = pipeline_->step_count();
+  pipeline_->back(n);
+  after_move(from);
+}
+
+void Session::seek(std::uint64_t n) {
+  if (!pipeline_) return;
+  const std::uint64_t from = pipeline_->step_count();
+  if (n > from && n - from <= kRecordedSeekDistance) {
+    step_forward(n - from);
+    return;
+  }
+  pipeline_->seek(n);
+  after_move(from);
+}
+
+void Session::run_to_stage(const std::string& name) {
+  if (!pipeline_) return;
+  const auto& info = pipeline_->stages();
+  int target = -1;
+  for (int i = 0; i < int(info.size()); ++i)
+    if (info[size_t(i)].name == name) target = i;
+  if (target < 0) return;
+  const int current = pipeline_->finished() ? int(info.size()) : pipeline_->current_stage_index();
+  if (target < current && info[size_t(target)].started) {  // behind us: back to its first step
+    seek(info[size_t(target)].first_step);
+    return;
+  }
+  // Ahead: step until it is current, or past it when it has no steps of its own.
+  step_while([&] { return pipeline_->current_stage_index() < target; });
+}
+
+void Session::run_to_stage_end() {
+  if (!pipeline_ || pipeline_->finished()) return;
+  const int index = pipeline_->current_stage_index();
+  step_while([&] { return pipeline_->current_stage_index() == index; });
+}
+
+void Session::run_all() {
+  if (!pipeline_) return;
+  const std::uint64_t from = pipeline_->step_count();
+  pipeline_->run_to_end();  // narration of the last step only: a long run would churn the ring
+  after_move(from);
+}
+
+void Session::set_playing(bool on) {
+  playing_ = on && pipeline_ && !pipeline_->finished();
+  play_accum_ = 0;
+}
+
+void Session::set_speed(double steps_per_second, bool max_speed) {
+  speed_ = float(steps_per_second);
+  max_speed_ = max_speed;
+}
+
+void Session::advance_play() {
+  const double now = clock_();
+  const double dt = scripted_ ? kScriptFrameSeconds : std::min(0.1, now - last_time_);
+  last_time_ = now;
+  if (!playing_ || !pipeline_) return;
+  if (pipeline_->finished()) {
+    playing_ = false;
+    return;
+  }
+  if (max_speed_) {
+    if (scripted_) {
+      step_forward(kScriptMaxStepsPerFrame);
+    } else {
+      const double stop = clock_() + kPlayBudgetSeconds;
+      int k = 0;
+      step_while([&] { return (++k & 15) != 0 || clock_() < stop; });
+    }
+  } else {
+    play_accum_ += dt * double(speed_);
+    const auto n = static_cast<std::uint64_t>(play_accum_);
+    play_accum_ -= double(n);
+    if (scripted_) {
+      step_forward(n);
+    } else {
+      const double stop = clock_() + kPlayBudgetSeconds;
+      std::uint64_t k = 0;
+      step_while([&] { return k++ < n && clock_() < stop; });
+    }
+  }
+  if (pipeline_->finished()) playing_ = false;
+}
+
+// ---------------------------------------------------------------- state
+
+PipelinePosition Session::position() const {
+  PipelinePosition p;
+  if (!pipeline_) return p;
+  p.step = pipeline_->step_count();
+  p.stage_index = pipeline_->current_stage_index();
+  p.stage_count = pipeline_->stages().size();
+  p.finished = pipeline_->finished();
+  p.failed = pipeline_->failed();
+  // The one reader of the current stage object: its name, title and progress.
+  if (const Stage* s = pipeline_->current_stage()) {
+    p.stage_name = std::string(s->name());
+    p.stage_title = std::string(s->title());
+    p.progress = s->progress();
+  }
+  return p;
+}
+
+const std::vector<StageInfo>& Session::stages() const {
+  static const std::vector<StageInfo> none;
+  return pipeline_ ? pipeline_->stages() : none;
+}
+
+Scene Session::draw(bool labels) const {
+  if (!pipeline_) return Scene{};
+  Pipeline::DrawOptions opt;
+  opt.labels = labels;
+  return pipeline_->draw(opt);
+}
+
+std::string Session::stage_error() const {
+  return pipeline_ && pipeline_->failed() ? pipeline_->state().error : std::string();
+}
+
+std::vector<std::string> Session::warnings() const {
+  std::vector<std::string> out;
+  if (!pipeline_) return out;
+  auto add = [&](const std::vector<std::string>& from) {
+    for (const std::string& w : from)
+      if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  };
+  add(pipeline_->state().domain->warnings);
+  add(pipeline_->state().warnings);
+  return out;
+}
+
+// ---------------------------------------------------------------- inspection
+
+const MeshInspector& Session::inspector() {
+  if (!pipeline_) {
+    if (inspected_serial_ != 0) inspector_.clear(), inspected_serial_ = 0;
+    return inspector_;
+  }
+  const std::uint64_t s = pipeline_->step_count();
+  if (inspected_serial_ == pipeline_serial_ && inspected_step_ == s) return inspector_;
+  // While playing interactively, rebuild a few times a second at most: assembly is O(mesh).
+  const double now = clock_();
+  if (!scripted_ && playing_ && inspected_serial_ == pipeline_serial_ && now - inspected_time_ < kInspectorPlayInterval)
+    return inspector_;
+  inspector_.build(pipeline_->state());
+  inspected_serial_ = pipeline_serial_;
+  inspected_step_ = s;
+  inspected_time_ = now;
+  if (selected_histogram_ >= 0) selected_elements_ = inspector_.elements_in_bin(selected_histogram_, selected_bin_);
+  changed();
+  return inspector_;
+}
+
+void Session::select_histogram_bin(int which, int bin) {
+  if (which < 0 || bin < 0) {
+    selected_histogram_ = selected_bin_ = -1;
+    selected_elements_.clear();
+  } else {
+    selected_histogram_ = which;
+    selected_bin_ = std::clamp(bin, 0, int(inspector().histogram(which).counts.size()) - 1);
+    selected_elements_ = inspector().elements_in_bin(which, selected_bin_);
+  }
+  changed();
+}
+
+void Session::pin(std::optional<Vec2> world) {
+  pinned_ = world;
+  changed();
+}
+
+std::optional<ElementRef> Session::pinned_element() {
+  if (!pinned_) return std::nullopt;
+  return inspector().element_at(*pinned_);
+}
+
+bool Session::export_mesh(const std::string& path) {
+  try {
+    if (!pipeline_) throw std::runtime_error("no domain loaded, nothing to export");
+    const HybridMesh& m = inspector().mesh();
+    if (m.element_count() == 0)
+      throw std::runtime_error("no elements at step " + std::to_string(pipeline_->step_count()) + " yet, nothing to export");
+    const std::string problem = check_mesh(m);
+    if (!problem.empty()) throw std::runtime_error("the mesh at this step is not valid: " + problem);
+    write_mesh_file(m, path);  // written atomically (io/atomic_file.hpp)
+    status_ = "wrote " + path + " (" + std::to_string(m.nodes.size()) + " nodes, " + std::to_string(m.quads.size()) +
+              " quads, " + std::to_string(m.triangles.size()) + " triangles)";
+    return true;
+  } catch (const std::exception& e) {
+    status_ = std::string("export failed: ") + e.what();
+    return false;
+  }
+}
+
+std::string Session::summary() const {
+  std::string out;
+  if (!pipeline_) {
+    out = "no domain loaded";
+  } else {
+    const PipelinePosition p = position();
+    out = "step " + std::to_string(p.step) + ", ";
+    out += p.finished ? std::string(p.failed ? "stopped" : "finished") : p.stage_name;
+  }
+  if (pinned_) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; pinned (%.6g, %.6g)", pinned_->x, pinned_->y);
+    out += buf;
+    if (pipeline_ && inspected_serial_ == pipeline_serial_ && inspected_step_ == pipeline_->step_count())
+      if (auto e = inspector_.element_at(*pinned_)) out += " in " + inspector_.describe(*e);
+  }
+  if (lesson_) out += "; beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size());
+  if (selected_histogram_ >= 0)
+    out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
+           inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);
+  if (!error_.empty()) out += "; error: " + error_;
+  else if (pipeline_ && pipeline_->failed()) out += "; stage error: " + pipeline_->state().error;
+  return out;
+}
+
+}  // namespace hymesh::viewer

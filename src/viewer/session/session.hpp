@@ -1,0 +1,212 @@
+// The viewer's session: everything hymesh-view knows apart from the window. It holds the domain
+// document (path, the JSON as read, a lesson's overrides and the Parameters panel's own), the
+// Pipeline built from it, the lesson and its beats' global steps, the stepping and play clock,
+// the narration of the last steps, the mesh inspector of the current step with the highlighted
+// histogram bar and the pinned point, and the errors, warnings and status line. A bad file or
+// value leaves the last good state in place and sets error(). No GL, GLFW or ImGui: the panels
+// read and command it, and unit tests drive it without a window. Presentation only; no paper
+// equation.
+#pragma once
+#include "io/lesson.hpp"
+#include "stages/pipeline.hpp"
+#include "viewer/session/inspector.hpp"
+#include "viewer/session/parameters.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hymesh::viewer {
+
+struct NarrationLine {
+  std::uint64_t step;
+  std::string text;
+};
+
+// Where the pipeline stands, as the timeline and the summary show it.
+struct PipelinePosition {
+  std::uint64_t step = 0;
+  int stage_index = 0;            // the current stage, or where the pipeline stopped
+  std::size_t stage_count = 0;
+  std::string stage_name, stage_title;  // empty once finished
+  double progress = 0;            // of the current stage, 0..1
+  bool finished = false, failed = false;
+};
+
+class Session {
+ public:
+  static constexpr std::size_t kNarrationLines = 50;
+
+  // scripted: the play clock advances a fixed 1/60 s per call of advance_play() and plays a
+  // fixed number of steps at max speed, and poll_file() does nothing (a script's result does not
+  // depend on the machine). clock: seconds, for the interactive play budget and the file poll
+  // (default: a steady clock).
+  explicit Session(bool scripted = true, std::function<double()> clock = {});
+
+  // Called after every attempt to load a file (ok: it is now the open one; new_file: another
+  // file than before, so the view should fit it) and after every go_to_beat().
+  std::function<void(const std::string& path, bool ok, bool new_file)> on_load;
+  std::function<void()> on_beat;
+
+  // ---- files
+  // Loads a domain file; on failure error() says why and the current state is kept. keep_step
+  // re-runs the new pipeline to the current step, keeping the changed parameters (reload).
+  void open(const std::string& path, bool keep_step = false);
+  void reload();
+  // Re-opens the file when it changed on disk (checked once a second; interactive only).
+  void poll_file();
+  bool watch_file = true;
+  const std::string& path() const { return path_; }
+  const std::string& domain_name() const { return domain_name_; }
+  // The shipped lessons/domains/*.json and the open file's neighbours.
+  const std::vector<std::string>& domain_list() const { return domain_list_; }
+
+  // ---- lessons
+  // Loads the lesson and its domain (with its overrides) and goes to the first beat; on failure
+  // error() says why and the current state is kept.
+  void open_lesson(const std::string& path);
+  bool in_lesson() const { return lesson_.has_value(); }
+  const Lesson* lesson() const { return lesson_ ? &*lesson_ : nullptr; }
+  int beat() const { return beat_; }
+  std::uint64_t beat_step() const { return beat_steps_.empty() ? 0 : beat_steps_[std::size_t(beat_)]; }
+  // Beat index from 0 (clamped): seeks to its step and stops playing; the view takes its layers
+  // and camera in on_beat.
+  void go_to_beat(int index);
+  void next_beat() { go_to_beat(beat_ + 1); }
+  void previous_beat() { go_to_beat(beat_ - 1); }
+
+  // ---- parameters
+  // A parameter by name (a JSON path of the domain such as "density.terms[0].h0", or a pipeline
+  // option such as "smoothing_sweeps"): re-runs the pipeline to the same step (clamped to its
+  // end). A bad value, or a stage that stops before that step, leaves the last good state and
+  // sets error(). False when it was not applied.
+  bool set_parameter(const std::string& name, const std::string& value);
+  void reset_parameters();
+  // The domain's parameters then the pipeline options, with their current values.
+  std::vector<Parameter> parameters() const;
+  bool has_domain_parameters() const { return !parameters_.empty(); }
+  std::size_t changed_parameter_count() const { return overrides_.size(); }
+
+  // ---- stepping and playing
+  void step_forward(std::uint64_t n);
+  void step_back(std::uint64_t n);
+  void seek(std::uint64_t n);
+  void run_to_stage(const std::string& name);  // behind: its first step; ahead: until it starts
+  void run_to_stage_end();
+  void run_all();
+  void set_playing(bool on);
+  bool playing() const { return playing_; }
+  void set_speed(double steps_per_second, bool max_speed);
+  float speed() const { return speed_; }
+  bool max_speed() const { return max_speed_; }
+  // One frame of play: steps at the speed for the time since the last call (or 1/60 s when
+  // scripted); at max speed, as many as fit in the play budget (2000 when scripted).
+  void advance_play();
+  static constexpr double kPlayBudgetSeconds = 0.012;
+
+  // ---- the pipeline's state
+  bool loaded() const { return pipeline_ != nullptr; }
+  const Pipeline* pipeline() const { return pipeline_.get(); }
+  std::uint64_t step() const { return pipeline_ ? pipeline_->step_count() : 0; }
+  PipelinePosition position() const;
+  const std::vector<StageInfo>& stages() const;
+  Scene draw(bool labels) const;  // empty without a domain
+  const std::deque<NarrationLine>& narration() const { return narration_; }
+  // Bumped whenever what the view draws may have changed (a step, another pipeline, the
+  // inspector rebuilt, a highlight or pin changed).
+  std::uint64_t revision() const { return revision_; }
+
+  // ---- errors, warnings, status
+  // A bad file, lesson or parameter (the last good state stays); empty when none.
+  const std::string& error() const { return error_; }
+  bool error_is_parameter() const { return error_is_parameter_; }
+  void dismiss_error() { error_.clear(); }
+  // The error of a stage that stopped, or empty.
+  std::string stage_error() const;
+  // The domain reader's warnings, then the pipeline's so far (each once).
+  std::vector<std::string> warnings() const;
+  const std::string& status() const { return status_; }
+  void set_status(std::string s) { status_ = std::move(s); }
+
+  // ---- inspection of the assembled mesh
+  const MeshInspector& inspector();  // built for the current step on demand
+  // Highlights the elements of one bar of a Quality histogram (which: MeshInspector index;
+  // which or bin < 0 clears).
+  void select_histogram_bin(int which, int bin);
+  int selected_histogram() const { return selected_histogram_; }
+  int selected_bin() const { return selected_bin_; }
+  const std::vector<ElementRef>& selected_elements() const { return selected_elements_; }
+  void pin(std::optional<Vec2> world);
+  const std::optional<Vec2>& pinned() const { return pinned_; }
+  std::optional<ElementRef> pinned_element();
+  // Writes the assembled mesh as .msh or .vtu (as `hymesh mesh`); false with the reason in
+  // status().
+  bool export_mesh(const std::string& path);
+
+  // One line for scripts and logs: "step N, STAGE" or "step N, finished", the pinned point, the
+  // beat, the highlighted bar and any error.
+  std::string summary() const;
+
+ private:
+  std::unique_ptr<Pipeline> make_pipeline(const std::map<std::string, std::string>& overrides,
+                                          const PipelineOptions& options, std::uint64_t step) const;
+  void load(const std::string& path, bool keep_step, std::vector<std::string> base_overrides);
+  void replace_pipeline(std::unique_ptr<Pipeline> p, std::map<std::string, std::string> overrides,
+                        const PipelineOptions& options, std::string status);
+  void resolve_beats();
+  void refresh_domain_list();
+  void record_step();
+  void after_move(std::uint64_t from);
+  template <class Pred> void step_while(Pred keep_going);
+  void changed() { ++revision_; }
+
+  bool scripted_;
+  std::function<double()> clock_;
+
+  std::string path_, domain_name_;
+  std::unique_ptr<Pipeline> pipeline_;
+  std::uint64_t pipeline_serial_ = 0;  // bumped whenever pipeline_ is replaced
+  std::optional<std::filesystem::file_time_type> mtime_;
+  double next_poll_ = 0;
+  std::vector<std::string> domain_list_;
+
+  // The domain document as read, the lesson's overrides of it, the Parameters panel's own
+  // overrides (by name, so each name holds its latest value) and the pipeline options.
+  nlohmann::json doc_;
+  std::string base_dir_;
+  std::vector<std::string> base_overrides_;
+  std::map<std::string, std::string> overrides_;
+  PipelineOptions options_;
+  std::vector<Parameter> parameters_;  // of the current domain
+
+  std::optional<Lesson> lesson_;
+  std::vector<std::uint64_t> beat_steps_;
+  int beat_ = 0;
+
+  bool playing_ = false, max_speed_ = false;
+  float speed_ = 30;
+  double play_accum_ = 0, last_time_ = 0;
+  std::deque<NarrationLine> narration_;
+
+  std::string error_;
+  bool error_is_parameter_ = false;  // error_ came from a parameter, not a file
+  std::string status_;
+  std::uint64_t revision_ = 0;
+
+  MeshInspector inspector_;
+  std::uint64_t inspected_serial_ = ~0ull, inspected_step_ = ~0ull;
+  double inspected_time_ = -1e9;
+  int selected_histogram_ = -1, selected_bin_ = -1;
+  std::vector<ElementRef> selected_elements_;
+  std::optional<Vec2> pinned_;
+};
+
+}  // namespace hymesh::viewer

@@ -1,0 +1,355 @@
+// The viewer's GUI-free session (src/viewer/session/session.hpp), driven without a window: every
+// way of moving (step, seek, back, run to a stage, run all, a parameter change, a lesson beat)
+// gives the same Scene text as a fresh Pipeline taken to the same step; the narration ring
+// follows the moves; a bad file or value keeps the last good state; the domain's and the
+// pipeline's warnings are kept.
+#include "io/domain_json.hpp"
+#include "scene/scene.hpp"
+#include "stages/pipeline.hpp"
+#include "viewer/session/session.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace hymesh;
+using hymesh::viewer::PipelinePosition;
+using hymesh::viewer::Session;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSrc = HYMESH_SOURCE_DIR;
+const std::string kSquare = kSrc + "/lessons/domains/square-hole.json";
+
+// A fresh pipeline of doc, taken to step n by one seek, as text.
+std::string fresh_scene(const json& doc, const std::string& file, std::uint64_t n, PipelineOptions options = {}) {
+  auto domain = std::make_shared<const Domain>(parse_domain(doc, file, fs::path(file).parent_path().string()));
+  Pipeline p(domain, options);
+  p.seek(n);
+  return to_text(p.draw());
+}
+
+std::string fresh_scene(const std::string& file, std::uint64_t n) { return fresh_scene(read_json_file(file), file, n); }
+
+std::string session_scene(const Session& s) { return to_text(s.draw(false)); }
+
+// A scratch directory of its own per test case, removed afterwards.
+struct TempDir {
+  fs::path dir;
+  explicit TempDir(const std::string& name) : dir(fs::temp_directory_path() / ("hymesh-viewer-test-" + name)) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~TempDir() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+std::uint64_t total_steps(const std::string& file) {
+  Pipeline p(std::make_shared<const Domain>(read_domain_file(file)));
+  return p.run_to_end();
+}
+
+}  // namespace
+
+TEST_CASE("opening a domain starts at step 0 of the first stage", "[session]") {
+  Session s;
+  int loads = 0;
+  s.on_load = [&](const std::string& path, bool ok, bool new_file) {
+    ++loads;
+    CHECK(path == kSquare);
+    CHECK(ok);
+    CHECK(new_file);
+  };
+  CHECK_FALSE(s.loaded());
+  CHECK(s.summary() == "no domain loaded");
+  s.open(kSquare);
+  REQUIRE(s.loaded());
+  CHECK(loads == 1);
+  CHECK(s.error().empty());
+  CHECK(s.path() == kSquare);
+  CHECK(s.domain_name() == "square with a circular hole");
+  CHECK(s.step() == 0);
+  CHECK(s.summary() == "step 0, " + Pipeline::stage_names().front());
+  CHECK(session_scene(s) == fresh_scene(kSquare, 0));
+  CHECK(s.narration().empty());
+}
+
+TEST_CASE("step, seek, back and run to a stage give the Scene of a fresh run to that step", "[session]") {
+  Session s;
+  s.open(kSquare);
+  s.step_forward(37);
+  CHECK(s.step() == 37);
+  CHECK(session_scene(s) == fresh_scene(kSquare, 37));
+  s.seek(1300);  // far: one seek, not step by step
+  CHECK(s.step() == 1300);
+  CHECK(session_scene(s) == fresh_scene(kSquare, 1300));
+  s.step_back(800);
+  CHECK(s.step() == 500);
+  CHECK(session_scene(s) == fresh_scene(kSquare, 500));
+  s.seek(12);
+  CHECK(session_scene(s) == fresh_scene(kSquare, 12));
+  s.step_back(100);  // clamped at 0
+  CHECK(s.step() == 0);
+  CHECK(session_scene(s) == fresh_scene(kSquare, 0));
+
+  const std::string stage = Pipeline::stage_names().back();
+  s.run_to_stage(stage);
+  const PipelinePosition at = s.position();
+  CHECK_FALSE(at.finished);
+  CHECK(at.stage_name == stage);
+  CHECK(s.stages()[size_t(at.stage_index)].first_step == s.step());
+  CHECK(session_scene(s) == fresh_scene(kSquare, s.step()));
+  s.run_to_stage(Pipeline::stage_names().front());  // behind: back to its first step
+  CHECK(s.step() == 0);
+
+  s.run_all();
+  const std::uint64_t total = total_steps(kSquare);
+  CHECK(s.step() == total);
+  CHECK(s.position().finished);
+  CHECK(s.summary() == "step " + std::to_string(total) + ", finished");
+  CHECK(session_scene(s) == fresh_scene(kSquare, total));
+  s.step_forward(5);  // nothing left to do
+  CHECK(s.step() == total);
+}
+
+TEST_CASE("the narration ring holds the last steps, newest first, and follows back and seek", "[session]") {
+  Session s;
+  s.open(kSquare);
+  s.step_forward(10);
+  REQUIRE(s.narration().size() == 10);
+  CHECK(s.narration().front().step == 10);
+  CHECK(s.narration().back().step == 1);
+  s.step_back(4);
+  REQUIRE(s.narration().size() == 6);
+  CHECK(s.narration().front().step == 6);
+  s.step_forward(Session::kNarrationLines + 20);
+  CHECK(s.narration().size() == Session::kNarrationLines);
+  CHECK(s.narration().front().step == s.step());
+  s.seek(1400);  // a jump: only the step reached
+  REQUIRE(s.narration().size() == 1);
+  CHECK(s.narration().front().step == 1400);
+}
+
+TEST_CASE("playing steps at the speed per frame of the scripted clock", "[session]") {
+  Session s(true);
+  s.open(kSquare);
+  s.set_speed(120, false);  // 2 steps a 1/60 s frame
+  s.set_playing(true);
+  for (int i = 0; i < 5; ++i) s.advance_play();
+  const std::uint64_t played = s.step();
+  CHECK(played >= 9);  // 10 but for the rounding of 1/60
+  CHECK(played <= 10);
+  s.set_playing(false);
+  s.advance_play();
+  CHECK(s.step() == played);
+  CHECK(session_scene(s) == fresh_scene(kSquare, played));
+  s.set_speed(30, true);  // 2000 steps a frame: past the end, which stops the play
+  s.set_playing(true);
+  s.advance_play();
+  CHECK(s.position().finished);
+  CHECK_FALSE(s.playing());
+  CHECK(s.step() == total_steps(kSquare));
+}
+
+TEST_CASE("a parameter change re-runs to the same step, a bad value keeps the last good state", "[session]") {
+  Session s;
+  s.open(kSquare);
+  s.seek(600);
+  const std::vector<viewer::Parameter> params = s.parameters();
+  auto h0 = std::find_if(params.begin(), params.end(), [](const viewer::Parameter& p) { return p.name == "density.h0"; });
+  REQUIRE(h0 != params.end());
+  CHECK(h0->value == Approx(0.12));
+
+  REQUIRE(s.set_parameter("density.h0", "0.2"));
+  json edited = read_json_file(kSquare);
+  edited["density"]["h0"] = 0.2;
+  CHECK(s.step() == 600);
+  CHECK(s.error().empty());
+  CHECK(s.changed_parameter_count() == 1);
+  CHECK(session_scene(s) == fresh_scene(edited, kSquare, 600));
+  CHECK(session_scene(s) != fresh_scene(kSquare, 600));
+
+  const std::string good = session_scene(s);
+  CHECK_FALSE(s.set_parameter("density.h0", "-1"));
+  CHECK(s.error_is_parameter());
+  CHECK(s.error().find("density") != std::string::npos);
+  CHECK(s.step() == 600);
+  CHECK(session_scene(s) == good);
+  CHECK_FALSE(s.set_parameter("smoothing_sweeps", "many"));
+  CHECK(s.error() == "smoothing_sweeps: expected a number, got 'many'");
+  CHECK(session_scene(s) == good);
+
+  // A pipeline option, at the end: clamped to the new run's end.
+  s.run_all();
+  REQUIRE(s.set_parameter("smoothing_sweeps", "0"));
+  PipelineOptions no_smoothing;
+  no_smoothing.smoothing_sweeps = 0;
+  CHECK(s.position().finished);
+  CHECK(session_scene(s) == fresh_scene(edited, kSquare, ~0ull, no_smoothing));
+
+  const std::uint64_t end = s.step();  // the changed domain's end: the reset re-runs to it
+  s.reset_parameters();
+  CHECK(s.changed_parameter_count() == 0);
+  CHECK(s.error().empty());
+  CHECK(s.step() == end);
+  CHECK(session_scene(s) == fresh_scene(kSquare, end));
+}
+
+TEST_CASE("a lesson's beats land at their positions", "[session]") {
+  TempDir tmp("lesson");
+  json lesson = json::parse(R"({"title": "t", "beats": [
+      {"title": "a", "text": "x", "at": {"stage": "sample", "end": true}},
+      {"title": "b", "text": "y", "at": {"stage": "front", "step": 30}, "layers": {"hide": ["sample"]}},
+      {"title": "c", "text": "z", "at": {"end": true}}]})");
+  lesson["domain"] = kSquare;
+  lesson["overrides"] = {{"density.h0", 0.2}};
+  const std::string file = tmp.write("lesson.json", lesson.dump());
+
+  Session s;
+  int beats = 0;
+  s.on_beat = [&] { ++beats; };
+  s.open_lesson(file);
+  REQUIRE(s.error().empty());
+  REQUIRE(s.in_lesson());
+  CHECK(beats == 1);
+  CHECK(s.beat() == 0);
+
+  // The positions, independently: a full run of the overridden domain.
+  json edited = read_json_file(kSquare);
+  edited["density"]["h0"] = 0.2;
+  Pipeline full(std::make_shared<const Domain>(parse_domain(edited, kSquare, kSrc + "/lessons/domains")));
+  full.run_to_end();
+  auto stage = [&](const std::string& name) {
+    for (const StageInfo& st : full.stages())
+      if (st.name == name) return st;
+    FAIL("no stage " << name);
+    return StageInfo{};
+  };
+  const StageInfo sample = stage("sample"), front = stage("front");
+  CHECK(s.step() == sample.first_step + sample.steps);
+  CHECK(s.beat_step() == s.step());
+
+  s.go_to_beat(1);
+  CHECK(beats == 2);
+  CHECK(s.step() == front.first_step + 30);
+  CHECK(session_scene(s) == fresh_scene(edited, kSquare, front.first_step + 30));
+  CHECK(s.lesson()->beats[1].hidden == std::set<Role>{Role::Sample});
+  s.step_forward(7);
+  s.go_to_beat(1);  // back to the beat
+  CHECK(s.step() == front.first_step + 30);
+  s.next_beat();
+  CHECK(s.step() == full.step_count());
+  s.next_beat();  // clamped
+  CHECK(s.beat() == 2);
+  s.go_to_beat(-3);
+  CHECK(s.beat() == 0);
+  CHECK(s.summary() == "step " + std::to_string(s.step()) + ", front; beat 1/3");
+
+  s.open(kSquare);  // another document ends the lesson
+  CHECK_FALSE(s.in_lesson());
+}
+
+TEST_CASE("a bad file keeps the last good state, a bad first file leaves nothing loaded", "[session]") {
+  const std::string bad = kSrc + "/tests/data/bad/open-loop.json";
+  Session s;
+  s.open(bad);
+  CHECK_FALSE(s.loaded());
+  CHECK(s.error().find("open-loop.json") != std::string::npos);
+  CHECK(s.summary().rfind("no domain loaded; error: ", 0) == 0);
+
+  s.open(kSquare);
+  CHECK(s.error().empty());
+  s.seek(40);
+  const std::string good = session_scene(s);
+  bool last_ok = true;
+  s.on_load = [&](const std::string&, bool ok, bool) { last_ok = ok; };
+  s.open(bad);
+  CHECK_FALSE(last_ok);
+  CHECK(s.error().find("open-loop.json") != std::string::npos);
+  CHECK_FALSE(s.error_is_parameter());
+  CHECK(s.path() == kSquare);
+  CHECK(s.step() == 40);
+  CHECK(session_scene(s) == good);
+  s.open(kSrc + "/no/such/file.json");
+  CHECK(s.error().find("file.json") != std::string::npos);
+  CHECK(s.step() == 40);
+  CHECK(session_scene(s) == good);
+
+  // A file edited on disk: a broken version keeps the state, a fixed one reloads at the step.
+  TempDir tmp("reload");
+  const std::string file = tmp.write("domain.json", read_json_file(kSquare).dump());
+  s.open(file);
+  s.seek(300);
+  const std::string before = session_scene(s);
+  tmp.write("domain.json", "{ \"loops\": [");
+  s.reload();
+  CHECK_FALSE(s.error().empty());
+  CHECK(s.step() == 300);
+  CHECK(session_scene(s) == before);
+  json edited = read_json_file(kSquare);
+  edited["density"]["h0"] = 0.3;
+  tmp.write("domain.json", edited.dump());
+  s.reload();
+  CHECK(last_ok);
+  CHECK(s.error().empty());
+  CHECK(s.step() == 300);
+  CHECK(session_scene(s) == fresh_scene(edited, file, 300));
+}
+
+TEST_CASE("the domain reader's and the pipeline's warnings are kept", "[session]") {
+  TempDir tmp("warnings");
+  json doc = read_json_file(kSquare);
+  doc["loops"][1]["curves"][0]["ccw"] = true;  // a hole running the wrong way: reversed, with a warning
+  doc["loops"].push_back(json::parse(R"({"name": "lonely", "kind": "interior", "curves": [
+      {"type": "circle", "center": [0.6, 0.6], "radius": 0.3, "ccw": false}]})"));
+  const std::string file = tmp.write("warned.json", doc.dump());
+
+  Session s;
+  s.open(file);
+  REQUIRE(s.error().empty());
+  std::vector<std::string> w = s.warnings();
+  REQUIRE(w.size() == 1);
+  CHECK(w[0].find("loop 'hole' ran counter-clockwise; reversed") != std::string::npos);
+  s.run_all();
+  w = s.warnings();
+  REQUIRE(w.size() == 2);
+  CHECK(w[0].find("reversed") != std::string::npos);
+  CHECK(w[1].find("interior loop 'lonely' is the outer loop of no ring") != std::string::npos);
+
+  s.open(kSrc + "/tests/data/bad/open-loop.json");  // the last good state's warnings stay
+  CHECK(s.warnings() == w);
+  s.open(kSquare);
+  CHECK(s.warnings().empty());
+}
+
+TEST_CASE("a histogram bar and a pin select elements of the assembled mesh", "[session]") {
+  Session s;
+  s.open(kSquare);
+  s.run_all();
+  const std::uint64_t rev = s.revision();
+  const int angles = viewer::MeshInspector::find_histogram("min-angle");
+  REQUIRE(angles >= 0);
+  const auto& h = s.inspector().histogram(angles);
+  REQUIRE(h.total > 0);
+  const int bin = int(std::max_element(h.counts.begin(), h.counts.end()) - h.counts.begin());
+  s.select_histogram_bin(angles, bin);
+  CHECK(s.revision() > rev);
+  CHECK(s.selected_elements().size() == h.counts[size_t(bin)]);
+  CHECK(s.summary().find("; highlighted " + std::to_string(h.counts[size_t(bin)]) + " elements of min-angle bar " +
+                         std::to_string(bin)) != std::string::npos);
+  s.pin(Vec2{0.3, 0.3});
+  REQUIRE(s.pinned_element());
+  CHECK(s.pinned_element()->kind == viewer::ElementRef::Kind::Triangle);
+  CHECK(s.summary().find("; pinned (0.3, 0.3) in triangle ") != std::string::npos);
+  s.select_histogram_bin(-1, -1);
+  CHECK(s.selected_elements().empty());
+  s.pin(std::nullopt);
+  CHECK(s.summary() == "step " + std::to_string(s.step()) + ", finished");
+}
