@@ -1,6 +1,6 @@
 // The viewer's panels, one file each, every one an ImGui section drawn inside the current window
 // that reads the session and the view of the ViewerApp and commands them. The three fixed
-// windows (windows.cpp) hold them: left Domain, Layers, View, Export and Warnings; bottom the
+// windows (windows.cpp) hold them: left Domain, Warnings, Layers, View and Export; bottom the
 // Timeline and the Narration; right Lesson, Quality, Element and Parameters. The Error panel and
 // the hover readout float over the view. Presentation only; no paper equation.
 #pragma once
@@ -16,10 +16,10 @@ void draw_right_window(ViewerApp& app);
 
 // Sections of the left window.
 void draw_domain_panel(ViewerApp& app);
+void draw_warnings_panel(ViewerApp& app);  // nothing when there are no warnings
 void draw_layers_panel(ViewerApp& app);
 void draw_view_panel(ViewerApp& app);
 void draw_export_panel(ViewerApp& app);
-void draw_warnings_panel(ViewerApp& app);  // nothing when there are no warnings
 // Sections of the bottom window (a domain is loaded).
 void draw_timeline_panel(ViewerApp& app);
 void draw_narration_panel(ViewerApp& app);

@@ -11,7 +11,6 @@ namespace hymesh::viewer {
 void draw_warnings_panel(ViewerApp& app) {
   const std::vector<std::string> warnings = app.session().warnings();
   if (warnings.empty()) return;
-  ImGui::Separator();
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   const std::string header = "Warnings (" + std::to_string(warnings.size()) + ")###warnings";
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.8f, 0.35f, 1));

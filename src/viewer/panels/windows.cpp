@@ -24,6 +24,7 @@ void draw_left_window(ViewerApp& app) {
   ImGui::SameLine();
   ImGui::TextDisabled("hybrid meshes step by step");
   draw_domain_panel(app);
+  draw_warnings_panel(app);
   draw_layers_panel(app);
   draw_view_panel(app);
   draw_export_panel(app);
@@ -31,7 +32,6 @@ void draw_left_window(ViewerApp& app) {
     ImGui::Separator();
     ImGui::TextWrapped("%s", app.session().status().c_str());
   }
-  draw_warnings_panel(app);
   ImGui::End();
 }
 
