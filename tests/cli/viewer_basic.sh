@@ -5,7 +5,8 @@
 # pixels as `hymesh render` of the same state and size; (3) a click on the timeline bar seeks to
 # the first stage; (4) a broken file on the command line and (5) one opened after a good file
 # leave the viewer running (exit 0) with the error panel in the screenshot and, in (5), the last
-# good state kept; (6) an unknown script command exits 2 naming its line.
+# good state kept; (5b) the domain's and the pipeline's warnings are reported; (6) an unknown
+# script command exits 2 naming its line.
 # Usage: viewer_basic.sh HYMESH SOURCE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2
@@ -120,6 +121,23 @@ printf 'export %s\n' "$out/none.png" > "$out/none.txt"
 err=$(run "$src/tests/data/bad/open-loop.json" --script "$out/none.txt" 2>&1 >/dev/null); rc=$?
 [[ $rc -eq 1 && "$err" == *"none.txt:1: export failed: no domain loaded"* && ! -e "$out/none.png" ]] \
   || fail "export without a domain: exit $rc, $err"
+
+# (5b) The domain reader's and the pipeline's warnings reach the viewer: a hole running the wrong
+# way (reversed on reading) and an interior loop no ring uses (left out by the pipeline).
+$py - "$src/lessons/domains/square-hole.json" "$out/warned.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["loops"][1]["curves"][0]["ccw"] = True
+d["loops"].append({"name": "lonely", "kind": "interior",
+                   "curves": [{"type": "circle", "center": [0.6, 0.6], "radius": 0.3, "ccw": False}]})
+json.dump(d, open(sys.argv[2], "w"))
+PY
+printf 'frames 1\n' > "$out/warn0.txt"
+log=$(run "$out/warned.json" --script "$out/warn0.txt" 2>&1); rc=$?
+[[ $rc -eq 0 && "$log" == "hymesh-view: step 0, sample; 1 warning" ]] || fail "domain warning: exit $rc, $log"
+printf 'key End\nframes 1\n' > "$out/warn1.txt"
+log=$(run "$out/warned.json" --script "$out/warn1.txt" 2>&1); rc=$?
+[[ $rc -eq 0 && "$log" == *", finished; 2 warnings" ]] || fail "pipeline warning: exit $rc, $log"
 
 # (6) Script errors: exit 2 with the line number, before any window work.
 printf 'step 3\n\n# fine\nwobble 4\n' > "$out/unknown.txt"

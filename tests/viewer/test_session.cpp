@@ -6,6 +6,7 @@
 #include "io/domain_json.hpp"
 #include "scene/scene.hpp"
 #include "stages/pipeline.hpp"
+#include "viewer/session/layers.hpp"
 #include "viewer/session/session.hpp"
 
 #include <catch2/catch.hpp>
@@ -317,8 +318,10 @@ TEST_CASE("the domain reader's and the pipeline's warnings are kept", "[session]
   std::vector<std::string> w = s.warnings();
   REQUIRE(w.size() == 1);
   CHECK(w[0].find("loop 'hole' ran counter-clockwise; reversed") != std::string::npos);
+  CHECK(s.summary() == "step 0, " + Pipeline::stage_names().front() + "; 1 warning");
   s.run_all();
   w = s.warnings();
+  CHECK(s.summary() == "step " + std::to_string(s.step()) + ", finished; 2 warnings");
   REQUIRE(w.size() == 2);
   CHECK(w[0].find("reversed") != std::string::npos);
   CHECK(w[1].find("interior loop 'lonely' is the outer loop of no ring") != std::string::npos);
@@ -352,4 +355,16 @@ TEST_CASE("a histogram bar and a pin select elements of the assembled mesh", "[s
   CHECK(s.selected_elements().empty());
   s.pin(std::nullopt);
   CHECK(s.summary() == "step " + std::to_string(s.step()) + ", finished");
+}
+
+TEST_CASE("the layer toggles hide their groups' roles, and no toggle for a role no stage draws", "[session]") {
+  viewer::LayerSet layers;
+  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label});  // labels are opt-in
+  layers.set(viewer::find_layer("samples"), false);
+  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label, Role::Sample, Role::NewPoint});
+  CHECK_FALSE(layers.role_visible(Role::Sample));
+  CHECK(layers.role_visible(Role::Highlight));
+  CHECK(viewer::find_layer("grid") < 0);
+  for (const viewer::LayerGroup& g : viewer::layer_groups())
+    CHECK(std::find(g.roles.begin(), g.roles.end(), Role::StructuredGrid) == g.roles.end());
 }

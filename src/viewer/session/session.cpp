@@ -505,6 +505,7 @@ std::string Session::summary() const {
   if (selected_histogram_ >= 0)
     out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
            inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);
+  if (const std::size_t n = warnings().size()) out += "; " + std::to_string(n) + (n == 1 ? " warning" : " warnings");
   if (!error_.empty()) out += "; error: " + error_;
   else if (pipeline_ && pipeline_->failed()) out += "; stage error: " + pipeline_->state().error;
   return out;

@@ -152,7 +152,7 @@ class Session {
   bool export_mesh(const std::string& path);
 
   // One line for scripts and logs: "step N, STAGE" or "step N, finished", the pinned point, the
-  // beat, the highlighted bar and any error.
+  // beat, the highlighted bar, the number of warnings and any error.
   std::string summary() const;
 
  private:
