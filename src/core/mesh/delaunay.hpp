@@ -165,7 +165,18 @@ class Triangulation {
  private:
   enum PointState : uint8_t { kNotInserted, kPending, kVertex, kSkipped };
 
+  // The constrained edge p splits, when it lies on one: its ends u -> w (as seen from the located
+  // triangle), the triangle on its other side and the flags of both directed halves.
+  struct SplitEdge {
+    int u = -1, w = -1, other = -1;
+    uint8_t flags_here = 0, flags_there = 0;
+  };
+
   InsertResult insert_collinear_phase(int point_index);
+  // The three steps of insert() (delaunay_insert.cpp).
+  int locate_for_insert(int point_index, Vec2 p, int* split_slot, InsertResult& result);
+  SplitEdge collect_cavity(Vec2 p, int located, int split_slot, InsertResult& result);
+  void stitch(int point_index, const SplitEdge& split, InsertResult& result);
   void build_initial(int apex);
   int locate(Vec2 p) const;
   int walk(Vec2 p, int* on_edge) const;
