@@ -3,7 +3,7 @@
 #include "viewer/inspector.hpp"
 
 #include "stages/assemble.hpp"
-#include "stages/structured_map.hpp"
+#include "mesh/quality.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Advancing-front interior points (paper §3.2) and the spatial grid under it: points inside the
 // zone, apart from each other and from the boundary, density following h, rejection reasons,
 // determinism, the point limit; the grid's queries against brute force.
-#include "stages/advancing_front.hpp"
+#include "front/advancing_front.hpp"
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>

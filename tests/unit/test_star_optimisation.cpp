@@ -1,5 +1,5 @@
-// The max-min angle search of one node's star (src/core/stages/star_optimisation.hpp).
-#include "stages/star_optimisation.hpp"
+// The max-min angle search of one node's star (src/core/mesh/star_optimisation.hpp).
+#include "mesh/star_optimisation.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 

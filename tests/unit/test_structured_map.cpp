@@ -2,7 +2,10 @@
 // the map H and its boundary identities, the exact inner row, concentric rings, layer
 // distributions (first height, tanh), fold detection, loop correspondence, offset loops around a
 // sharp trailing edge, and the quad quality metrics.
-#include "stages/structured_map.hpp"
+#include "geometry/polygon.hpp"
+#include "mesh/quality.hpp"
+#include "structured/layers.hpp"
+#include "structured/ring_map.hpp"
 
 #include "geometry/curve.hpp"
 
@@ -307,7 +310,7 @@ TEST_CASE("Correspondence: rotation to the nearest point and reversal", "[struct
   CHECK(dist(c.outer[0], Vec2{2.0, 0.0}) < 1e-12);
   CHECK(c.start_distance == Approx(1.0));
   CHECK(same_bits(c.outer[0], outer[static_cast<size_t>(c.start_index)]));
-  CHECK(signed_area(c.outer) > 0);
+  CHECK(polygon_signed_area(c.outer) > 0);
   REQUIRE(c.outer.size() == outer.size());
   for (int k = 0; k < n; ++k)
     CHECK(same_bits(c.outer[static_cast<size_t>(k)],
@@ -336,14 +339,14 @@ TEST_CASE("Offset loop around a sharp trailing edge stays simple", "[structured]
     const auto inner = teardrop(60, 0.12, !cw);
     REQUIRE(find_self_intersection(inner) == std::nullopt);
     REQUIRE(inner[0] == Vec2(1.0, 0.0));
-    CHECK((signed_area(inner) < 0) == cw);
+    CHECK((polygon_signed_area(inner) < 0) == cw);
     for (double d : {0.02, 0.1, 0.3}) {
       for (int passes : {0, 5}) {
         const auto off = offset_loop(inner, d, passes);
         REQUIRE(off.points.size() == inner.size());
         CHECK(off.ok());
-        CHECK((signed_area(off.points) < 0) == cw);
-        CHECK(std::abs(signed_area(off.points)) > std::abs(signed_area(inner)));
+        CHECK((polygon_signed_area(off.points) < 0) == cw);
+        CHECK(std::abs(polygon_signed_area(off.points)) > std::abs(polygon_signed_area(inner)));
         for (size_t i = 0; i < inner.size(); ++i) {
           CHECK(dist(off.points[i], inner[i]) == Approx(d).epsilon(1e-12));
           const double e = nearest_distance(inner, off.points[i]);

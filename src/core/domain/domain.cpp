@@ -41,21 +41,6 @@ std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve) {
   return poly;
 }
 
-double polygon_signed_area(const std::vector<Vec2>& poly) {
-  double a = 0;
-  for (size_t i = 0, n = poly.size(); i < n; ++i) a += cross(poly[i], poly[(i + 1) % n]);
-  return 0.5 * a;
-}
-
-bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
-  bool inside = false;
-  for (size_t i = 0, n = poly.size(), j = n - 1; i < n; j = i++) {
-    Vec2 a = poly[i], b = poly[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
-}
-
 double domain_area(const Domain& d) {
   double area = 0;
   for (const Loop& l : d.loops) {
@@ -107,73 +92,44 @@ void check_curve(const Domain& d, const Curve& c, const std::string& path, doubl
   }
 }
 
-struct Piece {
-  Vec2 a, b;
-  int loop, curve, index;  // index: position of the piece in its loop's cycle
-};
-
-std::string where(const Domain& d, const Piece& p) { return d.loops[p.loop].curve_paths[p.curve]; }
-
-[[noreturn]] void fail_crossing(const Domain& d, const Piece& p, const Piece& q);
-
+// The loops as closed polygons of 16 pieces or more per curve (loop_polygon), with the curve of
+// every edge, checked by the one loop-crossing test of geometry/polygon.hpp; the first contact in
+// the domain's order is reported, so the message does not depend on the search.
 void check_crossings(const Domain& d) {
-  std::vector<Piece> pieces;
-  std::vector<int> pieces_in_loop(d.loops.size(), 0);
+  std::vector<std::vector<Vec2>> polys;
+  std::vector<std::vector<int>> curve_of_edge(d.loops.size());
   for (size_t l = 0; l < d.loops.size(); ++l) {
-    int idx = 0;
+    std::vector<Vec2> poly;
     for (size_t c = 0; c < d.loops[l].curves.size(); ++c) {
       std::vector<Vec2> pts = flatten(d.loops[l].curves[c], 16);
-      for (size_t k = 0; k + 1 < pts.size(); ++k)
-        pieces.push_back({pts[k], pts[k + 1], int(l), int(c), idx++});
+      poly.insert(poly.end(), pts.begin(), pts.end() - 1);  // the end is the next curve's start
+      curve_of_edge[l].insert(curve_of_edge[l].end(), pts.size() - 1, int(c));
     }
-    pieces_in_loop[l] = idx;
+    polys.push_back(std::move(poly));
   }
-  // Sweep along x: only pieces whose x-ranges overlap are compared.
-  std::vector<int> order(pieces.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
-  auto xmin = [&](int i) { return std::min(pieces[i].a.x, pieces[i].b.x); };
-  auto xmax = [&](int i) { return std::max(pieces[i].a.x, pieces[i].b.x); };
-  std::sort(order.begin(), order.end(), [&](int i, int j) {
-    return xmin(i) < xmin(j) || (xmin(i) == xmin(j) && i < j);
-  });
-  for (size_t oi = 0; oi < order.size(); ++oi) {
-    const Piece& p = pieces[order[oi]];
-    for (size_t oj = oi + 1; oj < order.size() && xmin(order[oj]) <= xmax(order[oi]); ++oj) {
-      const Piece& q = pieces[order[oj]];
-      if (std::max(p.a.y, p.b.y) < std::min(q.a.y, q.b.y) || std::max(q.a.y, q.b.y) < std::min(p.a.y, p.b.y))
-        continue;
-      if (p.loop == q.loop) {
-        int n = pieces_in_loop[p.loop];
-        bool p_then_q = (p.index + 1) % n == q.index, q_then_p = (q.index + 1) % n == p.index;
-        if (p_then_q || q_then_p) {
-          // Neighbours share an end; they are wrong only when the path turns straight back.
-          const Piece& first = p_then_q ? p : q;
-          const Piece& second = p_then_q ? q : p;
-          if (n > 2 && orient_sign(first.a, first.b, second.b) == 0 &&
-              dot2(first.b - first.a, second.b - second.a) < 0)
-            fail(d, d.loops[p.loop].json_path,
-                 "loop '" + d.loops[p.loop].name + "' turns back on itself at " + fmt_point(first.b) +
-                     " (" + where(d, first) + " / " + where(d, second) + ")");
-          continue;
-        }
-      }
-      if (!segments_intersect(p.a, p.b, q.a, q.b)) continue;
-      if (p.loop > q.loop || (p.loop == q.loop && p.index > q.index)) fail_crossing(d, q, p);
-      fail_crossing(d, p, q);
-    }
+  const auto contact = find_first_contact(polys);
+  if (!contact) return;
+  const int la = contact->loop_a, lb = contact->loop_b;
+  auto point = [&](int l, int e) { return polys[size_t(l)][size_t(e) % polys[size_t(l)].size()]; };
+  auto where = [&](int l, int e) { return d.loops[size_t(l)].curve_paths[size_t(curve_of_edge[size_t(l)][size_t(e)])]; };
+  const Loop& loop_a = d.loops[size_t(la)];
+  if (contact->adjacent) {
+    // Consecutive edges: `first` runs into the shared point, `second` out of it.
+    const bool wraps = contact->edge_a == 0 && contact->edge_b != 1;
+    const int first = wraps ? contact->edge_b : contact->edge_a, second = wraps ? contact->edge_a : contact->edge_b;
+    fail(d, loop_a.json_path,
+         "loop '" + loop_a.name + "' turns back on itself at " + fmt_point(point(la, second)) + " (" +
+             where(la, first) + " / " + where(la, second) + ")");
   }
-}
-
-// p comes first in the domain's order, so the message does not depend on the sweep.
-[[noreturn]] void fail_crossing(const Domain& d, const Piece& p, const Piece& q) {
-  Vec2 at = 0.25 * (p.a + p.b + q.a + q.b);
-  if (p.loop == q.loop)
-    fail(d, d.loops[p.loop].json_path,
-         "loop '" + d.loops[p.loop].name + "' intersects itself: " + where(d, p) + " meets " + where(d, q) +
-             " near " + fmt_point(at));
-  fail(d, d.loops[p.loop].json_path,
-       "loops '" + d.loops[p.loop].name + "' and '" + d.loops[q.loop].name + "' cross: " + where(d, p) +
-           " meets " + where(d, q) + " near " + fmt_point(at));
+  const Vec2 at = 0.25 * (point(la, contact->edge_a) + point(la, contact->edge_a + 1) + point(lb, contact->edge_b) +
+                          point(lb, contact->edge_b + 1));
+  if (la == lb)
+    fail(d, loop_a.json_path,
+         "loop '" + loop_a.name + "' intersects itself: " + where(la, contact->edge_a) + " meets " +
+             where(lb, contact->edge_b) + " near " + fmt_point(at));
+  fail(d, loop_a.json_path,
+       "loops '" + loop_a.name + "' and '" + d.loops[size_t(lb)].name + "' cross: " + where(la, contact->edge_a) +
+           " meets " + where(lb, contact->edge_b) + " near " + fmt_point(at));
 }
 
 void reverse_loop(Loop& loop) {

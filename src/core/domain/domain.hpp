@@ -7,6 +7,7 @@
 // A Domain also carries its density function and the structured-zone requests of the file.
 #pragma once
 #include "geometry/curve.hpp"
+#include "geometry/polygon.hpp"
 #include "sizing/density.hpp"
 #include <optional>
 #include <string>
@@ -54,8 +55,6 @@ struct Domain {
 
 // Closed polygon approximating a loop (curve ends included once), for area and inside tests.
 std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve = 16);
-double polygon_signed_area(const std::vector<Vec2>& poly);  // > 0 counter-clockwise
-bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);  // even-odd rule
 
 // Checks the domain (paper §2 rules) and fixes orientation, adding a warning per reversed loop.
 // Throws InputError with a one-line "FILE: PATH: reason" message:

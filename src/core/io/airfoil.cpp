@@ -2,11 +2,10 @@
 // files, both giving one counter-clockwise point loop in Selig order (see airfoil.hpp). The reader
 // validates what the later stages rely on (paper §2: boundary loops are simple closed curves):
 // finite numbers, enough distinct points, no repeated consecutive points, and a loop that does not
-// cross or touch itself. The self-intersection test is a sweep over the edges sorted by x with a
-// filtered orientation predicate whose uncertain cases count as collinear, so near-touching edges
-// are reported rather than missed.
+// cross or touch itself (decided with exact predicates by geometry/polygon.hpp).
 #include "io/airfoil.hpp"
 
+#include "geometry/polygon.hpp"
 #include "io/input_error.hpp"
 
 #include <algorithm>
@@ -122,94 +121,25 @@ std::string file_stem(const std::string& path) {
   return base;
 }
 
-// Sign of the orientation of (a, b, c): +1 counter-clockwise, -1 clockwise, 0 collinear or too
-// close to call. The bound is Shewchuk's first-stage error bound for this determinant, so a
-// nonzero answer is always the exact sign.
-int orientation(Vec2 a, Vec2 b, Vec2 c) {
-  const double left = (b.x - a.x) * (c.y - a.y);
-  const double right = (b.y - a.y) * (c.x - a.x);
-  const double det = left - right;
-  const double bound = 3.3306690738754716e-16 * (std::abs(left) + std::abs(right));
-  if (det > bound) return 1;
-  if (det < -bound) return -1;
-  return 0;
-}
-
-// c is known to be (nearly) collinear with a and b: does it lie within their bounding box?
-bool within_box(Vec2 a, Vec2 b, Vec2 c) {
-  return c.x >= std::min(a.x, b.x) && c.x <= std::max(a.x, b.x) && c.y >= std::min(a.y, b.y) &&
-         c.y <= std::max(a.y, b.y);
-}
-
-// Closed segments [p1,p2] and [q1,q2] share a point (near-collinear contacts count).
-bool segments_touch(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
-  const int o1 = orientation(p1, p2, q1);
-  const int o2 = orientation(p1, p2, q2);
-  const int o3 = orientation(q1, q2, p1);
-  const int o4 = orientation(q1, q2, p2);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  if (o1 == 0 && within_box(p1, p2, q1)) return true;
-  if (o2 == 0 && within_box(p1, p2, q2)) return true;
-  if (o3 == 0 && within_box(q1, q2, p1)) return true;
-  if (o4 == 0 && within_box(q1, q2, p2)) return true;
-  return false;
-}
-
-double signed_area(const std::vector<NumberedPoint>& loop) {
-  double twice_area = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    twice_area += cross(loop[i].p, loop[(i + 1) % loop.size()].p);
-  return 0.5 * twice_area;
-}
-
 // Edges are i -> i+1 (mod n). Two edges that share a vertex may only meet there, i.e. must not
-// fold back along each other; all other pairs must be disjoint.
-void check_simple_loop(const std::vector<NumberedPoint>& loop, const std::string& source) {
+// fold back along each other; all other pairs must be disjoint (the exact test of
+// geometry/polygon.hpp, the one every boundary loop goes through).
+void check_simple_loop(const std::vector<Vec2>& points, const std::vector<NumberedPoint>& loop,
+                       const std::string& source) {
   const std::size_t n = loop.size();
-  auto vertex = [&](std::size_t i) { return loop[i % n].p; };
-
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec2 a = vertex(i), b = vertex(i + 1), c = vertex(i + 2);
-    if (orientation(a, b, c) == 0 && dot2(b - a, c - b) < 0.0)
-      fail(source, loop[(i + 1) % n].line,
-           "the outline folds back on itself at " + format_point(b));
+  const auto contact = find_self_intersection(points);
+  if (!contact) return;
+  const std::size_t first_edge = std::size_t(contact->segment_a), second_edge = std::size_t(contact->segment_b);
+  if (second_edge == first_edge + 1 || (first_edge == 0 && second_edge == n - 1)) {
+    const std::size_t shared = second_edge == first_edge + 1 ? second_edge : 0;
+    fail(source, loop[shared].line, "the outline folds back on itself at " + format_point(loop[shared].p));
   }
-
-  struct EdgeSpan { double xmin, xmax, ymin, ymax; std::size_t index; };
-  std::vector<EdgeSpan> spans(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec2 a = vertex(i), b = vertex(i + 1);
-    spans[i] = {std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), i};
-  }
-  std::sort(spans.begin(), spans.end(), [](const EdgeSpan& s, const EdgeSpan& t) {
-    return s.xmin != t.xmin ? s.xmin < t.xmin : s.index < t.index;
-  });
-
-  // Report the lexicographically first crossing pair so the message does not depend on the sweep.
-  bool found = false;
-  std::size_t first_edge = 0, second_edge = 0;
-  for (std::size_t s = 0; s < n; ++s) {
-    for (std::size_t t = s + 1; t < n && spans[t].xmin <= spans[s].xmax; ++t) {
-      if (spans[t].ymin > spans[s].ymax || spans[t].ymax < spans[s].ymin) continue;
-      std::size_t i = std::min(spans[s].index, spans[t].index);
-      std::size_t j = std::max(spans[s].index, spans[t].index);
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent: checked above
-      if (!segments_touch(vertex(i), vertex(i + 1), vertex(j), vertex(j + 1))) continue;
-      if (!found || i < first_edge || (i == first_edge && j < second_edge)) {
-        found = true;
-        first_edge = i;
-        second_edge = j;
-      }
-    }
-  }
-  if (found) {
-    auto edge_lines = [&](std::size_t e) {
-      return "lines " + std::to_string(loop[e].line) + "-" + std::to_string(loop[(e + 1) % n].line);
-    };
-    fail(source, loop[second_edge].line,
-         "the outline crosses itself (upper and lower surfaces crossed?): the edge on " +
-             edge_lines(second_edge) + " meets the edge on " + edge_lines(first_edge));
-  }
+  auto edge_lines = [&](std::size_t e) {
+    return "lines " + std::to_string(loop[e].line) + "-" + std::to_string(loop[(e + 1) % n].line);
+  };
+  fail(source, loop[second_edge].line,
+       "the outline crosses itself (upper and lower surfaces crossed?): the edge on " +
+           edge_lines(second_edge) + " meets the edge on " + edge_lines(first_edge));
 }
 
 // Turns the points in Selig order (first and last possibly repeating the trailing edge) into the
@@ -239,9 +169,12 @@ AirfoilPoints finish_loop(std::vector<NumberedPoint> raw, std::string name,
          "only " + std::to_string(raw.size()) + (raw.size() == 1 ? " point" : " points") +
              ", an airfoil needs at least 5");
 
-  check_simple_loop(raw, source);
+  std::vector<Vec2> points;
+  points.reserve(raw.size());
+  for (const NumberedPoint& q : raw) points.push_back(q.p);
+  check_simple_loop(points, raw, source);
 
-  const double area = signed_area(raw);
+  const double area = polygon_signed_area(points);
   if (std::abs(area) <= 1e-12 * box.diagonal() * box.diagonal())
     fail(source, raw.back().line, "the outline encloses no area");
   if (area < 0.0) {

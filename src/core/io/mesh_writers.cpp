@@ -7,7 +7,7 @@
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
-#include "stages/structured_map.hpp"
+#include "mesh/quality.hpp"
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>

@@ -1,9 +1,7 @@
-// Validity check and quality measures of the hybrid mesh (see hybrid_mesh.hpp). Quality follows
-// the usual definitions (Verdict-style scaled Jacobian and equiangle skewness for quads; minimum
-// angle and the radius ratio 2 r_in / r_circ for triangles).
+// Validity check, statistics and quality histograms of the hybrid mesh (see hybrid_mesh.hpp); the
+// measures of one element are those of mesh/quality.hpp.
 #include "mesh/hybrid_mesh.hpp"
 #include "geometry/predicates.hpp"
-#include "stages/structured_map.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,10 +9,6 @@
 #include <cstdint>
 
 namespace hymesh {
-
-namespace {
-double angle_deg(Vec2 u, Vec2 v) { return std::atan2(std::abs(cross(u, v)), dot2(u, v)) * 180.0 / M_PI; }
-}  // namespace
 
 // The edge checks sort every element edge and boundary edge into the row of its smaller end
 // node (a counting sort into compressed rows, 4 bytes an edge, where a hash map took some 60 and
@@ -121,27 +115,6 @@ double mesh_area(const HybridMesh& m) {
     for (int i = 0; i < 3; ++i) a += 0.5 * cross(m.nodes[size_t(t[size_t(i)])], m.nodes[size_t(t[size_t((i + 1) % 3)])]);
   }
   return a;
-}
-
-TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
-  double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
-  double area = 0.5 * std::abs(cross(b - a, c - a));
-  double s = 0.5 * (la + lb + lc);
-  double r_in = area / s, r_circ = la * lb * lc / (4 * area);
-  // The smallest angle is opposite the shortest side. Unless the triangle is nearly degenerate
-  // (where rounding could reorder tiny angles), only the angles opposite sides within 1e-9 of the
-  // shortest are computed: the others are larger by far more than atan2's rounding, so the
-  // minimum is bit for bit that of all three.
-  const double shortest = std::min({la, lb, lc}), longest = std::max({la, lb, lc});
-  const bool well_shaped = 2 * area > 1e-6 * longest * longest;
-  const double near = shortest * (1 + 1e-9);
-  double m = std::numeric_limits<double>::infinity();
-  if (!well_shaped || la <= near) m = std::min(m, angle_deg(b - a, c - a));
-  if (!well_shaped || lb <= near) m = std::min(m, angle_deg(a - b, c - b));
-  if (!well_shaped || lc <= near) m = std::min(m, angle_deg(a - c, b - c));
-  // The largest angle is opposite the longest side.
-  const double largest = longest == la ? angle_deg(b - a, c - a) : longest == lb ? angle_deg(a - b, c - b) : angle_deg(a - c, b - c);
-  return {m, largest, 2 * r_in / r_circ};
 }
 
 MeshStats mesh_stats(const HybridMesh& m) {

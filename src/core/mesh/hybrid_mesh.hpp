@@ -4,6 +4,7 @@
 // which become the physical groups of the Gmsh file.
 #pragma once
 #include "geometry/vec.hpp"
+#include "mesh/quality.hpp"
 #include <array>
 #include <string>
 #include <vector>
@@ -36,15 +37,6 @@ std::string check_mesh(const HybridMesh& m);
 
 // Sum of element areas.
 double mesh_area(const HybridMesh& m);
-
-// Quad quality (scaled Jacobian, edge ratio, skewness) is quad_quality() of structured_map.hpp.
-
-struct TriangleQuality {
-  double min_angle_deg;
-  double max_angle_deg;
-  double radius_ratio;  // 2 r_in / r_circ; 1 for equilateral
-};
-TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c);
 
 struct MeshStats {
   std::size_t nodes = 0, quads = 0, triangles = 0;

@@ -6,8 +6,9 @@
 #include "domain/domain.hpp"
 #include "mesh/delaunay.hpp"
 #include "mesh/delaunay_front.hpp"
-#include "stages/advancing_front.hpp"
-#include "stages/structured_map.hpp"
+#include "front/advancing_front.hpp"
+#include "mesh/quality.hpp"
+#include "structured/ring_map.hpp"
 #include <optional>
 #include <cstdint>
 #include <memory>

@@ -1,7 +1,9 @@
 // Structured zones stage (see structured_zones.hpp; paper §3.1, eqs. 1-17 as corrected in
 // NOTES.md: u_i = t_i / m, not t_i / N1).
 #include "stages/structured_zones.hpp"
+#include "geometry/polygon.hpp"
 #include "geometry/predicates.hpp"
+#include "structured/layers.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>

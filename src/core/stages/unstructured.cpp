@@ -6,7 +6,7 @@
 #include "geometry/predicates.hpp"
 #include "mesh/hilbert.hpp"
 #include "mesh/hybrid_mesh.hpp"
-#include "stages/star_optimisation.hpp"
+#include "mesh/star_optimisation.hpp"
 #include "stages/structured_zones.hpp"
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Max-min angle optimisation of one node's star (see star_optimisation.hpp).
-#include "stages/star_optimisation.hpp"
+#include "mesh/star_optimisation.hpp"
 #include "geometry/predicates.hpp"
 #include <algorithm>
 #include <cmath>

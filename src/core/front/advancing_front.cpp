@@ -1,6 +1,6 @@
 // Advancing-front interior point generation (paper §3.2, after Lo 1985): the numbered steps are
 // in advancing_front.hpp; this file follows them in order.
-#include "stages/advancing_front.hpp"
+#include "front/advancing_front.hpp"
 #include "geometry/predicates.hpp"
 #include <algorithm>
 #include <cmath>

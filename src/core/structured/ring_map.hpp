@@ -1,10 +1,11 @@
-// The mathematics of a structured zone (paper §3.1, as corrected in /work/shared/paper/NOTES.md):
-// the map H from the unit square onto the ring between an inner loop (points P_i, the polyline
-// r'(u), eqs. 1-5) and an outer loop (points Q_i, the closed B-spline s'(u), eqs. 6-12),
-// H(u,v) = r'(u)(1-v) + s'(u)v (eqs. 13-16), and the grid nodes P_ij = H(t_i/m, v_j) (eq. 17 as
-// corrected). Around it: matching the two loops (u = 0 on both must face each other), layer
-// distributions v_j (uniform, geometric, two-sided tanh), the grid, a fold check with exact
-// predicates, per-quad quality, and an offset loop to serve as the outer loop of a ring.
+// The map of a structured zone (paper §3.1; equation numbers are the paper's, corrections are
+// marked "Departure:" and explained where they are made): H from the unit square onto the ring
+// between an inner loop (points P_i, the polyline r'(u), eqs. 1-5) and an outer loop (points Q_i,
+// the closed B-spline s'(u), eqs. 6-12), H(u,v) = r'(u)(1-v) + s'(u)v (eqs. 13-16), and the grid
+// nodes P_ij = H(t_i/m, v_j) (eq. 17 with the u of column i taken as t_i/m). Around it: matching
+// the two loops (u = 0 on both must face each other), the grid and a fold check with exact
+// predicates. Layer distributions v_j are in structured/layers.hpp, the quality of the quads in
+// mesh/quality.hpp, the offset loop in geometry/polygon.hpp.
 // Pure values and functions: no stage state, no drawing; the stage code calls these.
 #pragma once
 #include "geometry/curve.hpp"
@@ -15,9 +16,6 @@
 #include <vector>
 
 namespace hymesh {
-
-// The signed area of the closed polygon pts (shoelace formula), > 0 when it runs CCW.
-double signed_area(const std::vector<Vec2>& pts);
 
 // How the outer points Q_i define s (eq. 6).
 //  - Interpolate: s is the closed periodic B-spline *through* the Q_i at their chord-length
@@ -60,7 +58,7 @@ class RingMap {
   Vec2 s(double u) const;
   // H(u, v) = r'(u)(1 - v) + s'(u) v, eq. 14; H(u,0) == r'(u) and H(u,1) == s'(u) exactly.
   Vec2 H(double u, double v) const;
-  // Eq. 17 corrected: the node of column i (periodic in i) at height v, H(t_i/m, v).
+  // Eq. 17 (u of column i = t_i/m): the node of column i (periodic in i) at height v, H(t_i/m, v).
   Vec2 node(int i, double v) const;
   // Eq. 17 with uniform layers: H(t_i/m, j/k).
   Vec2 node(int i, int j, int k) const;
@@ -94,35 +92,6 @@ struct Correspondence {
 Correspondence match_outer_to_inner(const std::vector<Vec2>& inner, const std::vector<Vec2>& outer,
                                     std::optional<int> outer_start = std::nullopt);
 
-// --- Layer distributions: v_0 = 0 < v_1 < ... < v_k = 1 ---
-enum class LayerKind { Uniform, Geometric, Tanh };
-struct LayerSpec {
-  LayerKind kind = LayerKind::Uniform;
-  int layers = 1;  // k
-  // Geometric only: the height of the first layer in length units. When set, the growth ratio is
-  // solved for so that the first layer has this height; otherwise `ratio` is used.
-  std::optional<double> first_height;
-  double ratio = 1.2;      // Geometric: height of layer j+1 / height of layer j
-  double tanh_beta = 3.0;  // Tanh: clustering strength (> 0; small beta is nearly uniform)
-};
-// Uniform: v_j = j/k. Geometric: v_j = (r^j - 1)/(r^k - 1) (r = 1 is uniform); with a first
-// height h1, v_1 = h1 / ring_width and r is found by bisection (to ~1e-13 relative, far inside
-// the 1% asked for). Tanh (two-sided, Vinokur-like, clustered at both loops):
-// v_j = 0.5 (1 + tanh(beta (j/k - 0.5)) / tanh(beta/2)).
-// ring_width is only used for a first height. Throws std::invalid_argument for k < 1, a
-// non-positive ratio or beta, or a first height that cannot be met (h1 >= ring_width, or k = 1
-// and h1 != ring_width).
-std::vector<double> layer_params(const LayerSpec& spec, double ring_width);
-// The ratio r with (r - 1)/(r^k - 1) = v1 (0 < v1 < 1, k >= 2).
-double geometric_ratio_for_first_layer(double v1, int k);
-
-// One v-vector per column i. The ring width varies with u, so with a first height each column
-// gets its own ratio from width_i = |s'(u_i) - r'(u_i)|; the first cell is then exactly h1 long
-// measured along the column (the segment from P_i to s'(u_i)); its height normal to the inner
-// loop is h1 times the sine of the angle between column and loop, which is 1 on a straight ring.
-// Without a first height every column gets layer_params(spec, width) (identical vectors).
-std::vector<std::vector<double>> column_layer_params(const RingMap& map, const LayerSpec& spec);
-
 // --- The grid ---
 struct StructuredGrid {
   int ni = 0;  // columns (N1); with periodic, column ni is column 0 again
@@ -155,56 +124,4 @@ struct FoldedCell {
 // triangle, positive when unfolded. Its sign is exact (geometry/predicates). A cell with any
 // corner value <= 0 is folded (or degenerate); they are listed in order j, then i.
 std::vector<FoldedCell> find_folded_cells(const StructuredGrid& grid);
-
-// --- Quality ---
-struct QuadQuality {
-  double scaled_jacobian = 0;  // min over corners of cross(e1,e2)/(|e1||e2|), oriented; 1 best
-  double edge_ratio = 0;       // longest / shortest edge (Verdict's "edge ratio"); 1 best
-  double skewness = 0;         // equiangle: max(theta_max - 90, 90 - theta_min) / 90; 0 best
-};
-// Corners a, b, c, d in order; orientation +1 when an unfolded quad runs CCW, -1 when CW.
-// Angles are interior angles in (0, 360) so a reflex corner gives skewness > 1.
-QuadQuality quad_quality(Vec2 a, Vec2 b, Vec2 c, Vec2 d, int orientation);
-
-struct Stat {
-  double min = 0, max = 0, mean = 0;
-  int count = 0;  // 0: no values (then min = max = mean = 0)
-  void add(double x);
-  void finish();  // turns the running sum into the mean
-};
-struct GridQuality {
-  Stat scaled_jacobian, edge_ratio, skewness;
-  // Along each column: |node(i,j+2) - node(i,j+1)| / |node(i,j+1) - node(i,j)|, j = 0 .. k-2.
-  Stat growth_ratio;
-};
-GridQuality grid_quality(const StructuredGrid& grid);
-
-// --- Offset loop (an outer loop for a ring around a profile) ---
-struct LoopCrossing {
-  int segment_a = -1, segment_b = -1;  // segment s runs from point s to point s+1 (mod n)
-};
-// The first pair (a < b, lexicographic) of edges of the closed polygon that touch or cross,
-// adjacent edges counting only when they overlap beyond their common point. Exact predicates,
-// O(n^2) with a box test (fine for n < 5000).
-std::optional<LoopCrossing> find_self_intersection(const std::vector<Vec2>& loop);
-// The first edge pair (edge of a, edge of b) of two closed polygons that touch or cross.
-std::optional<LoopCrossing> find_loop_crossing(const std::vector<Vec2>& a,
-                                               const std::vector<Vec2>& b);
-
-struct OffsetLoop {
-  std::vector<Vec2> points;  // one per inner point, same orientation, same start
-  std::optional<LoopCrossing> self_intersection;  // set when the result is not a simple loop
-  std::optional<LoopCrossing> inner_crossing;     // (inner edge, offset edge) when they meet
-  bool ok() const { return !self_intersection && !inner_crossing; }
-};
-// Each inner point moved by `distance` along its averaged unit normal (the mean of the unit
-// normals of its two edges), outwards: away from the region the inner loop encloses, whichever
-// way round it runs, since the ring lies outside the inner profile. Then `smoothing_passes`
-// Laplacian passes (Jacobi, q += 0.5 (mean of neighbours - q)), each followed by putting q_i
-// back at `distance` from P_i along its smoothed direction: this rounds off the corner a sharp
-// trailing edge leaves without pulling the loop in (every |Q_i - P_i| stays `distance`). The
-// result is checked for self-intersection and for crossing the inner loop; both are reported,
-// not repaired.
-OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoothing_passes);
-
 }  // namespace hymesh
