@@ -1,6 +1,7 @@
 // Tests for the airfoil loop sources (io/airfoil.hpp): the NACA 4-digit formulas (thickness,
 // camber, trailing edge closure, spacing), the Selig and Lednicer readers (order, orientation,
 // duplicate trailing edge), placement in the world, and the InputError messages for broken files.
+#include "geometry/polygon.hpp"
 #include "io/airfoil.hpp"
 #include "io/input_error.hpp"
 
@@ -15,12 +16,6 @@ using namespace hymesh;
 namespace {
 
 std::string data_path(const std::string& name) { return std::string(HYMESH_SOURCE_DIR) + "/tests/data/" + name; }
-
-double shoelace_area(const std::vector<Vec2>& loop) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i) twice += cross(loop[i], loop[(i + 1) % loop.size()]);
-  return 0.5 * twice;
-}
 
 std::size_t leading_edge_index(const std::vector<Vec2>& loop) {
   return static_cast<std::size_t>(
@@ -78,7 +73,7 @@ TEST_CASE("naca4 0012: thickness 12% at 30% chord, symmetric, closed trailing ed
   CHECK(max_thickness == Approx(0.12).epsilon(0.01));
   CHECK(x_at_max == Approx(0.30).margin(0.01));
   CHECK(a.points[n - 1] == Vec2{0.0, 0.0});
-  CHECK(shoelace_area(a.points) > 0.0);  // counter-clockwise
+  CHECK(polygon_signed_area(a.points) > 0.0);  // counter-clockwise
 }
 
 TEST_CASE("naca4 open trailing edge is blunt with the -0.1015 coefficient", "[airfoil]") {
@@ -90,7 +85,7 @@ TEST_CASE("naca4 open trailing edge is blunt with the -0.1015 coefficient", "[ai
   CHECK(a.points.front().x == Approx(1.0));
   CHECK(a.points.front().y == Approx(0.6 * 0.0021).epsilon(1e-9));
   CHECK(a.points.back().y == Approx(-0.6 * 0.0021).epsilon(1e-9));
-  CHECK(shoelace_area(a.points) > 0.0);
+  CHECK(polygon_signed_area(a.points) > 0.0);
 }
 
 TEST_CASE("naca4 2412: 2% camber at 40% chord", "[airfoil]") {
@@ -106,7 +101,7 @@ TEST_CASE("naca4 2412: 2% camber at 40% chord", "[airfoil]") {
   // The upper surface is thicker above the mean line than the symmetric section's.
   AirfoilPoints sym = naca4("0012", n, true, false);
   CHECK(a.points[n - 1 - 40].y > sym.points[n - 1 - 40].y);
-  CHECK(shoelace_area(a.points) > 0.0);
+  CHECK(polygon_signed_area(a.points) > 0.0);
 }
 
 TEST_CASE("naca4 cosine spacing clusters points at the leading edge", "[airfoil]") {
@@ -142,7 +137,7 @@ TEST_CASE("place_airfoil scales, pitches nose up and moves the leading edge", "[
   CHECK(a.points[0].y == Approx(-1.0 - 2.0 * std::sin(angle)));
   for (std::size_t i = 0; i < unit.size(); ++i)
     CHECK(dist(a.points[i], a.points[19]) == Approx(2.0 * norm(unit[i])).margin(1e-12));
-  CHECK(shoelace_area(a.points) == Approx(4.0 * shoelace_area(unit)));
+  CHECK(polygon_signed_area(a.points) == Approx(4.0 * polygon_signed_area(unit)));
   CHECK_THROWS_AS(place_airfoil(a, 0.0, 0.0, Vec2{0, 0}), std::invalid_argument);
 }
 
@@ -155,7 +150,7 @@ TEST_CASE("e211.dat (Selig, no name line) reads as a counter-clockwise loop from
   CHECK(a.points.back() == Vec2{0.99646, 0.00044});
   const std::size_t le = leading_edge_index(a.points);
   CHECK(norm(a.points[le]) < 5e-3);
-  CHECK(shoelace_area(a.points) > 0.0);
+  CHECK(polygon_signed_area(a.points) > 0.0);
   // Upper surface first: the points before the leading edge lie above those after it.
   double max_y = -1.0, min_y = 1.0;
   for (std::size_t i = 0; i < a.points.size(); ++i) {
@@ -177,7 +172,7 @@ TEST_CASE("Lednicer sample converts to Selig order and matches naca4 0012", "[ai
     CHECK(file.points[i].x == Approx(formula.points[i].x).margin(1e-6));
     CHECK(file.points[i].y == Approx(formula.points[i].y).margin(1e-6));
   }
-  CHECK(shoelace_area(file.points) > 0.0);
+  CHECK(polygon_signed_area(file.points) > 0.0);
 }
 
 TEST_CASE("a file written lower surface first is reversed to Selig order", "[airfoil]") {
@@ -194,7 +189,7 @@ TEST_CASE("a file written lower surface first is reversed to Selig order", "[air
   REQUIRE(blunt.points.size() == 7);
   CHECK(blunt.points.front() == Vec2{1.0, 0.002});
   CHECK(blunt.points.back() == Vec2{1.0, -0.002});
-  CHECK(shoelace_area(blunt.points) > 0.0);
+  CHECK(polygon_signed_area(blunt.points) > 0.0);
 }
 
 TEST_CASE("parsing is deterministic and tolerant of commas, tabs and CRLF", "[airfoil]") {

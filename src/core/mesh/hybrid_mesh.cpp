@@ -127,11 +127,12 @@ MeshStats mesh_stats(const HybridMesh& m) {
     s.max_skewness = std::max(s.max_skewness, qq.skewness);
   }
   double rr = 0;
+  const Histogram angle_bins = make_histogram({}, 0, 60, int(s.min_angle_histogram.size()));  // 10-degree bins
   for (const auto& t : m.triangles) {
     TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
     s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
     s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
-    ++s.min_angle_histogram[std::min<size_t>(5, size_t(std::max(0.0, tq.min_angle_deg) / 10.0))];
+    ++s.min_angle_histogram[size_t(angle_bins.bin_of(tq.min_angle_deg))];
     rr += tq.radius_ratio;
   }
   if (!m.triangles.empty()) s.mean_radius_ratio = rr / double(m.triangles.size());
@@ -178,18 +179,18 @@ Histogram make_histogram(const std::vector<double>& values, double lo, double hi
 const std::vector<QualityMeasureInfo>& quality_measures() {
   constexpr double none = std::numeric_limits<double>::quiet_NaN();
   static const std::vector<QualityMeasureInfo> list = {
-      // 5-degree bars over [0, 60], as the viewer's panel; 20 and 30 degrees are bar edges.
+      // 5-degree bars over [0, 60], as the viewer's panel; the thresholds (20 and 30 degrees) are bar edges.
       {QualityMeasure::MinAngle, "min-angle", "Triangle minimum angle", "smallest angle of each triangle",
-       "triangles", true, 0, 60, 12, 20, 30},
+       "triangles", true, 0, 60, 12, kFairMinAngleDeg, kGoodMinAngleDeg},
       // The largest angle of a triangle is at least 60 degrees; 10-degree bars up to 180.
       {QualityMeasure::MaxAngle, "max-angle", "Triangle maximum angle", "largest angle of each triangle",
        "triangles", true, 60, 180, 12, none, none},
       // 2 r_in / r_circ, 1 for an equilateral triangle.
       {QualityMeasure::RadiusRatio, "radius-ratio", "Triangle radius ratio",
        "radius ratio 2 r_in / r_circ of each triangle", "triangles", false, 0, 1, 20, none, none},
-      // 0.1 bars over [0, 1], as the viewer's panel; 0.4 and 0.7 are bar edges.
+      // 0.1 bars over [0, 1], as the viewer's panel; the thresholds (0.4 and 0.7) are bar edges.
       {QualityMeasure::Jacobian, "jacobian", "Quadrilateral scaled Jacobian", "scaled Jacobian of each quad",
-       "quads", false, 0, 1, 10, 0.4, 0.7},
+       "quads", false, 0, 1, 10, kFairScaledJacobian, kGoodScaledJacobian},
   };
   return list;
 }

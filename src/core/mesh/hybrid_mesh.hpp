@@ -42,7 +42,8 @@ struct MeshStats {
   std::size_t nodes = 0, quads = 0, triangles = 0;
   double min_scaled_jacobian = 1, max_aspect_ratio = 1, max_skewness = 0;
   double min_angle_deg = 180, max_angle_deg = 0, mean_radius_ratio = 1;
-  std::array<std::size_t, 6> min_angle_histogram{};  // triangles by smallest angle: [0,10), [10,20), ... [50,60] degrees
+  // Triangles by smallest angle in make_histogram's bins over [0, 60]: [0,10), [10,20), ... [50,60] degrees.
+  std::array<std::size_t, 6> min_angle_histogram{};
   bool conforming = false;
   std::string problem;  // check_mesh's message when not conforming
 };
