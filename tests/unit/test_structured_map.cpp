@@ -1,4 +1,4 @@
-// Tests of the structured-zone mathematics (paper §3.1, eqs. 1-17 as corrected in NOTES.md):
+// Tests of the structured-zone mathematics (paper §3.1, eqs. 1-17 as the README reads them):
 // the map H and its boundary identities, the exact inner row, concentric rings, layer
 // distributions (first height, tanh), fold detection, loop correspondence, offset loops around a
 // sharp trailing edge, and the quad quality metrics.

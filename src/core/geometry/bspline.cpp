@@ -1,4 +1,4 @@
-// Construction of B-splines (paper §2, eqs. 7-9 as read in NOTES.md): clamped knot vectors,
+// Construction of B-splines (paper §2, eqs. 7-9 as the README reads them): clamped knot vectors,
 // validation and normalisation of given knots, the Cox-de Boor basis (eq. 9, 0/0 = 0), chord-
 // length parameters (eqs. 2 and 8 normalised by the total, eq. 11), and global interpolation
 // (eq. 12: the spline passes through the given points at their parameters).

@@ -1,6 +1,6 @@
 // Evaluation and measurement of the boundary curves of paper §2: straight segments, circular arcs
 // (angle linear in t) and B-splines. B-splines are evaluated by de Boor's algorithm, which is the
-// Cox-de Boor recursion of paper eq. (9) (as corrected in NOTES.md) rearranged over one knot
+// Cox-de Boor recursion of paper eq. (9) (in its degree form, see the README) rearranged over one knot
 // span; the derivative is the degree p-1 B-spline with control points
 // p (P_{i+1} - P_i) / (u_{i+p+1} - u_{i+1}) (Piegl & Tiller, eq. 3.7). Evaluation allocates
 // nothing: the p + 1 active control points live in a fixed array (degree <= kMaxBSplineDegree).

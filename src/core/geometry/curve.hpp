@@ -5,7 +5,7 @@
 //  - Arc: from a to b around center, counter-clockwise when ccw is true; the angle is linear in t.
 //    The radius is |a - center|; b must lie on that circle (validation checks it). a == b means
 //    a full circle.
-//  - BSpline: clamped B-spline of degree p (Cox-de Boor, paper eq. 9 as corrected in NOTES.md)
+//  - BSpline: clamped B-spline of degree p (Cox-de Boor, paper eq. 9 in its degree form)
 //    with control points ctrl and knot vector knots (size ctrl.size() + p + 1), knots[p] = 0 and
 //    knots[n] = 1 after normalisation. Periodic (closed, C^{p-1} at the seam) B-splines are stored
 //    unrolled: p control points repeated at the end and a uniform-continuation knot vector, with
