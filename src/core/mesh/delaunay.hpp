@@ -17,6 +17,8 @@
 // - Constrained edges: Sloan's flip algorithm (Sloan 1993) makes a segment an edge by flipping the
 //   edges it crosses; Lawson flips then restore the constrained Delaunay property; remove_outside
 //   floods from the right side of the oriented boundary segments (and from the ghosts).
+// The code: delaunay_insert.cpp (insertion), delaunay_constraints.cpp (flips, recovery, Lawson
+// restore, outside removal), delaunay_checks.cpp (accessors and validation).
 #pragma once
 #include <array>
 #include <cstdint>

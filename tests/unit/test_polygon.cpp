@@ -1,0 +1,79 @@
+// The one loop-crossing check (geometry/polygon.hpp): its sweep finds the same first contact as
+// testing every pair of edges in order, on random loops full of crossings, collinear overlaps and
+// shared vertices (small integer coordinates make such contacts common).
+#include "geometry/polygon.hpp"
+#include "geometry/predicates.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <tuple>
+
+using namespace hymesh;
+
+namespace {
+
+std::vector<Vec2> random_loop(std::mt19937& rng, int n) {
+  std::uniform_int_distribution<int> coordinate(0, 6);
+  std::vector<Vec2> loop;
+  while (int(loop.size()) < n) {
+    const Vec2 p{double(coordinate(rng)), double(coordinate(rng))};
+    if (loop.empty() || !(loop.back() == p)) loop.push_back(p);
+  }
+  return loop;
+}
+
+Vec2 at(const std::vector<Vec2>& loop, int i) { return loop[size_t(i % int(loop.size()))]; }
+
+// Every pair in (loop, edge) order, the definition find_first_contact documents.
+std::optional<std::tuple<int, int, int, int>> first_pair(const std::vector<std::vector<Vec2>>& loops) {
+  for (int la = 0; la < int(loops.size()); ++la)
+    for (int a = 0; a < int(loops[size_t(la)].size()); ++a)
+      for (int lb = la; lb < int(loops.size()); ++lb)
+        for (int b = la == lb ? a + 1 : 0; b < int(loops[size_t(lb)].size()); ++b) {
+          const auto& p = loops[size_t(la)];
+          const auto& q = loops[size_t(lb)];
+          const int n = int(p.size());
+          bool hit;
+          if (la == lb && b == a + 1)
+            hit = orient2d(at(p, a), at(p, b), at(p, b + 1)) == 0 && dot2(at(p, a) - at(p, b), at(p, b + 1) - at(p, b)) > 0;
+          else if (la == lb && a == 0 && b == n - 1)
+            hit = orient2d(at(p, 1), at(p, 0), at(p, n - 1)) == 0 && dot2(at(p, 1) - at(p, 0), at(p, n - 1) - at(p, 0)) > 0;
+          else
+            hit = segments_intersect(at(p, a), at(p, a + 1), at(q, b), at(q, b + 1));
+          if (hit) return std::tuple{la, a, lb, b};
+        }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("polygon: the sweep finds the first contact of testing every pair", "[polygon]") {
+  std::mt19937 rng(12345);
+  int contacts = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<std::vector<Vec2>> loops;
+    const int count = 1 + trial % 3;
+    for (int l = 0; l < count; ++l) loops.push_back(random_loop(rng, 3 + int(rng() % 6)));
+    INFO("trial " << trial);
+    const auto expected = first_pair(loops);
+    const auto found = find_first_contact(loops);
+    REQUIRE(found.has_value() == expected.has_value());
+    if (!found) continue;
+    ++contacts;
+    CHECK(std::tuple{found->loop_a, found->edge_a, found->loop_b, found->edge_b} == *expected);
+  }
+  CHECK(contacts > 100);
+}
+
+TEST_CASE("polygon: self-intersection and loop crossing are the two kinds of contact", "[polygon]") {
+  const std::vector<Vec2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Vec2> shifted{{0.5, 0.5}, {2, 0.5}, {2, 2}, {0.5, 2}};
+  CHECK_FALSE(find_self_intersection(square));
+  CHECK_FALSE(find_loop_crossing(square, {{2, 2}, {3, 2}, {3, 3}}));
+  const auto c = find_loop_crossing(square, shifted);
+  REQUIRE(c);
+  CHECK(c->segment_a == 1);  // square edge (1,0)-(1,1) meets shifted edge (0.5,0.5)-(2,0.5)
+  CHECK(c->segment_b == 0);
+  CHECK(polygon_signed_area(square) == 1.0);
+}
