@@ -1,9 +1,7 @@
-// Validity check and quality measures of the hybrid mesh (see hybrid_mesh.hpp). Quality follows
-// the usual definitions (Verdict-style scaled Jacobian and equiangle skewness for quads; minimum
-// angle and the radius ratio 2 r_in / r_circ for triangles).
+// Validity check, statistics and quality histograms of the hybrid mesh (see hybrid_mesh.hpp); the
+// measures of one element are those of mesh/quality.hpp.
 #include "mesh/hybrid_mesh.hpp"
 #include "geometry/predicates.hpp"
-#include "stages/structured_map.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,10 +9,6 @@
 #include <cstdint>
 
 namespace hymesh {
-
-namespace {
-double angle_deg(Vec2 u, Vec2 v) { return std::atan2(std::abs(cross(u, v)), dot2(u, v)) * 180.0 / M_PI; }
-}  // namespace
 
 // The edge checks sort every element edge and boundary edge into the row of its smaller end
 // node (a counting sort into compressed rows, 4 bytes an edge, where a hash map took some 60 and
@@ -123,27 +117,6 @@ double mesh_area(const HybridMesh& m) {
   return a;
 }
 
-TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
-  double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
-  double area = 0.5 * std::abs(cross(b - a, c - a));
-  double s = 0.5 * (la + lb + lc);
-  double r_in = area / s, r_circ = la * lb * lc / (4 * area);
-  // The smallest angle is opposite the shortest side. Unless the triangle is nearly degenerate
-  // (where rounding could reorder tiny angles), only the angles opposite sides within 1e-9 of the
-  // shortest are computed: the others are larger by far more than atan2's rounding, so the
-  // minimum is bit for bit that of all three.
-  const double shortest = std::min({la, lb, lc}), longest = std::max({la, lb, lc});
-  const bool well_shaped = 2 * area > 1e-6 * longest * longest;
-  const double near = shortest * (1 + 1e-9);
-  double m = std::numeric_limits<double>::infinity();
-  if (!well_shaped || la <= near) m = std::min(m, angle_deg(b - a, c - a));
-  if (!well_shaped || lb <= near) m = std::min(m, angle_deg(a - b, c - b));
-  if (!well_shaped || lc <= near) m = std::min(m, angle_deg(a - c, b - c));
-  // The largest angle is opposite the longest side.
-  const double largest = longest == la ? angle_deg(b - a, c - a) : longest == lb ? angle_deg(a - b, c - b) : angle_deg(a - c, b - c);
-  return {m, largest, 2 * r_in / r_circ};
-}
-
 MeshStats mesh_stats(const HybridMesh& m) {
   MeshStats s;
   s.nodes = m.nodes.size(), s.quads = m.quads.size(), s.triangles = m.triangles.size();
@@ -154,11 +127,12 @@ MeshStats mesh_stats(const HybridMesh& m) {
     s.max_skewness = std::max(s.max_skewness, qq.skewness);
   }
   double rr = 0;
+  const Histogram angle_bins = make_histogram({}, 0, 60, int(s.min_angle_histogram.size()));  // 10-degree bins
   for (const auto& t : m.triangles) {
     TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
     s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
     s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
-    ++s.min_angle_histogram[std::min<size_t>(5, size_t(std::max(0.0, tq.min_angle_deg) / 10.0))];
+    ++s.min_angle_histogram[size_t(angle_bins.bin_of(tq.min_angle_deg))];
     rr += tq.radius_ratio;
   }
   if (!m.triangles.empty()) s.mean_radius_ratio = rr / double(m.triangles.size());
@@ -205,18 +179,18 @@ Histogram make_histogram(const std::vector<double>& values, double lo, double hi
 const std::vector<QualityMeasureInfo>& quality_measures() {
   constexpr double none = std::numeric_limits<double>::quiet_NaN();
   static const std::vector<QualityMeasureInfo> list = {
-      // 5-degree bars over [0, 60], as the viewer's panel; 20 and 30 degrees are bar edges.
+      // 5-degree bars over [0, 60], as the viewer's panel; the thresholds (20 and 30 degrees) are bar edges.
       {QualityMeasure::MinAngle, "min-angle", "Triangle minimum angle", "smallest angle of each triangle",
-       "triangles", true, 0, 60, 12, 20, 30},
+       "triangles", true, 0, 60, 12, kFairMinAngleDeg, kGoodMinAngleDeg},
       // The largest angle of a triangle is at least 60 degrees; 10-degree bars up to 180.
       {QualityMeasure::MaxAngle, "max-angle", "Triangle maximum angle", "largest angle of each triangle",
        "triangles", true, 60, 180, 12, none, none},
       // 2 r_in / r_circ, 1 for an equilateral triangle.
       {QualityMeasure::RadiusRatio, "radius-ratio", "Triangle radius ratio",
        "radius ratio 2 r_in / r_circ of each triangle", "triangles", false, 0, 1, 20, none, none},
-      // 0.1 bars over [0, 1], as the viewer's panel; 0.4 and 0.7 are bar edges.
+      // 0.1 bars over [0, 1], as the viewer's panel; the thresholds (0.4 and 0.7) are bar edges.
       {QualityMeasure::Jacobian, "jacobian", "Quadrilateral scaled Jacobian", "scaled Jacobian of each quad",
-       "quads", false, 0, 1, 10, 0.4, 0.7},
+       "quads", false, 0, 1, 10, kFairScaledJacobian, kGoodScaledJacobian},
   };
   return list;
 }

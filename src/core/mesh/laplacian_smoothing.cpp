@@ -1,7 +1,7 @@
 // Laplacian smoothing sweeps (see laplacian_smoothing.hpp; paper §3.2, step 5).
 #include "mesh/laplacian_smoothing.hpp"
 #include "geometry/predicates.hpp"
-#include "stages/star_optimisation.hpp"
+#include "mesh/star_optimisation.hpp"
 #include <algorithm>
 #include <cmath>
 

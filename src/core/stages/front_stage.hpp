@@ -5,7 +5,7 @@
 // processes one front edge. In pure structured mode (a ring reaching the domain's outer loop)
 // there is no unstructured zone and this stage and the later ones take no step.
 #pragma once
-#include "stages/advancing_front.hpp"
+#include "front/advancing_front.hpp"
 #include "stages/stage.hpp"
 #include <optional>
 #include <utility>

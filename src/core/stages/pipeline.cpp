@@ -8,7 +8,7 @@
 #include "stages/pipeline.hpp"
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/sample_boundary.hpp"
-#include "stages/structured_map.hpp"
+#include "mesh/quality.hpp"
 #include <algorithm>
 #include <stdexcept>
 
@@ -162,14 +162,15 @@ Scene Pipeline::draw(const DrawOptions& options) const {
     for (SceneTriangle& t : scene.triangles) {
       if (t.role != Role::Triangle) continue;
       double a = triangle_quality(t.v[0], t.v[1], t.v[2]).min_angle_deg;
-      t.role = a >= 30 ? Role::QualityGood : a >= 20 ? Role::QualityFair : Role::QualityPoor;
+      t.role = a >= kGoodMinAngleDeg ? Role::QualityGood : a >= kFairMinAngleDeg ? Role::QualityFair : Role::QualityPoor;
     }
     for (SceneQuad& q : scene.quads) {
       if (q.role != Role::Quad) continue;
       double j = quad_quality(q.v[0], q.v[1], q.v[2], q.v[3], 1).scaled_jacobian;
-      q.role = j >= 0.7 ? Role::QualityGood : j >= 0.4 ? Role::QualityFair : Role::QualityPoor;
+      q.role = j >= kGoodScaledJacobian ? Role::QualityGood : j >= kFairScaledJacobian ? Role::QualityFair : Role::QualityPoor;
     }
-    scene.title += " (quality: green >= 30 deg / 0.7, yellow >= 20 deg / 0.4, red below)";
+    scene.title += narrate(" (quality: green >= {} deg / {}, yellow >= {} deg / {}, red below)", kGoodMinAngleDeg,
+                           kGoodScaledJacobian, kFairMinAngleDeg, kFairScaledJacobian);
   }
   return scene;
 }

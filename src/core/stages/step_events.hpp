@@ -8,7 +8,7 @@
 #pragma once
 #include "geometry/vec.hpp"
 #include "mesh/delaunay_front.hpp"
-#include "stages/advancing_front.hpp"
+#include "front/advancing_front.hpp"
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -8,7 +8,8 @@
 // outer row is s'(u_i) at the inner loop's parameters u_i = t_i / m.
 #pragma once
 #include "stages/stage.hpp"
-#include "stages/structured_map.hpp"
+#include "mesh/quality.hpp"
+#include "structured/ring_map.hpp"
 
 namespace hymesh {
 
