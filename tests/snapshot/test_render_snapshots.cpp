@@ -134,7 +134,7 @@ Scene shapes_dark() {
     b.point({1.0 * i, 0}, markers[i]);
     b.label({1.0 * i, i % 2 == 0 ? -0.35 : 0.35}, role_name(markers[i]));
   }
-  const Role lines[] = {Role::Boundary, Role::ControlPolygon, Role::StructuredGrid,
+  const Role lines[] = {Role::Boundary, Role::ControlPolygon,
                         Role::FrontEdge, Role::ActiveEdge};
   double y = 1.0;
   for (Role r : lines) {

@@ -357,7 +357,7 @@ TEST_CASE("a histogram bar and a pin select elements of the assembled mesh", "[s
   CHECK(s.summary() == "step " + std::to_string(s.step()) + ", finished");
 }
 
-TEST_CASE("the layer toggles hide their groups' roles, and no toggle for a role no stage draws", "[session]") {
+TEST_CASE("the layer toggles hide their groups' roles, and no toggle for the structured grid lines (no stage draws them)", "[session]") {
   viewer::LayerSet layers;
   CHECK(layers.hidden_roles() == std::set<Role>{Role::Label});  // labels are opt-in
   layers.set(viewer::find_layer("samples"), false);
@@ -365,6 +365,27 @@ TEST_CASE("the layer toggles hide their groups' roles, and no toggle for a role 
   CHECK_FALSE(layers.role_visible(Role::Sample));
   CHECK(layers.role_visible(Role::Highlight));
   CHECK(viewer::find_layer("grid") < 0);
-  for (const viewer::LayerGroup& g : viewer::layer_groups())
-    CHECK(std::find(g.roles.begin(), g.roles.end(), Role::StructuredGrid) == g.roles.end());
+}
+
+TEST_CASE("the inspector's step events are the last step's typed events, with the reasons of rejections", "[session]") {
+  Session s;
+  s.open(kSquare);
+  CHECK(s.step_events().empty());
+  s.step_forward(1);  // the sampling's set-up
+  REQUIRE(s.step_events().size() == 1);
+  CHECK(s.step_events()[0] == "set up: stage 'sample'");
+  s.run_to_stage("front");
+  // Step through the front until a candidate is rejected: its line names the reason.
+  bool rejected = false;
+  for (int k = 0; k < 400 && !rejected; ++k) {
+    s.step_forward(1);
+    for (const std::string& line : s.step_events())
+      if (line.rfind("candidate rejected:", 0) == 0) {
+        rejected = true;
+        CHECK((line.find("too close") != std::string::npos || line.find("outside") != std::string::npos));
+      }
+  }
+  CHECK(rejected);
+  CHECK(s.step_event_count() == s.pipeline()->events().size());
+  CHECK(s.step_events().front().rfind("edge taken:", 0) == 0);
 }

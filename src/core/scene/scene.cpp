@@ -30,7 +30,6 @@ const char* role_name(Role r) {
     case Role::Sample: return "sample";
     case Role::Corner: return "corner";
     case Role::NewPoint: return "new_point";
-    case Role::StructuredGrid: return "structured_grid";
     case Role::Quad: return "quad";
     case Role::Triangle: return "triangle";
     case Role::FrontEdge: return "front_edge";
@@ -204,8 +203,6 @@ const PaletteRow kPaletteTable[] = {
      {kInkDark, kNone, 0, 8, Marker::Square}},
     {Role::NewPoint, {kVermillion, kInkLight, 1.5f, 11, Marker::Disc},
      {kVermillion, kInkDark, 1.5f, 11, Marker::Disc}},
-    {Role::StructuredGrid, {kNone, kBlue, 1.0f, 0, Marker::Disc},
-     {kNone, kSkyBlue, 1.0f, 0, Marker::Disc}},
     {Role::Quad, {rgb(204, 231, 247), kBlue, 1.2f, 0, Marker::Disc},
      {rgb(24, 62, 88), kSkyBlue, 1.2f, 0, Marker::Disc}},
     {Role::Triangle, {rgb(253, 248, 214), rgb(90, 90, 90), 1.0f, 0, Marker::Disc},

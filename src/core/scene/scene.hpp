@@ -17,7 +17,6 @@ enum class Role : std::uint8_t {
   Sample,          // points placed on the boundary
   Corner,          // curve end points (kept by sampling)
   NewPoint,        // the point placed by the last step
-  StructuredGrid,  // lines of a structured zone
   Quad,            // filled quadrilateral element
   Triangle,        // filled triangle element
   FrontEdge,       // an edge of the advancing front

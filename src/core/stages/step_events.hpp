@@ -176,6 +176,9 @@ using StepEvent =
 // inspector and for "run until the next E".
 std::string_view event_name(const StepEvent& e);
 const char* refusal_name(event::Refusal r);
+// One line on one event, with its numbers and, for a rejection or a refusal, the reason (the
+// inspector's list of the last step's events).
+std::string describe_event(const StepEvent& e);
 
 // The first event of type E in a step's events, or nullptr.
 template <class E>

@@ -27,6 +27,7 @@ void draw_narration_panel(ViewerApp& app);
 void draw_lesson_panel(ViewerApp& app);  // in a lesson
 void draw_quality_panel(ViewerApp& app);
 void draw_element_panel(ViewerApp& app);
+void draw_events_panel(ViewerApp& app);
 void draw_parameters_panel(ViewerApp& app);
 // Floating over the view.
 void draw_error_panel(ViewerApp& app);

@@ -58,6 +58,7 @@ void draw_right_window(ViewerApp& app) {
   if (app.session().loaded()) {
     draw_quality_panel(app);
     draw_element_panel(app);
+    draw_events_panel(app);
     draw_parameters_panel(app);
   }
   ImGui::End();

@@ -17,8 +17,7 @@ struct LayerGroup {
   std::vector<Role> roles;
 };
 
-// All groups in panel order; every Role except Highlight and StructuredGrid (which no stage
-// draws) belongs to exactly one.
+// All groups in panel order; every Role except Highlight belongs to exactly one.
 const std::vector<LayerGroup>& layer_groups();
 // Index into layer_groups(), or -1 for an unknown name.
 int find_layer(const std::string& name);

@@ -120,6 +120,10 @@ class Session {
   const std::vector<StageInfo>& stages() const;
   Scene draw(bool labels) const;  // empty without a domain
   const std::deque<NarrationLine>& narration() const { return narration_; }
+  // The typed events of the last step, one line each (describe_event), the first `limit` of them;
+  // the inspector lists them. Empty before the first step.
+  std::vector<std::string> step_events(std::size_t limit = 200) const;
+  std::size_t step_event_count() const;
   // Bumped whenever what the view draws may have changed (a step, another pipeline, the
   // inspector rebuilt, a highlight or pin changed).
   std::uint64_t revision() const { return revision_; }
