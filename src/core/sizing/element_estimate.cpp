@@ -26,7 +26,7 @@ double lipschitz_constant(const DensityFunction& f) {
 }
 
 // The advancing front grows its triangles by at most 30 % a row, a row being sqrt(3)/2 of a
-// side high (the gradation limit of advancing_front.hpp, step 2): away from the boundary, where
+// side high (the gradation limit of front/advancing_front.hpp, step 2): away from the boundary, where
 // the front starts, h rises at most 0.3/0.866 per unit distance. A term whose sources are on the
 // boundary (loops, or points such as a leading edge) and that grows faster is estimated at that
 // rate, or the estimate would fall short by up to 3x. A term about interior points is left as

@@ -1,5 +1,5 @@
 // Stage 3 (paper §3.2): advancing-front point generation in the unstructured zone with the
-// density h, the domain minus the rings (the algorithm: advancing_front.hpp). The set-up step
+// density h, the domain minus the rings (the algorithm: front/advancing_front.hpp). The set-up step
 // finds the zone's boundary (the domain's outer loop, every hole without a ring, and the outer row
 // of every ring, whose nodes are shared with the ring) and builds the initial front; then one step
 // processes one front edge. In pure structured mode (a ring reaching the domain's outer loop)

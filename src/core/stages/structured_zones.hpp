@@ -1,11 +1,12 @@
 // Stage 2 (paper §3.1): structured quadrilateral rings between two loops by the map
-// H(u,v) = r'(u)(1-v) + s'(u)v (see structured_map.hpp for the mathematics).
-// Steps, per zone: one set-up step (the first zone's is the stage's set-up) (r' through the inner loop's sampled points, s' through the
-// outer loop's, u = 0 matched, layer parameters chosen), then one step per grid node P_ij (row by
-// row, j = 0 .. k), then one check step: every quad's corner Jacobians positive (a folded zone
-// stops the pipeline with an error naming its cells), the outer row crossing no other loop and no
-// other ring, and the zone's quality. The density is controlled on the inner loop only: the
-// outer row is s'(u_i) at the inner loop's parameters u_i = t_i / m.
+// H(u,v) = r'(u)(1-v) + s'(u)v (the mathematics: structured/ring_map.hpp, structured/layers.hpp).
+// Steps, per zone: a set-up step (r' through the inner loop's sampled points, s' through the
+// outer loop's, u = 0 matched, layer parameters chosen; the first zone's is the stage's set-up),
+// then one step per grid node P_ij (row by row, j = 0 .. k), then one check step: every quad's
+// corner Jacobians positive (a folded zone stops the pipeline with an error naming its cells), the
+// outer row crossing no other loop and no other ring, and the zone's quality. The density is
+// controlled on the inner loop only: the outer row is s'(u_i) at the inner loop's parameters
+// u_i = t_i / m.
 #pragma once
 #include "stages/stage.hpp"
 #include "mesh/quality.hpp"
