@@ -8,6 +8,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/lesson.hpp"
+#include "io/names.hpp"
 #include "stages/pipeline.hpp"
 #include <algorithm>
 #include <cstdio>
@@ -33,18 +34,6 @@ std::string slug(const std::string& title) {
   if (out.size() > 40) out.resize(40);
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "beat" : out;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
 }
 
 std::string position_caption(const Pipeline& p) {
@@ -117,8 +106,8 @@ int run_lesson(const LessonArgs& args) {
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
   AtomicDirectory out_dir(args.out, is_lesson_folder);
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-                     html_escape(lesson.title) + "</title>\n<style>\n" + kIndexStyle + "</style>\n</head>\n<body>\n<h1>" +
-                     html_escape(lesson.title) + "</h1>\n";
+                     xml_escaped(lesson.title) + "</title>\n<style>\n" + kIndexStyle + "</style>\n</head>\n<body>\n<h1>" +
+                     xml_escaped(lesson.title) + "</h1>\n";
   for (size_t k = 0; k < lesson.beats.size(); ++k) {
     const LessonBeat& beat = lesson.beats[k];
     Pipeline& p = *pipelines[beat.domain.get()];
@@ -134,9 +123,9 @@ int run_lesson(const LessonArgs& args) {
     std::string caption = position_caption(p);
     for (const std::string& o : beat.overrides) caption += " · " + o;
     html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
-            "\" alt=\"" + html_escape(beat.title) + "\"><figcaption>" + html_escape(caption) +
+            "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +
             "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +
-            html_escape(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + "</div>\n</section>\n";
+            xml_escaped(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + "</div>\n</section>\n";
     std::printf("%s: %s\n", (target / png).string().c_str(), caption.c_str());
   }
   html += "</body>\n</html>\n";

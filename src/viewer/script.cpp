@@ -5,6 +5,8 @@
 #include "viewer/session/inspector.hpp"
 #include "viewer/session/layers.hpp"
 #include "stages/pipeline.hpp"
+#include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 #include <GLFW/glfw3.h>
 
@@ -175,11 +177,13 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
 }
 
 std::vector<ScriptCommand> read_script_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScriptError(path + ": cannot read the script");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_script(text.str(), path);
+  std::string text;
+  try {
+    text = read_input_file(path, "script");
+  } catch (const InputError& e) {
+    throw ScriptError(e.what());
+  }
+  return parse_script(text, path);
 }
 
 }  // namespace hymesh::viewer

@@ -7,11 +7,11 @@
 
 #include "geometry/polygon.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -92,13 +92,30 @@ bool starts_with_number(std::string_view token) {
   return numeric_start && parse_number(token, value);
 }
 
-Vec2 parse_point_line(const TextLine& line, const std::string& source) {
+// Messages quote a token only when the file is plausibly an airfoil file (an earlier line held a
+// point) and the token looks like a mistyped number (at most 16 letters, digits, '.', '+', '-'):
+// a wrong path, e.g. a system file, never has its contents echoed.
+std::string excerpt(std::string_view token, bool plausible, const char* otherwise) {
+  bool number_like = plausible && token.size() <= 16;
+  for (char c : token)
+    number_like = number_like && ((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                                  c == '.' || c == '+' || c == '-');
+  if (!number_like) return otherwise;
+  std::string quoted(1, '\'');
+  quoted.append(token);
+  quoted += '\'';
+  return quoted;
+}
+
+// after_points: a line before this one held a point.
+Vec2 parse_point_line(const TextLine& line, const std::string& source, bool after_points) {
   double values[2] = {0.0, 0.0};
   for (std::size_t k = 0; k < line.tokens.size(); ++k) {
     double value = 0.0;
     if (!parse_number(line.tokens[k], value))
       fail(source, line.number,
-           "non-numeric text '" + std::string(line.tokens[k]) + "' (expected two numbers: x y)");
+           "non-numeric text " + excerpt(line.tokens[k], after_points, "in the coordinates") +
+               " (expected two numbers: x y)");
     if (k < 2) values[k] = value;
   }
   if (line.tokens.size() == 1)
@@ -109,7 +126,8 @@ Vec2 parse_point_line(const TextLine& line, const std::string& source) {
   for (std::size_t k = 0; k < 2; ++k)
     if (!std::isfinite(values[k]))
       fail(source, line.number,
-           "coordinate '" + std::string(line.tokens[k]) + "' is not a finite number (NaN or inf)");
+           "coordinate " + excerpt(line.tokens[k], after_points, std::to_string(k + 1).c_str()) +
+               " is not a finite number (NaN or inf)");
   return {values[0], values[1]};
 }
 
@@ -264,6 +282,7 @@ void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 
 }
 
 AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_name) {
+  if (text.starts_with("\xef\xbb\xbf")) text.remove_prefix(3);  // a UTF-8 byte order mark
   int total_lines = 0;
   const std::vector<TextLine> lines = split_lines(text, total_lines);
   if (lines.empty()) fail(source_name, 1, "empty file (no name line and no coordinates)");
@@ -281,7 +300,7 @@ AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_nam
     fail(source_name, lines.back().number, "no coordinates after the name line");
 
   std::vector<NumberedPoint> points;
-  const Vec2 first = parse_point_line(lines[next], source_name);
+  const Vec2 first = parse_point_line(lines[next], source_name, false);
   if (first.x > 1.0 && first.y > 1.0) {
     // Lednicer: counts line, then upper LE -> TE, then lower LE -> TE.
     const int counts_line = lines[next].number;
@@ -292,7 +311,7 @@ AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_nam
     const std::size_t lower_count = static_cast<std::size_t>(first.y);
     std::vector<NumberedPoint> surface;
     for (std::size_t k = next + 1; k < lines.size(); ++k)
-      surface.push_back({parse_point_line(lines[k], source_name), lines[k].number});
+      surface.push_back({parse_point_line(lines[k], source_name, true), lines[k].number});
     if (surface.size() != upper_count + lower_count)
       fail(source_name, counts_line,
            "Lednicer counts line announces " + std::to_string(upper_count) + " upper + " +
@@ -307,18 +326,13 @@ AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_nam
   } else {
     points.push_back({first, lines[next].number});
     for (std::size_t k = next + 1; k < lines.size(); ++k)
-      points.push_back({parse_point_line(lines[k], source_name), lines[k].number});
+      points.push_back({parse_point_line(lines[k], source_name, true), lines[k].number});
   }
   return finish_loop(std::move(points), std::move(name), source_name, total_lines);
 }
 
 AirfoilPoints read_airfoil_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the airfoil file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return parse_airfoil(content.str(), path);
+  return parse_airfoil(read_input_file(path, "airfoil file"), path);
 }
 
 }  // namespace hymesh

@@ -3,13 +3,14 @@
 #include "io/domain_json.hpp"
 #include "io/airfoil.hpp"
 #include "io/input_error.hpp"
+#include "io/input_file.hpp"
+#include "io/names.hpp"
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 namespace hymesh {
 
@@ -95,6 +96,10 @@ class Reader {
   }
   std::string string_or(const json& obj, const std::string& path, const char* key, const std::string& dflt) const {
     return obj.contains(key) ? string(obj, path, key) : dflt;
+  }
+  void check_name(const std::string& name, const std::string& path) const {
+    const std::string problem = name_problem(name);
+    if (!problem.empty()) fail(path, "the name " + problem + " (names are UTF-8 without control characters or '\"')");
   }
   bool boolean_or(const json& obj, const std::string& path, const char* key, bool dflt) const {
     if (!obj.contains(key)) return dflt;
@@ -214,6 +219,8 @@ class Reader {
       t.h0 = number(d, path, "h");
       return t;
     }
+    if (type == "min")
+      fail(path + ".type", "a 'min' term cannot hold another 'min' (expected constant or distance)");
     if (type != "distance")
       fail(path + ".type", "unknown density type '" + type + "' (expected constant, distance or min)");
     only_keys(d, path, {"type", "h0", "growth", "hmin", "hmax", "points", "loops"});
@@ -284,6 +291,7 @@ class Reader {
     if (!doc.is_object()) fail("(top)", std::string("expected an object, got ") + type_of(doc));
     only_keys(doc, "(top)", {"name", "description", "loops", "density", "zones"});
     d.name = string_or(doc, "(top)", "name", std::filesystem::path(file_).stem().string());
+    if (doc.contains("name")) check_name(d.name, "name");
     const json& loops = member(doc, "(top)", "loops");
     if (!loops.is_array() || loops.empty()) fail("loops", "expected a non-empty array of loops");
     std::map<std::string, int> loop_index;
@@ -294,6 +302,7 @@ class Reader {
       Loop loop;
       loop.json_path = path;
       loop.name = string_or(l, path, "name", "loop" + std::to_string(i));
+      check_name(loop.name, path + ".name");
       std::string kind = string(l, path, "kind");
       if (kind == "outer") loop.kind = LoopKind::Outer;
       else if (kind == "hole") loop.kind = LoopKind::Hole;
@@ -348,12 +357,42 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+// The byte (1-based) where an array or object opens more than kMaxJsonDepth levels deep, or 0.
+// nlohmann's parser is iterative, but copying, comparing and destroying a document recurse, so a
+// deep document would overflow the stack later; it is refused before it is parsed. Brackets inside
+// strings do not count.
+std::size_t too_deep_at(const std::string& text) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i + 1;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return 0;
+}
+
+void check_json_depth(const std::string& text, const std::string& source) {
+  if (std::size_t at = too_deep_at(text))
+    throw InputError(source + ": nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels at byte " +
+                     std::to_string(at));
+}
+
+}  // namespace
+
 json read_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  const std::string text = read_input_file(path, "JSON file");
+  check_json_depth(text, path);
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
@@ -404,7 +443,9 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
       if (close == std::string::npos) throw InputError("--set " + assignment + ": unclosed '['");
       std::string idx = path.substr(i + 1, close - i - 1);
       size_t k = 0;
-      try { k = std::stoul(idx); } catch (...) { throw InputError("--set " + assignment + ": bad index '" + idx + "'"); }
+      const auto [end, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), k);
+      if (idx.empty() || ec != std::errc() || end != idx.data() + idx.size())
+        throw InputError("--set " + assignment + ": bad index '" + idx + "' (expected a decimal number)");
       if (!node->is_array() || k >= node->size())
         throw InputError(file_name + ": " + path.substr(0, close + 1) + ": no such element (from --set)");
       node = &(*node)[k];
@@ -423,8 +464,17 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
   if (node->is_object() || node->is_array())
     throw InputError(file_name + ": " + path + ": --set replaces scalars only; this is an " +
                      (node->is_object() ? "object" : "array"));
+  check_json_depth(value, "--set " + path);
   json parsed = json::parse(value, nullptr, false);
-  *node = parsed.is_discarded() ? json(value) : parsed;
+  if (parsed.is_discarded()) {
+    // Not JSON: taken as a string, unless it reads as a number a double cannot hold (1e999).
+    double d = 0;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), d);
+    if (ec == std::errc::result_out_of_range && end == value.data() + value.size())
+      throw InputError(file_name + ": " + path + ": " + value + " is out of the range of a double (from --set)");
+    parsed = json(value);
+  }
+  *node = std::move(parsed);
 }
 
 }  // namespace hymesh

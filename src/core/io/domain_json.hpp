@@ -4,6 +4,7 @@
 #pragma once
 #include "domain/domain.hpp"
 #include <nlohmann/json.hpp>
+#include <cstddef>
 #include <string>
 
 namespace hymesh {
@@ -11,6 +12,10 @@ namespace hymesh {
 // Reads, parses, validates and orients. Relative airfoil file names are resolved against the
 // directory of path.
 Domain read_domain_file(const std::string& path);
+// Every JSON document the program reads (domain and lesson files, --set values) is refused when
+// arrays and objects nest deeper than this: "FILE: nesting deeper than 64 levels at byte N".
+inline constexpr std::size_t kMaxJsonDepth = 64;
+// A regular file of at most kMaxInputBytes (io/input_file.hpp), parsed as JSON.
 nlohmann::json read_json_file(const std::string& path);
 // base_dir resolves relative file names inside the document.
 Domain parse_domain(const nlohmann::json& doc, const std::string& file_name, const std::string& base_dir);

@@ -4,6 +4,7 @@
 // blocks per loop, triangle and quad blocks per zone).
 #include "io/mesh_writers.hpp"
 #include "io/atomic_file.hpp"
+#include "io/names.hpp"
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -16,10 +17,17 @@ namespace hymesh {
 
 namespace {
 
+// Numbers only (user text is appended as std::string): the longest line, six %.17g, fits buf;
+// a longer one would still be formatted whole by a second call.
 void append(std::string& out, const char* fmt, auto... args) {
   char buf[256];
-  int n = std::snprintf(buf, sizeof buf, fmt, args...);
-  out.append(buf, size_t(n));
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  if (n < 0) throw std::runtime_error("mesh writer: cannot format a number");
+  if (size_t(n) < sizeof buf) return void(out.append(buf, size_t(n)));
+  const size_t at = out.size();
+  out.resize(at + size_t(n) + 1);
+  std::snprintf(out.data() + at, size_t(n) + 1, fmt, args...);
+  out.resize(at + size_t(n));
 }
 
 BBox mesh_box(const HybridMesh& m) {
@@ -34,8 +42,9 @@ std::string mesh_to_msh41(const HybridMesh& m) {
   std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   const size_t nloops = m.loop_names.size(), nzones = m.zone_names.size();
   out += "$PhysicalNames\n" + std::to_string(nloops + nzones) + "\n";
-  for (size_t l = 0; l < nloops; ++l) append(out, "1 %zu \"%s\"\n", l + 1, m.loop_names[l].c_str());
-  for (size_t z = 0; z < nzones; ++z) append(out, "2 %zu \"%s\"\n", nloops + z + 1, m.zone_names[z].c_str());
+  for (size_t l = 0; l < nloops; ++l) out += "1 " + std::to_string(l + 1) + " " + msh_quoted_name(m.loop_names[l]) + "\n";
+  for (size_t z = 0; z < nzones; ++z)
+    out += "2 " + std::to_string(nloops + z + 1) + " " + msh_quoted_name(m.zone_names[z]) + "\n";
   out += "$EndPhysicalNames\n";
 
   BBox box = mesh_box(m);

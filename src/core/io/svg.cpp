@@ -2,6 +2,7 @@
 // costs one <path> per run, not one element per triangle. Coordinates are pixels with at most
 // three decimals, printed with std::to_chars (locale-independent, deterministic).
 #include "io/svg.hpp"
+#include "io/names.hpp"
 #include "scene/figure_geometry.hpp"
 
 #include <algorithm>
@@ -55,19 +56,6 @@ void width_attr(std::string& out, float w) {
   out += " stroke-width=\"";
   num(out, w);
   out += '"';
-}
-
-void escape_xml(std::string& out, const std::string& text) {
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 32 || c == '\n') out += c;
-    }
-  }
 }
 
 // The same culling as the GL renderer (scene/figure_geometry.hpp).
@@ -125,7 +113,7 @@ void text_block(std::string& out, const std::string& text, double x, double y,
                 const RoleStyle& style, const Rgba& background) {
   const TextLayout layout = layout_text(text, figure::text_height(style));
   out += "<g><title>";
-  escape_xml(out, text);
+  append_xml_escaped(out, text);
   out += "</title>\n";
   text_path(out, layout, x, y, 1.0, background);
   text_path(out, layout, x, y, 0.0, style.stroke);
@@ -143,7 +131,7 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
          std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
   if (!scene.title.empty()) {
     out += "<title>";
-    escape_xml(out, scene.title);
+    append_xml_escaped(out, scene.title);
     out += "</title>\n";
   }
   out += "<rect width=\"100%\" height=\"100%\"";
