@@ -35,6 +35,29 @@ assert "airfoil" in names, names
 print(dom, "ok:", stats["nodes"], "nodes,", stats["quads"], "quads")
 PY
 done
+# Hostile but legal names (unicode, spaces, markup characters, the longest allowed: 127 bytes, all gmsh keeps) are
+# written whole and read back by gmsh and meshio.
+long_name=$(printf 'n%.0s' $(seq 127))
+cat > "$tmp/names.json" <<JSON
+{"loops": [{"name": "outer ring ✈ naïve", "kind": "outer", "curves": [{"type": "circle", "center": [0, 0], "radius": 2}]},
+           {"name": "a<b & c'd>", "kind": "hole", "curves": [{"type": "circle", "center": [0, 0], "radius": 0.5, "ccw": false}]},
+           {"name": "$long_name", "kind": "hole", "curves": [{"type": "circle", "center": [1.2, 0], "radius": 0.3, "ccw": false}]}],
+ "density": {"h": 0.2}}
+JSON
+"$hymesh" mesh "$tmp/names.json" -o "$tmp/names.msh" 2>/dev/null
+"$hymesh" mesh "$tmp/names.json" -o "$tmp/names.vtu" 2>/dev/null
+gmsh "$tmp/names.msh" -0 -o "$tmp/names-gmsh.msh" >"$tmp/gmsh.log" 2>&1 || { cat "$tmp/gmsh.log"; exit 1; }
+grep -qi "error" "$tmp/gmsh.log" && { cat "$tmp/gmsh.log"; exit 1; }
+/usr/bin/python3 - "$tmp" "$long_name" <<'PY'
+import sys, meshio
+tmp, long_name = sys.argv[1], sys.argv[2]
+want = {"outer ring ✈ naïve", "a<b & c'd>", long_name}
+for f in ("names.msh", "names-gmsh.msh"):
+    names = set(meshio.read(f"{tmp}/{f}").field_data)
+    assert want <= names, (f, names)
+meshio.read(f"{tmp}/names.vtu")
+print("hostile names ok")
+PY
 # A run that fails (a folding ring) leaves no file behind.
 set +e
 "$hymesh" mesh "$src/lessons/domains/naca0012-structured.json" --set zones[0].outer_start=21 -o "$tmp/fold.msh" 2>"$tmp/err"; rc=$?

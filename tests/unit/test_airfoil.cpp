@@ -244,3 +244,12 @@ TEST_CASE("in-memory errors: counts, too few points, folds, inf", "[airfoil]") {
   // The lower surface comes up to touch a vertex of the upper one.
   CHECK(error_of_text("1 0\n0.5 0.1\n0 0\n0.4 -0.05\n0.5 0.1\n0.8 -0.1\n").find("crosses itself") != std::string::npos);
 }
+
+TEST_CASE("a UTF-8 byte order mark before a Selig file without a name line is not a name", "[airfoil]") {
+  const std::string selig = "1 0\n0.6 0.05\n0.3 0.06\n0 0\n0.3 -0.06\n0.6 -0.05\n1 0\n";
+  const AirfoilPoints plain = parse_airfoil(selig, "plain.dat");
+  const AirfoilPoints bom = parse_airfoil("\xef\xbb\xbf" + selig, "bom.dat");
+  REQUIRE(bom.points.size() == plain.points.size());
+  CHECK(bom.points.front().x == plain.points.front().x);
+  CHECK(bom.name == "bom");
+}

@@ -10,10 +10,11 @@
 
 namespace hymesh {
 
-inline constexpr std::size_t kMaxNameBytes = 200;
+// gmsh keeps the first 127 bytes of a physical name.
+inline constexpr std::size_t kMaxNameBytes = 127;
 
 // Empty when the name follows the rules, else the reason ("holds the control character \x0a at
-// byte 4", "is 1000 bytes long, more than 200").
+// byte 4", "is 1000 bytes long, more than 127").
 std::string name_problem(std::string_view name);
 
 // "\"NAME\"" for MSH; throws std::invalid_argument for a name that breaks the rules.

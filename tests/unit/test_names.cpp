@@ -1,0 +1,47 @@
+// The name rules and the escaping of user text for the writers (io/names.hpp), and the MSH
+// writer refusing a name that would break its $PhysicalNames section.
+#include "io/mesh_writers.hpp"
+#include "io/names.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+#include <string>
+
+using namespace hymesh;
+
+TEST_CASE("names: UTF-8 without control characters or quotes, at most 127 bytes", "[names]") {
+  CHECK(name_problem("outer ring \xe2\x9c\x88 na\xc3\xafve").empty());
+  CHECK(name_problem(std::string(127, 'n')).empty());
+  CHECK(name_problem(std::string(128, 'n')) == "is 128 bytes long, more than 127");
+  CHECK(name_problem("two\nlines") == "holds the control character \\x0a at byte 4");
+  CHECK(name_problem(std::string("a\0b", 3)) == "holds the control character \\x00 at byte 2");
+  CHECK(name_problem("a\"b") == "holds a '\"' at byte 2");
+  CHECK(name_problem("caf\xc3") == "is not valid UTF-8 at byte 4");
+  CHECK(name_problem("\xed\xa0\x80") == "is not valid UTF-8 at byte 1");  // a surrogate
+  CHECK(name_problem("\xc0\xaf") == "is not valid UTF-8 at byte 1");      // overlong '/'
+}
+
+TEST_CASE("XML escaping: markup characters escaped, forbidden bytes replaced", "[names]") {
+  CHECK(xml_escaped("a<b & c'd\">") == "a&lt;b &amp; c&#39;d&quot;&gt;");
+  CHECK(xml_escaped("tab\tnew\nline") == "tab\tnew\nline");
+  CHECK(xml_escaped(std::string("nul\0bell\x07", 9)) == "nul\xef\xbf\xbd" "bell\xef\xbf\xbd");
+  CHECK(xml_escaped("bad \xff utf-8") == "bad \xef\xbf\xbd utf-8");
+  CHECK(xml_escaped("\xe2\x9c\x88") == "\xe2\x9c\x88");
+}
+
+TEST_CASE("the MSH writer writes long names whole and refuses names that would inject lines", "[names]") {
+  HybridMesh m;
+  m.nodes = {{0, 0}, {1, 0}, {0, 1}};
+  m.triangles = {{0, 1, 2}};
+  m.triangle_zone = {0};
+  m.zone_names = {"unstructured"};
+  m.boundary_edges = {{0, 1, 0, 0}, {1, 2, 0, 0}, {2, 0, 0, 0}};
+  m.loop_names = {std::string(127, 'x')};
+  const std::string msh = mesh_to_msh41(m);
+  CHECK(msh.find("1 1 \"" + std::string(127, 'x') + "\"\n2 2 \"unstructured\"\n$EndPhysicalNames\n") != std::string::npos);
+  m.loop_names = {"a\"\n$EndPhysicalNames"};
+  CHECK_THROWS_AS(mesh_to_msh41(m), std::invalid_argument);
+  m.loop_names = {std::string(100000, 'x')};
+  CHECK_THROWS_AS(mesh_to_msh41(m), std::invalid_argument);
+}
