@@ -11,7 +11,7 @@ CommandRun setup_check(CLI::App& cmd) {
   cmd.footer("Validates the domain (closed loops, no crossings, one outer loop, holes inside it, orientation, "
                   "density positive) and prints a summary. Exit 0 when valid, 2 otherwise.");
   auto args = std::make_shared<DomainArgs>();
-  add_domain_args(cmd, *args);
+  add_domain_args(cmd, *args, "DOMAIN.json", false);
   return [args] {
     auto d = load_domain(*args);
     print_warnings(*d);

@@ -3,6 +3,7 @@
 // the front mid-way, a Bowyer-Watson cavity, before and after smoothing) and the histogram of the
 // triangles' minimum angles of Fig. 4's mesh (scene/histogram_figure.hpp).
 #include "cli/commands.hpp"
+#include "sizing/element_estimate.hpp"
 #include "cli/report.hpp"
 #include "headless/headless.hpp"
 #include "io/lesson.hpp"
@@ -75,7 +76,7 @@ int run_figures(const std::filesystem::path& out, const std::filesystem::path& d
   };
   Palette light = light_palette();
   for (const Figure& f : figures) {
-    auto d = load_domain((domains / (std::string(f.domain) + ".json")).string(), f.overrides);
+    auto d = load_domain((domains / (std::string(f.domain) + ".json")).string(), f.overrides, long(kDefaultMaxElements));
     Pipeline p(d);  // narrating: a step records what it did (cavities, circles), so it can be drawn
     f.place(p);
     print_warnings(p);
@@ -99,6 +100,7 @@ int run_figures(const std::filesystem::path& out, const std::filesystem::path& d
   std::sort(lesson_files.begin(), lesson_files.end());
   for (const auto& file : lesson_files) {
     Lesson lesson = read_lesson_file(file.string());
+    check_lesson_inputs(lesson, long(kDefaultMaxElements));
     std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
     const size_t k = std::min<size_t>(1, lesson.beats.size() - 1);
     Pipeline p(lesson.beats[k].domain);

@@ -77,6 +77,7 @@ struct LessonArgs {
   std::string file, out;
   FigureArgs figure;
   bool svg = false, check = false;
+  long max_elements = 0;
 };
 
 int run_lesson(const LessonArgs& args) {
@@ -88,6 +89,7 @@ int run_lesson(const LessonArgs& args) {
   const Palette palette = parse_palette(args.figure.palette);
 
   const Lesson lesson = read_lesson_file(file);
+  check_lesson_inputs(lesson, args.max_elements);
   print_warnings(*lesson.domain);
   std::error_code ec;
   if (!check_only && fs::exists(fs::symlink_status(args.out, ec)) &&
@@ -119,28 +121,32 @@ int run_lesson(const LessonArgs& args) {
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
                      html_escape(lesson.title) + "</title>\n<style>\n" + kIndexStyle + "</style>\n</head>\n<body>\n<h1>" +
                      html_escape(lesson.title) + "</h1>\n";
-  for (size_t k = 0; k < lesson.beats.size(); ++k) {
-    const LessonBeat& beat = lesson.beats[k];
-    Pipeline& p = *pipelines[beat.domain.get()];
-    p.seek(steps[k]);
-    const Scene scene = beat_scene(p, beat);
-    char number[24];
-    std::snprintf(number, sizeof number, "%02zu", k + 1);
-    const std::string stem = std::string(number) + "-" + slug(beat.title);
-    const std::string png = stem + ".png";
-    headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, beat.view);
-    if (args.svg)
-      headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, beat.view);
-    std::string caption = position_caption(p);
-    for (const std::string& o : beat.overrides) caption += " · " + o;
-    html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
-            "\" alt=\"" + html_escape(beat.title) + "\"><figcaption>" + html_escape(caption) +
-            "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +
-            html_escape(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + "</div>\n</section>\n";
-    std::printf("%s: %s\n", (target / png).string().c_str(), caption.c_str());
+  try {
+    for (size_t k = 0; k < lesson.beats.size(); ++k) {
+      const LessonBeat& beat = lesson.beats[k];
+      Pipeline& p = *pipelines[beat.domain.get()];
+      p.seek(steps[k]);
+      const Scene scene = beat_scene(p, beat);
+      char number[24];
+      std::snprintf(number, sizeof number, "%02zu", k + 1);
+      const std::string stem = std::string(number) + "-" + slug(beat.title);
+      const std::string png = stem + ".png";
+      headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, beat.view);
+      if (args.svg)
+        headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, beat.view);
+      std::string caption = position_caption(p);
+      for (const std::string& o : beat.overrides) caption += " · " + o;
+      html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
+              "\" alt=\"" + html_escape(beat.title) + "\"><figcaption>" + html_escape(caption) +
+              "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +
+              html_escape(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + "</div>\n</section>\n";
+      std::printf("%s: %s\n", (target / png).string().c_str(), caption.c_str());
+    }
+    html += "</body>\n</html>\n";
+    write_file_atomically(out_dir.file("index.html"), html);
+  } catch (const OutputError& e) {
+    throw OutputError(out_dir.with_target_path(e.what()));
   }
-  html += "</body>\n</html>\n";
-  write_file_atomically(out_dir.file("index.html"), html);
   out_dir.commit();
   std::printf("%s: %zu beats\n", (target / "index.html").string().c_str(), lesson.beats.size());
   return 0;
@@ -158,6 +164,7 @@ CommandRun setup_lesson(CLI::App& cmd) {
   cmd.add_option("--out", args->out, "the folder to write (replaced if it is an earlier lesson folder)")->type_name("DIR");
   cmd.add_flag("--svg", args->svg, "write each figure as SVG too");
   cmd.add_flag("--check", args->check, "validate only; write nothing");
+  add_budget_arg(cmd, args->max_elements);
   add_figure_args(cmd, args->figure, "1200x900", false);
   return [args] { return run_lesson(*args); };
 }

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <unistd.h>
 
 namespace hymesh {
@@ -22,7 +23,6 @@ struct MeshArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
   std::string out, stats;
-  long max_elements = 20000000;
 };
 
 int run_mesh(const MeshArgs& args) {
@@ -30,7 +30,8 @@ int run_mesh(const MeshArgs& args) {
   std::string ext = std::filesystem::path(out).extension().string();
   if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + out + "'");
   auto d = load_domain(args.domain);
-  enforce_element_budget(*d, double(args.max_elements));
+  check_output_path(out);  // before the run, which may be long; the writers check again
+  if (!args.stats.empty() && args.stats != "-") check_output_path(args.stats);
 
   Pipeline p(d, pipeline_options(args.pipeline, false));
   nlohmann::json stages = nlohmann::json::array();
@@ -50,7 +51,10 @@ int run_mesh(const MeshArgs& args) {
   HybridMesh m = assemble_mesh(p.state());
   MeshStats s = mesh_stats(m);
   if (!s.conforming) throw InternalError("the assembled mesh is not valid: " + s.problem);
-  write_mesh_file(m, out);
+  // The statistics are written (not yet renamed) before the mesh, so that a failure of either
+  // leaves neither: all outputs of the command, or none.
+  std::optional<AtomicOutput> stats_file;
+  std::string stats_text;
   if (!args.stats.empty()) {
     nlohmann::json zones = nlohmann::json::array();
     for (const RingZone& r : p.state().get<StructuredState>().rings) {
@@ -79,10 +83,15 @@ int run_mesh(const MeshArgs& args) {
                         {"area", mesh_area(m)},
                         {"zones", zones},
                         {"stages", stages}};
-    std::string text = j.dump(2) + "\n";
-    if (args.stats == "-") std::fputs(text.c_str(), stdout);
-    else write_file_atomically(args.stats, text);
+    stats_text = j.dump(2) + "\n";
+    if (args.stats != "-") {
+      stats_file.emplace(args.stats);
+      stats_file->write(stats_text);
+    }
   }
+  write_mesh_file(m, out);
+  if (stats_file) stats_file->commit();
+  else if (!args.stats.empty()) std::fputs(stats_text.c_str(), stdout);
   return 0;
 }
 
@@ -100,12 +109,6 @@ CommandRun setup_mesh(CLI::App& cmd) {
                  "min_angle_histogram (10-degree bins), conforming, area, the quality of each structured zone, and "
                  "per stage its steps and seconds")
       ->type_name("FILE|-");
-  cmd.add_option("--max-elements", args->max_elements,
-                 "refuse, before meshing, a density whose estimated element count (the integral of 4 / (sqrt(3) h^2) "
-                 "over the domain) exceeds N")
-      ->type_name("N")
-      ->check(CLI::Range(1L, 1000000000000L))
-      ->capture_default_str();
   add_pipeline_args(cmd, args->pipeline);
   return [args] { return run_mesh(*args); };
 }

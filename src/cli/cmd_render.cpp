@@ -2,6 +2,7 @@
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "headless/headless.hpp"
+#include "io/atomic_file.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
@@ -102,6 +103,7 @@ CommandRun setup_render(CLI::App& cmd) {
     }
 
     auto d = load_domain(args->domain);
+    check_output_path(out);  // before the run; the writer checks again
     Pipeline p(d, pipeline_options(args->pipeline, true));
     if (at) seek_position(p, *at, args->at.empty() ? (args->stage.empty() ? "--step" : "--stage") : "--at");
     else p.run_to_end();

@@ -1,18 +1,36 @@
 // hymesh: the command-line program (commands.hpp lists the subcommands). The command line is
 // read by CLI11, which generates each command's --help. Every failure is one line on stderr and
 // an exit status (cli/report.hpp, README "Exit codes"): bad usage or input 2 ("hymesh: FILE:
-// PLACE: reason", and no output file), an internal error 3, an output that cannot be written 4.
+// PLACE: reason", and no output file), an internal error 3, an output that cannot be written 4
+// (standard output included: it is flushed and checked before exit), out of memory 5.
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <new>
 #include <cstring>
 #include <exception>
 #include <string>
 
 using namespace hymesh;
+
+namespace {
+
+// Whatever a command printed must have reached standard output: a full device or a closed pipe
+// is an output error like a file that cannot be written.
+int checked_stdout_status() {
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  if (flushed && !std::ferror(stdout)) return kExitOk;
+  const int error = errno;
+  std::fprintf(stderr, "hymesh: standard output: %s\n", error ? std::strerror(error) : "write error");
+  return kExitOutput;
+}
+
+}  // namespace
 
 namespace hymesh {
 
@@ -67,7 +85,10 @@ int main(int argc, char** argv) {
       throw UsageError(e.what());
     }
     for (auto& [cmd, run] : runs)
-      if (cmd->parsed()) return run();
+      if (cmd->parsed()) {
+        const int status = run();
+        return status == kExitOk ? checked_stdout_status() : status;
+      }
     return kExitBadInput;
   } catch (const UsageError& e) {
     if (command.empty()) std::fprintf(stderr, "hymesh: %s (see hymesh --help)\n", e.what());
@@ -82,6 +103,10 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     std::fprintf(stderr, "hymesh: %s\n", e.what());
     return kExitOutput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "hymesh: %s: out of memory (use a larger h, a smaller --max-elements, or a smaller --size)\n",
+                 command.empty() ? "error" : command.c_str());
+    return kExitOutOfMemory;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hymesh: %s: %s\n", command.empty() ? "error" : command.c_str(), e.what());
     return kExitFailure;

@@ -1,29 +1,57 @@
 // The shared options of the subcommands (see options.hpp).
 #include "cli/options.hpp"
 #include "io/domain_json.hpp"
+#include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "sizing/element_estimate.hpp"
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 namespace hymesh {
 
-void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional) {
+void add_budget_arg(CLI::App& cmd, long& max_elements) {
+  max_elements = long(kDefaultMaxElements);
+  cmd.add_option("--max-elements", max_elements,
+                 "refuse, before meshing, a domain whose estimated element count (the integral of 4 / (sqrt(3) h^2) "
+                 "over the domain, the boundary points and the ring quads) exceeds N")
+      ->type_name("N")
+      ->check(CLI::Range(1L, 1000000000000L))
+      ->capture_default_str();
+}
+
+void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional, bool with_budget) {
   cmd.add_option(positional, args.file, "the file to read")->required();
   cmd.add_option("--set", args.overrides,
                  "override a scalar of the domain file by its JSON path, e.g. density.h=0.05 or zones[0].layers=12 "
                  "(repeatable)")
       ->type_name("PATH=VALUE")
       ->allow_extra_args(false);
+  if (with_budget) add_budget_arg(cmd, args.max_elements);
 }
 
-std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides) {
+std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides,
+                                          long max_elements) {
+  register_input_file(path);
   nlohmann::json doc = read_json_file(path);
   for (const std::string& o : overrides) apply_override(doc, o, path);
   std::string base = std::filesystem::path(path).parent_path().string();
-  return std::make_shared<Domain>(parse_domain(doc, path, base.empty() ? "." : base));
+  auto domain = std::make_shared<Domain>(parse_domain(doc, path, base.empty() ? "." : base));
+  if (max_elements > 0) enforce_element_budget(*domain, double(max_elements));
+  return domain;
 }
 
-std::shared_ptr<const Domain> load_domain(const DomainArgs& args) { return load_domain(args.file, args.overrides); }
+std::shared_ptr<const Domain> load_domain(const DomainArgs& args) {
+  return load_domain(args.file, args.overrides, args.max_elements);
+}
+
+void check_lesson_inputs(const Lesson& lesson, long max_elements) {
+  register_input_file(lesson.file);
+  register_input_file(lesson.domain_file);
+  std::set<const Domain*> checked;
+  for (const LessonBeat& beat : lesson.beats)
+    if (checked.insert(beat.domain.get()).second) enforce_element_budget(*beat.domain, double(max_elements));
+}
 
 void add_pipeline_args(CLI::App& cmd, PipelineArgs& args) {
   cmd.add_option("--triangulator", args.triangulator,

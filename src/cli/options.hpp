@@ -5,6 +5,7 @@
 // values after CLI11 has read the command line, throwing UsageError with one clear line.
 #pragma once
 #include "domain/domain.hpp"
+#include "io/lesson.hpp"
 #include "io/stage_position.hpp"
 #include "scene/camera.hpp"
 #include "stages/pipeline.hpp"
@@ -22,16 +23,24 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// DOMAIN.json (or LESSON.json) and --set PATH=VALUE ... .
+// DOMAIN.json (or LESSON.json), --set PATH=VALUE ... and (with_budget) --max-elements N.
 struct DomainArgs {
   std::string file;
   std::vector<std::string> overrides;
+  long max_elements = 0;  // 0: no element budget (check)
 };
-void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional = "DOMAIN.json");
-// Reads the domain file with the --set overrides applied. Its warnings are printed by
-// print_warnings (cli/report.hpp) once the pipeline has run.
+void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional = "DOMAIN.json", bool with_budget = true);
+// --max-elements N (default kDefaultMaxElements): the element budget of every command that meshes.
+void add_budget_arg(CLI::App& cmd, long& max_elements);
+// Reads the domain file with the --set overrides applied, records it as an input (no output may
+// replace it) and refuses a density whose estimated element count exceeds max_elements (0: no
+// limit) before anything runs. Its warnings are printed by print_warnings (cli/report.hpp) once
+// the pipeline has run.
 std::shared_ptr<const Domain> load_domain(const DomainArgs& args);
-std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides);
+std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides,
+                                          long max_elements);
+// The lesson file and its domain file as inputs, and every beat's domain within the budget.
+void check_lesson_inputs(const Lesson& lesson, long max_elements);
 
 // --triangulator bowyer-watson|delaunay-front and --smoothing-sweeps N.
 struct PipelineArgs {

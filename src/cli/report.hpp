@@ -16,7 +16,8 @@ enum ExitStatus : int {
   kExitFailure = 1,   // anything else that went wrong (e.g. no OpenGL context)
   kExitBadInput = 2,  // a bad command line or a bad input file: the user's to fix
   kExitInternal = 3,  // a broken invariant inside the pipeline: a bug to report
-  kExitOutput = 4,    // an output file could not be written
+  kExitOutput = 4,    // an output file (or standard output) could not be written
+  kExitOutOfMemory = 5,  // std::bad_alloc: the run needed more memory than it could get
 };
 
 // A failure that is not the input's fault: printed as "hymesh: internal error: ...", exit 3.

@@ -89,6 +89,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
            : op == "play" ? ScriptOp::Play : ScriptOp::Frames;
       c.a = 1;
       if (w.size() == 2 && !parse_count(w[1], c.a)) throw fail(op + ": expected a count >= 0, got '" + w[1] + "'");
+      if (c.op == ScriptOp::Frames && c.a > kMaxScriptFrames)
+        throw fail("frames: at most " + std::to_string(int(kMaxScriptFrames)) + " frames, got '" + w[1] + "'");
     } else if (op == "speed") {
       want_args(1, 1, "speed STEPS_PER_SECOND|max");
       c.op = ScriptOp::Speed;

@@ -54,6 +54,10 @@ KeyChord parse_key_chord(const std::string& name);
 // The key names parse_key_chord accepts, comma-separated.
 std::string key_name_list();
 
+// The most frames one `frames N` may play (N above it is an error naming the line; about
+// 4.6 hours at 60 frames a second).
+inline constexpr double kMaxScriptFrames = 1000000;
+
 // Throws ScriptError("FILE:LINE: reason") for an unknown command or bad argument.
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file_name);
 std::vector<ScriptCommand> read_script_file(const std::string& path);

@@ -146,6 +146,9 @@ err=$(run "$src/lessons/domains/naca0012.json" --script "$out/unknown.txt" 2>&1 
 printf 'layer nosuch on\n' > "$out/badlayer.txt"
 err=$(run "$src/lessons/domains/naca0012.json" --script "$out/badlayer.txt" 2>&1 >/dev/null); rc=$?
 [[ $rc -eq 2 && "$err" == *"badlayer.txt:1: unknown layer 'nosuch'"* ]] || fail "unknown layer: exit $rc, $err"
+printf 'step 1\nframes 1e15\n' > "$out/frames.txt"
+err=$(run "$src/lessons/domains/naca0012.json" --script "$out/frames.txt" 2>&1 >/dev/null); rc=$?
+[[ $rc -eq 2 && "$err" == *"frames.txt:2: frames: at most 1000000 frames, got '1e15'"* ]] || fail "frames 1e15: exit $rc, $err"
 
 echo "viewer_basic: $fails failed"
 [[ $fails -eq 0 ]]

@@ -183,6 +183,11 @@ TEST_CASE("a parameter change re-runs to the same step, a bad value keeps the la
   CHECK(s.error().find("density") != std::string::npos);
   CHECK(s.step() == 600);
   CHECK(session_scene(s) == good);
+  // A density over the element budget is refused at once, with the estimate, like `hymesh mesh`.
+  CHECK_FALSE(s.set_parameter("density.h0", "1e-12"));
+  CHECK(s.error_is_parameter());
+  CHECK(s.error().find("asks for about") != std::string::npos);
+  CHECK(session_scene(s) == good);
   CHECK_FALSE(s.set_parameter("smoothing_sweeps", "many"));
   CHECK(s.error() == "smoothing_sweeps: expected a number, got 'many'");
   CHECK(session_scene(s) == good);

@@ -3,13 +3,17 @@
 // async-signal-safe calls only (kill, waitpid, unlink, rmdir, signal, raise).
 #include "io/atomic_file.hpp"
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <dirent.h>
 #include <fcntl.h>
 #include <filesystem>
 #include <random>
+#include <utility>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,20 +71,91 @@ extern "C" void remove_pending_and_die(int sig) {
   throw OutputError(path + ": cannot write (" + why + ")");
 }
 
-// ".NAME.tmp-XXXXXXXX" in the directory of path, XXXXXXXX random; make(candidate) creates it
-// exclusively and returns false if it already exists.
+// The files this run reads (register_input_file): an output must never replace one of them.
+struct InputFile {
+  dev_t dev;
+  ino_t ino;
+  std::string canonical;
+};
+std::vector<InputFile> g_inputs;
+
+// Why path may not be an output, or "": an existing node that is not a regular file (a device,
+// a FIFO, a socket, a folder: a rename would replace the node itself), or one of the inputs.
+std::string refusal(const std::string& path) {
+  struct stat st {};
+  std::error_code ec;
+  const std::string canonical = fs::weakly_canonical(path, ec).string();
+  for (const InputFile& in : g_inputs)
+    if (!ec && canonical == in.canonical) return "it is an input of this command";
+  if (::stat(path.c_str(), &st) != 0) return "";
+  if (S_ISDIR(st.st_mode)) return "it is a folder";
+  if (!S_ISREG(st.st_mode)) return "it is a device, FIFO or socket, not a regular file";
+  for (const InputFile& in : g_inputs)
+    if (st.st_dev == in.dev && st.st_ino == in.ino) return "it is an input of this command";
+  return "";
+}
+
+// The temporary of path is ".STEM.tmp-XXXXXXXXXX" in path's folder, STEM the file name cut (at a
+// UTF-8 character boundary) so that the whole fits in the folder's NAME_MAX.
+constexpr std::size_t kRandomChars = 10;
+constexpr std::string_view kTempMark = ".tmp-";
+
+fs::path folder_of(const fs::path& target) {
+  return target.parent_path().empty() ? fs::path(".") : target.parent_path();
+}
+
+std::string temporary_prefix(const fs::path& target) {
+  const fs::path dir = folder_of(target);
+  long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  if (name_max <= 0) name_max = 255;
+  const std::size_t room = std::size_t(name_max) - 1 - kTempMark.size() - kRandomChars;
+  std::string stem = target.filename().string();
+  if (stem.size() > room) {
+    stem.resize(room);
+    while (!stem.empty() && (static_cast<unsigned char>(stem.back()) & 0xC0) == 0x80) stem.pop_back();
+    if (!stem.empty() && static_cast<unsigned char>(stem.back()) >= 0xC0) stem.pop_back();
+  }
+  return "." + stem + std::string(kTempMark);
+}
+
+// A temporary older than this was left by a run killed with SIGKILL (or a crash or power loss):
+// no run writes one output for that long between creating its temporary and renaming it.
+constexpr std::time_t kStaleSeconds = 600;
+
+// Removes, in the folder of target, the temporaries of our exact naming for the same output
+// (prefix + kRandomChars letters and digits) that this user owns and that are stale.
+void remove_stale_temporaries(const fs::path& target, const std::string& prefix, bool directory) {
+  const fs::path dir = folder_of(target);
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return;
+  const std::time_t now = std::time(nullptr);
+  while (const dirent* e = ::readdir(d)) {
+    const std::string_view name(e->d_name);
+    if (name.size() != prefix.size() + kRandomChars || name.substr(0, prefix.size()) != prefix) continue;
+    bool ours = true;
+    for (char c : name.substr(prefix.size())) ours = ours && std::isalnum(static_cast<unsigned char>(c));
+    struct stat st {};
+    const fs::path p = dir / std::string(name);
+    if (!ours || ::lstat(p.c_str(), &st) != 0 || st.st_uid != ::geteuid() || now - st.st_mtime < kStaleSeconds) continue;
+    std::error_code ec;
+    if (directory ? S_ISDIR(st.st_mode) : S_ISREG(st.st_mode)) fs::remove_all(p, ec);
+  }
+  ::closedir(d);
+}
+
+// A new temporary for path: make(candidate) creates it exclusively and returns false if it
+// already exists.
 template <class Make>
-std::string make_unique_temporary(const std::string& path, Make make) {
+std::string make_unique_temporary(const std::string& path, bool directory, Make make) {
   const fs::path target(path);
-  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = temporary_prefix(target);
+  remove_stale_temporaries(target, prefix, directory);
   static const char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   std::random_device device;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string name(".");
-    name += target.filename().string();
-    name += ".tmp-";
-    for (int k = 0; k < 10; ++k) name += kChars[device() % (sizeof kChars - 1)];
-    const std::string candidate = (dir / name).string();
+    std::string name = prefix;
+    for (std::size_t k = 0; k < kRandomChars; ++k) name += kChars[device() % (sizeof kChars - 1)];
+    const std::string candidate = (folder_of(target) / name).string();
     if (make(candidate)) return candidate;
     if (errno != EEXIST) fail(path, std::strerror(errno));
   }
@@ -91,7 +166,8 @@ std::string make_unique_temporary(const std::string& path, Make make) {
 
 AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
   if (fs::path(path).filename().empty()) fail(path, "not a file name");
-  temp_ = make_unique_temporary(path, [&](const std::string& candidate) {
+  check_output_path(path);
+  temp_ = make_unique_temporary(path, false, [&](const std::string& candidate) {
     fd_ = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
     return fd_ >= 0;
   });
@@ -108,7 +184,8 @@ void AtomicOutput::write(std::string_view bytes) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) fail(path_, std::strerror(errno));
+    if (n < 0) fail(path_, std::strerror(errno));
+    if (n == 0) fail(path_, "nothing could be written");
     bytes.remove_prefix(size_t(n));
   }
 }
@@ -116,7 +193,13 @@ void AtomicOutput::write(std::string_view bytes) {
 void AtomicOutput::commit() {
   const int fd = fd_;
   fd_ = -1;
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int error = errno;
+    ::close(fd);
+    fail(path_, std::strerror(error));
+  }
   if (::close(fd) != 0) fail(path_, std::strerror(errno));
+  check_output_path(path_);  // again: the node may have appeared since the start
   if (::rename(temp_.c_str(), path_.c_str()) != 0) fail(path_, std::strerror(errno));
   temp_.clear();
   unregister_temporary(slot_);
@@ -129,7 +212,8 @@ AtomicDirectory::AtomicDirectory(const std::string& path, bool (*replaceable_old
   std::error_code ec;
   if (fs::exists(fs::symlink_status(path_, ec)) && !(fs::is_directory(fs::symlink_status(path_, ec)) && replaceable_(path_)))
     fail(path_, "it exists and is not a folder this command wrote");
-  temp_ = make_unique_temporary(path_, [](const std::string& candidate) { return ::mkdir(candidate.c_str(), 0777) == 0; });
+  if (const std::string why = refusal(path_); why == "it is an input of this command") fail(path_, why);
+  temp_ = make_unique_temporary(path_, true, [](const std::string& candidate) { return ::mkdir(candidate.c_str(), 0777) == 0; });
   slot_ = register_temporary(temp_, true);
 }
 
@@ -150,6 +234,12 @@ std::string AtomicDirectory::file(const std::string& name) {
   return p;
 }
 
+std::string AtomicDirectory::with_target_path(std::string message) const {
+  for (std::size_t at = message.find(temp_); at != std::string::npos; at = message.find(temp_, at + path_.size()))
+    message.replace(at, temp_.size(), path_);
+  return message;
+}
+
 void AtomicDirectory::commit() {
   std::error_code ec;
   const fs::file_status old = fs::symlink_status(path_, ec);
@@ -163,6 +253,17 @@ void AtomicDirectory::commit() {
   }
   committed_ = true;
   remove_all();  // the old folder, now at the temporary name (nothing there after a plain rename)
+}
+
+void register_input_file(const std::string& path) {
+  struct stat st {};
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  if (::stat(path.c_str(), &st) == 0 && !ec) g_inputs.push_back({st.st_dev, st.st_ino, canonical.string()});
+}
+
+void check_output_path(const std::string& path) {
+  if (const std::string why = refusal(path); !why.empty()) fail(path, why);
 }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {

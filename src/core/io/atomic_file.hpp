@@ -3,7 +3,12 @@
 // target's directory (created with O_CREAT|O_EXCL|O_NOFOLLOW, never an existing file or a
 // symlink) and renamed over the target only when complete. A failure removes the temporary, and
 // so does SIGINT, SIGTERM or SIGHUP once install_output_cleanup_on_signals() has run: an
-// interrupted or failed run leaves neither a partial file nor a temporary behind.
+// interrupted or failed run leaves neither a partial file nor a temporary behind; only SIGKILL
+// (or a crash) does, and the next write of the same output removes such a temporary once it is
+// stale (ours by its exact name, owned by this user, untouched for 10 minutes).
+// An output is never an existing non-regular node (device, FIFO, socket, folder: the rename
+// would replace the node) nor one of the run's inputs (register_input_file), compared by device
+// and inode and by canonical path. The temporary's name is cut to fit NAME_MAX.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -54,6 +59,8 @@ class AtomicDirectory {
   // The path of the file NAME inside the temporary directory, registered for removal on a signal.
   std::string file(const std::string& name);
   const std::string& temp_path() const { return temp_; }
+  // message with the temporary folder's path replaced by the folder's own (for errors).
+  std::string with_target_path(std::string message) const;
   void commit();
 
  private:
@@ -64,6 +71,12 @@ class AtomicDirectory {
   std::vector<int> file_slots_;
   bool committed_ = false;
 };
+
+// Records a file the run reads, so that no output replaces it.
+void register_input_file(const std::string& path);
+// Throws OutputError "PATH: cannot write (why)" if path is an input or an existing node other
+// than a regular file.
+void check_output_path(const std::string& path);
 
 // Writes bytes to path through an AtomicOutput. Throws OutputError on failure.
 void write_file_atomically(const std::string& path, std::string_view bytes);

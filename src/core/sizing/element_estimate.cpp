@@ -53,6 +53,33 @@ DensityFunction as_graded_by_front(const DensityFunction& f, const std::vector<s
   return g;
 }
 
+// The points the boundary sampler puts on one loop: ∫ ds / h along its polygon (at least one
+// per curve), a midpoint sum over pieces of each edge, a piece halved while h could change by
+// more than a quarter of its value along it. `evaluations` counts against max_evaluations; once
+// spent, the remaining pieces are not refined further.
+double loop_points(const Loop& loop, const std::vector<Vec2>& poly, const DensityFunction& h, double lipschitz,
+                   std::size_t& evaluations, std::size_t max_evaluations) {
+  double points = 0;
+  std::vector<std::pair<Vec2, Vec2>> pieces;
+  for (std::size_t i = 0; i < poly.size(); ++i) pieces.push_back({poly[i], poly[(i + 1) % poly.size()]});
+  for (int depth = 0; !pieces.empty(); ++depth) {
+    std::vector<std::pair<Vec2, Vec2>> split;
+    for (const auto& [a, b] : pieces) {
+      const Vec2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+      const double length = norm(b - a), at_mid = h(mid);
+      ++evaluations;
+      if (depth < 40 && evaluations < max_evaluations && lipschitz * 0.5 * length > 0.25 * at_mid) {
+        split.push_back({a, mid});
+        split.push_back({mid, b});
+      } else {
+        points += length / at_mid;
+      }
+    }
+    pieces.swap(split);
+  }
+  return std::max(points, double(loop.curves.size()));
+}
+
 }  // namespace
 
 ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) {
@@ -83,12 +110,28 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
       level.push_back({c, 0.5 * cw, 0.5 * ch, density(c)});
     }
   est.evaluations = level.size();
+  // Triangles, the other bound: a triangulation of n boundary points has at least n - 2.
+  std::vector<double> points(d.loops.size());
+  const double raw_lipschitz = lipschitz_constant(d.density);
+  std::size_t boundary_evaluations = 0;  // a budget of its own: the area's refinement is unchanged
+  for (std::size_t l = 0; l < d.loops.size(); ++l) {
+    points[l] = loop_points(d.loops[l], loop_polygon(d.loops[l], 16), d.density, raw_lipschitz, boundary_evaluations,
+                            max_evaluations);
+    est.boundary_points += points[l];
+  }
+  // A ring has `layers` rows of as many columns as its loops have points (the more of the two).
+  for (const ZoneSpec& z : d.zones) {
+    if (z.inner_loop < 0 || std::size_t(z.inner_loop) >= points.size()) continue;
+    const double inner = points[std::size_t(z.inner_loop)];
+    const double outer = z.outer_loop >= 0 && std::size_t(z.outer_loop) < points.size() ? points[std::size_t(z.outer_loop)] : inner;
+    est.ring_quads += double(std::max(z.layers, 0)) * (inner + outer);
+  }
   const double per_area = 4.0 / std::sqrt(3.0);
   auto add_leaf = [&](const Cell& c) {
     if (!inside(c.center)) return;
     double a = 4 * c.half_w * c.half_h;
     est.area += a;
-    est.elements += per_area * a / (c.h * c.h);
+    est.area_elements += per_area * a / (c.h * c.h);
   };
   const int max_depth = 40;
   for (int depth = 0; !level.empty(); ++depth) {
@@ -113,6 +156,8 @@ ElementEstimate estimate_elements(const Domain& d, std::size_t max_evaluations) 
     est.evaluations += next.size();
     level.swap(next);
   }
+  est.evaluations += boundary_evaluations;
+  est.elements = est.area_elements + est.boundary_points + est.ring_quads;
   return est;
 }
 

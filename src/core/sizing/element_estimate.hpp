@@ -9,6 +9,9 @@
 // where h is small. A term's growth is capped at the advancing front's gradation limit (about
 // 0.35 per unit distance), as the front meshes it. Inside tests use the polygons of the outer loop and the holes (interior loops
 // do not cut the domain).
+// Two counts the integral misses are added: the boundary points, ∫ ds / h along every loop (a
+// long thin strip has few triangles by area but one per boundary point), and the quads of each
+// ring, its layers times the points of its two loops (a ring of many layers covers little area).
 #pragma once
 #include "domain/domain.hpp"
 #include <cstddef>
@@ -16,10 +19,16 @@
 namespace hymesh {
 
 struct ElementEstimate {
-  double elements = 0;          // estimated triangle count
+  double elements = 0;          // the estimate: area_elements + boundary_points + ring_quads
+  double area_elements = 0;     // the integral of 4 / (sqrt(3) h^2) over the domain
+  double boundary_points = 0;   // the points the sampler puts on all loops
+  double ring_quads = 0;        // the quads of the structured rings
   double area = 0;              // area of the inside cells (about domain_area)
   std::size_t evaluations = 0;  // h evaluations made
 };
+
+// The element budget of every command and of the viewer unless --max-elements says otherwise.
+inline constexpr double kDefaultMaxElements = 2e7;
 
 // max_evaluations bounds the work (a few thousand for smooth densities; the refinement stops,
 // level by level, once the bound would be passed).

@@ -2,6 +2,7 @@
 // keeps the last good state, the parameter overrides, stepping with the narration ring, the play
 // clock, and the inspector cache. No paper equation: presentation only.
 #include "viewer/session/session.hpp"
+#include "sizing/element_estimate.hpp"
 
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <new>
 #include <stdexcept>
 
 namespace hymesh::viewer {
@@ -35,6 +37,13 @@ double steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// What the viewer shows for a failure: the exception's own line, or "out of memory" for
+// std::bad_alloc (whose what() names only the type).
+std::string error_text(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return "out of memory (use a larger h)";
+  return e.what();
+}
+
 }  // namespace
 
 Session::Session(bool scripted, std::function<double()> clock)
@@ -51,6 +60,7 @@ std::unique_ptr<Pipeline> Session::make_pipeline(const std::map<std::string, std
   for (const std::string& o : base_overrides_) apply_override(doc, o, path_);
   for (const auto& [name, value] : overrides) apply_override(doc, name + "=" + value, path_);
   auto domain = std::make_shared<const Domain>(parse_domain(doc, path_, base_dir_));
+  enforce_element_budget(*domain, kDefaultMaxElements);  // a file or a parameter change alike
   auto p = std::make_unique<Pipeline>(domain, options);
   if (step > 0) p->seek(step);
   return p;
@@ -93,7 +103,7 @@ void Session::load(const std::string& path, bool keep_step, std::vector<std::str
     changed();
     ok = true;
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = error_text(e);
     error_is_parameter_ = false;
     if (pipeline_) {  // keep the last good state and the file it came from
       path_ = old_path;
@@ -180,7 +190,7 @@ bool Session::set_parameter(const std::string& name, const std::string& value) {
     replace_pipeline(std::move(p), std::move(overrides), options, std::move(status));
     return true;
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = error_text(e);
     error_is_parameter_ = true;
     return false;
   }
@@ -197,7 +207,7 @@ void Session::reset_parameters() {
     auto p = make_pipeline({}, PipelineOptions{}, pipeline_->step_count());
     replace_pipeline(std::move(p), {}, PipelineOptions{}, "parameters reset to the file's values");
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = error_text(e);
     error_is_parameter_ = true;
   }
 }
@@ -224,7 +234,7 @@ void Session::open_lesson(const std::string& path) {
     status_ = "lesson " + path;
     go_to_beat(0);
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = error_text(e);
   }
 }
 
@@ -239,7 +249,7 @@ void Session::resolve_beats() {
       beat_steps_[i] = resolve_position(lesson_->beats[i].at, full.stages(), full.step_count(), full.failed(),
                                         lesson_->file + ": beats[" + std::to_string(i) + "].at");
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = error_text(e);
   }
 }
 
