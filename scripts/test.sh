@@ -39,9 +39,9 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
   fuzz="$build-fuzz"
   cmake -S "$root" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DHYMESH_FUZZ=ON \
         -DBUILD_TESTING=OFF >/dev/null
-  cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline
+  cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline fuzz_writers
   seconds="${HYMESH_FUZZ_SECONDS:-60}"
-  for target in domain_json airfoil pipeline; do
+  for target in domain_json airfoil pipeline writers; do
     work="$fuzz/run-$target"
     rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
     cp "$root/tests/fuzz/corpus/$target/"* "$work/corpus/"
