@@ -147,16 +147,19 @@ TEST_CASE("element estimate: a square of constant density", "[property][budget]"
   Domain d = parse_domain(doc, "sq.json", ".");
   ElementEstimate e = estimate_elements(d);
   double exact = 6 * 4 / (std::sqrt(3.0) * 1e-4);
-  CHECK(std::abs(e.elements - exact) < 1e-6 * exact);
+  CHECK(std::abs(e.area_elements - exact) < 1e-6 * exact);
+  CHECK(std::abs(e.boundary_points - 1000) < 1e-6 * 1000);  // a perimeter of 10 at h = 0.01
+  CHECK(e.ring_quads == 0);
+  CHECK(e.elements == e.area_elements + e.boundary_points + e.ring_quads);
   CHECK(std::abs(e.area - 6) < 1e-9);
   CHECK(e.evaluations < 5000);  // constant h: no refinement
-  CHECK_NOTHROW(enforce_element_budget(d, 2 * exact));
+  CHECK_NOTHROW(enforce_element_budget(d, 2 * e.elements));
   try {
     enforce_element_budget(d, exact / 2);
     FAIL("no error");
   } catch (const InputError& err) {
     std::string m = err.what();
-    CHECK(m.rfind("sq.json: density: asks for about 1.39e+05 elements, more than the limit of 6.93e+04", 0) == 0);
+    CHECK(m.rfind("sq.json: density: asks for about 1.4e+05 elements, more than the limit of 6.93e+04", 0) == 0);
   }
 }
 
