@@ -47,7 +47,6 @@ class Pipeline {
   int current_stage_index() const { return state_.stage; }
   double current_progress() const { return finished() ? 1.0 : current_stage()->progress(state_); }
   const std::vector<StageInfo>& stages() const { return state_.stages; }
-  const Stage& stage(std::size_t index) const { return *stages_.at(index); }
   // The last step's events, and its narration (formatted from them on first request).
   const std::vector<StepEvent>& events() const { return state_.events; }
   const std::string& narration() const;

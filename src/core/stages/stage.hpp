@@ -32,7 +32,6 @@ class Stage {
   // One step: the set-up the first time, then one operation. Precondition: !done(state).
   void step(PipelineState& state) const;
   bool done(const PipelineState& state) const { return cursor(state).done; }
-  bool is_set_up(const PipelineState& state) const { return cursor(state).set_up; }
   virtual double progress(const PipelineState& state) const = 0;  // 0..1
   // One line on what this stage's last step did and why, formatted from state.events (the error
   // when the step failed; "" in batch mode, which records no events).

@@ -76,7 +76,6 @@ class StateHasher {
   void put(const T& v) {
     v.fingerprint(*this);
   }
-  const std::string& str() const { return out_; }
   std::string take() { return std::move(out_); }
 
  private:
