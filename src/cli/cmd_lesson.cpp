@@ -36,10 +36,6 @@ std::string slug(const std::string& title) {
   return out.empty() ? "beat" : out;
 }
 
-std::string position_caption(const Pipeline& p) {
-  return "step " + std::to_string(p.step_count()) + " · " + current_stage_title(p);
-}
-
 // Only a folder `hymesh lesson` could have written is replaced: index.html and NN-*.png|svg.
 bool is_lesson_folder(const std::string& dir) {
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -123,7 +119,7 @@ int run_lesson(const LessonArgs& args) {
       headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, beat.view);
       if (args.svg)
         headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, beat.view);
-      std::string caption = position_caption(p);
+      std::string caption = p.caption();
       for (const std::string& o : beat.overrides) caption += " · " + o;
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +

@@ -29,6 +29,20 @@ for f in "$tmp/out"/*.png; do grep -q "src=\"$(basename "$f")\"" "$html" || fail
 grep -q '<h2>3. Proximity rejection</h2>' "$html" || fail "index.html lacks the title of beat 3"
 grep -q '<code>hymesh steps</code>' "$html" || fail "index.html lacks the Markdown-lite code of beat 3"
 
+# 1b. Captions name the stage whose work the figure shows, and a stage that stopped says so: lesson 5
+#    shows the end of the structured stage (not "Advancing-front points", the stage to come) and,
+#    in beat 4, a ring that folds (not "pipeline finished").
+if timeout 120 "$hymesh" lesson "$src/lessons/05-structured-layers.json" --out "$tmp/l5" --size 160x120 >"$tmp/log" 2>&1; then
+  captions=$(grep -o '<figcaption>[^<]*</figcaption>' "$tmp/l5/index.html")
+  first=$(printf '%s\n' "$captions" | sed -n 1p); fourth=$(printf '%s\n' "$captions" | sed -n 4p)
+  [[ "$first" == "<figcaption>Structured zones H(u,v): step "* ]] || fail "lesson 5 beat 1 caption: $first"
+  [[ "$fourth" == "<figcaption>Structured zones H(u,v): stopped at step "*"zones[0].outer_start=21</figcaption>" ]] ||
+    fail "lesson 5 beat 4 caption: $fourth"
+  [[ "$captions" != *"finished"* && "$captions" != *"Advancing-front"* ]] || fail "lesson 5 captions: $captions"
+else
+  fail "lesson 5 render: $(cat "$tmp/log")"
+fi
+
 # 2. Every shipped lesson validates, and every beat of every lesson reaches its position and
 #    renders headlessly (small figures, to keep the test short).
 n=0

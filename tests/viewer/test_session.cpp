@@ -394,3 +394,35 @@ TEST_CASE("the inspector's step events are the last step's typed events, with th
   CHECK(s.step_event_count() == s.pipeline()->events().size());
   CHECK(s.step_events().front().rfind("edge taken:", 0) == 0);
 }
+
+TEST_CASE("every beat of every shipped lesson shows in the session the Scene its lesson page shows", "[session][lesson]") {
+  // `hymesh lesson` draws each beat from a pipeline of the beat's own domain (the lesson's, or a
+  // variant with the beat's overrides) seeked to the beat's step: the viewer must match it,
+  // overrides included (lesson 05 compares layer distributions that way).
+  int lessons = 0, beats_with_overrides = 0;
+  for (const auto& e : fs::directory_iterator(kSrc + "/lessons")) {
+    if (e.path().extension() != ".json") continue;
+    ++lessons;
+    const Lesson lesson = read_lesson_file(e.path().string());
+    const std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+    Session s;
+    s.open_lesson(e.path().string());
+    REQUIRE(s.error().empty());
+    for (std::size_t k = 0; k < lesson.beats.size(); ++k) {
+      INFO(e.path().filename().string() << " beat " << k + 1 << " '" << lesson.beats[k].title << "'");
+      Pipeline page(lesson.beats[k].domain);
+      page.seek(steps[k]);
+      s.go_to_beat(int(k));
+      CHECK(s.error().empty());
+      CHECK(s.step() == steps[k]);
+      CHECK(s.beat_overrides() == lesson.beats[k].overrides);
+      CHECK(to_text(s.beat_scene()) == to_text(beat_scene(page, lesson.beats[k])));
+      beats_with_overrides += !lesson.beats[k].overrides.empty();
+    }
+    // And back again: leaving a beat with overrides restores the lesson's own domain.
+    s.go_to_beat(0);
+    CHECK(s.beat_overrides() == lesson.beats[0].overrides);
+  }
+  CHECK(lessons == 10);
+  CHECK(beats_with_overrides > 0);
+}

@@ -147,6 +147,17 @@ const Stage* Pipeline::drawn_stage() const {
   return stages_.empty() ? nullptr : stages_[size_t(std::max(last, 0))].get();
 }
 
+std::string Pipeline::caption() const {
+  if (failed()) {
+    const int k = std::min(state_.stage, int(stages_.size()) - 1);
+    return narrate("{}: stopped at step {}", stages_[size_t(k)]->title(), state_.step);
+  }
+  const Stage* s = drawn_stage();
+  if (!s) return narrate("step {}", state_.step);
+  if (state_.stage >= int(stages_.size())) return narrate("{}: step {}, the final mesh", s->title(), state_.step);
+  return narrate("{}: step {}", s->title(), state_.step);
+}
+
 Scene Pipeline::draw(const DrawOptions& options) const {
   SceneBuilder b;
   if (const Stage* s = drawn_stage()) {
@@ -155,7 +166,7 @@ Scene Pipeline::draw(const DrawOptions& options) const {
       if (const auto* sample = state_.find<SampleState>())
         for (const LoopSamples& loop : sample->loops)
           for (size_t i = 0; i < loop.points.size(); ++i) b.label(loop.points[i], std::to_string(i));
-    b.title(narrate("{}: step {}", s->title(), state_.step));
+    b.title(narrate("{}: step {}", s->title(), state_.step));  // caption() without its suffixes
   }
   Scene scene = std::move(b).build();
   if (options.quality) {

@@ -60,6 +60,11 @@ class Pipeline {
   };
   Scene draw(const DrawOptions& options) const;
   Scene draw() const { return draw(DrawOptions{}); }
+  // What the drawing shows, in words: the stage whose work is drawn and the global step,
+  // "Structured zones: step 155"; "..., the final mesh" at the end; "...: stopped at step N" in
+  // the stage that failed. The lesson pages' captions say this; the Scene's title is the same
+  // without the two suffixes.
+  std::string caption() const;
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
   // Steps the last seek() (or back()) had to execute after restoring a checkpoint.

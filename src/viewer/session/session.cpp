@@ -56,8 +56,17 @@ Session::Session(bool scripted, std::function<double()> clock)
 
 std::unique_ptr<Pipeline> Session::make_pipeline(const std::map<std::string, std::string>& overrides,
                                                  const PipelineOptions& options, std::uint64_t step) const {
+  return make_pipeline(beat_overrides_, overrides, options, step);
+}
+
+// The document as read, then the lesson's overrides, the beat's, and the Parameters panel's: the
+// order `hymesh lesson` applies the first two in, so a beat shows what its page shows.
+std::unique_ptr<Pipeline> Session::make_pipeline(const std::vector<std::string>& beat_overrides,
+                                                 const std::map<std::string, std::string>& overrides,
+                                                 const PipelineOptions& options, std::uint64_t step) const {
   nlohmann::json doc = doc_;
   for (const std::string& o : base_overrides_) apply_override(doc, o, path_);
+  for (const std::string& o : beat_overrides) apply_override(doc, o, path_);
   for (const auto& [name, value] : overrides) apply_override(doc, name + "=" + value, path_);
   auto domain = std::make_shared<const Domain>(parse_domain(doc, path_, base_dir_));
   enforce_element_budget(*domain, kDefaultMaxElements);  // a file or a parameter change alike
@@ -68,7 +77,10 @@ std::unique_ptr<Pipeline> Session::make_pipeline(const std::map<std::string, std
 
 void Session::open(const std::string& path, bool keep_step) {
   const bool lesson_domain = lesson_ && keep_step && path == path_;
-  if (!lesson_domain) lesson_.reset();  // another file: the lesson ends
+  if (!lesson_domain) {  // another file: the lesson ends
+    lesson_.reset();
+    beat_overrides_.clear();
+  }
   load(path, keep_step, lesson_domain ? base_overrides_ : std::vector<std::string>{});
 }
 
@@ -225,6 +237,7 @@ void Session::open_lesson(const std::string& path) {
     Lesson lesson = read_lesson_file(path);
     std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
     lesson_.reset();
+    beat_overrides_.clear();
     overrides_.clear();
     options_ = PipelineOptions{};
     load(lesson.domain_file, false, lesson.overrides);
@@ -239,15 +252,24 @@ void Session::open_lesson(const std::string& path) {
 }
 
 void Session::resolve_beats() {
-  // The beats name stage-relative positions: find their global steps for the current parameters.
+  // The beats name stage-relative positions: find their global steps for the current parameters,
+  // one full run per set of beat overrides (each beat in the domain it shows).
   PipelineOptions batch = options_;
   batch.narrate = false;
-  Pipeline full(pipeline_->state().domain, batch);
-  full.run_to_end();
   try {
-    for (size_t i = 0; i < lesson_->beats.size(); ++i)
-      beat_steps_[i] = resolve_position(lesson_->beats[i].at, full.stages(), full.step_count(), full.failed(),
-                                        lesson_->file + ": beats[" + std::to_string(i) + "].at");
+    std::vector<bool> done(lesson_->beats.size(), false);
+    for (size_t first = 0; first < lesson_->beats.size(); ++first) {
+      if (done[first]) continue;
+      const std::vector<std::string>& variant = lesson_->beats[first].overrides;
+      std::unique_ptr<Pipeline> full = make_pipeline(variant, overrides_, batch, 0);
+      full->run_to_end();
+      for (size_t i = first; i < lesson_->beats.size(); ++i) {
+        if (lesson_->beats[i].overrides != variant) continue;
+        beat_steps_[i] = resolve_position(lesson_->beats[i].at, full->stages(), full->step_count(), full->failed(),
+                                          lesson_->file + ": beats[" + std::to_string(i) + "].at");
+        done[i] = true;
+      }
+    }
   } catch (const std::exception& e) {
     error_ = error_text(e);
   }
@@ -256,10 +278,32 @@ void Session::resolve_beats() {
 void Session::go_to_beat(int index) {
   if (!lesson_ || !pipeline_) return;
   beat_ = std::clamp(index, 0, int(lesson_->beats.size()) - 1);
+  const LessonBeat& beat = lesson_->beats[size_t(beat_)];
+  if (beat.overrides != beat_overrides_) {  // the beat shows another variant of the domain
+    try {
+      auto p = make_pipeline(beat.overrides, overrides_, options_, 0);
+      beat_overrides_ = beat.overrides;
+      pipeline_ = std::move(p);
+      ++pipeline_serial_;
+      parameters_ = domain_parameters(*pipeline_->state().domain);
+      narration_.clear();
+      select_histogram_bin(-1, -1);
+    } catch (const std::exception& e) {  // the last good state stays, at its own step
+      error_ = error_text(e);
+      error_is_parameter_ = false;
+      changed();
+      return;
+    }
+  }
   seek(beat_steps_[size_t(beat_)]);
   playing_ = false;
   changed();
   if (on_beat) on_beat();
+}
+
+Scene Session::beat_scene() const {
+  if (!pipeline_ || !lesson_) return Scene{};
+  return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)]);
 }
 
 // ---------------------------------------------------------------- stepping

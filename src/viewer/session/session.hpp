@@ -81,6 +81,11 @@ class Session {
   // and camera in on_beat.
   void go_to_beat(int index);
   void next_beat() { go_to_beat(beat_ + 1); }
+  // The current beat's Scene as `hymesh lesson` draws it (its labels, its hidden layers); empty
+  // outside a lesson.
+  Scene beat_scene() const;
+  // The overrides of the beat shown (on top of the lesson's), empty outside a lesson.
+  const std::vector<std::string>& beat_overrides() const { return beat_overrides_; }
   void previous_beat() { go_to_beat(beat_ - 1); }
 
   // ---- parameters
@@ -162,6 +167,9 @@ class Session {
  private:
   std::unique_ptr<Pipeline> make_pipeline(const std::map<std::string, std::string>& overrides,
                                           const PipelineOptions& options, std::uint64_t step) const;
+  std::unique_ptr<Pipeline> make_pipeline(const std::vector<std::string>& beat_overrides,
+                                          const std::map<std::string, std::string>& overrides,
+                                          const PipelineOptions& options, std::uint64_t step) const;
   void load(const std::string& path, bool keep_step, std::vector<std::string> base_overrides);
   void replace_pipeline(std::unique_ptr<Pipeline> p, std::map<std::string, std::string> overrides,
                         const PipelineOptions& options, std::string status);
@@ -187,6 +195,7 @@ class Session {
   nlohmann::json doc_;
   std::string base_dir_;
   std::vector<std::string> base_overrides_;
+  std::vector<std::string> beat_overrides_;  // the current beat's, applied after the lesson's
   std::map<std::string, std::string> overrides_;
   PipelineOptions options_;
   std::vector<Parameter> parameters_;  // of the current domain
