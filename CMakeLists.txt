@@ -73,14 +73,18 @@ add_library(hymesh_headless STATIC ${HYMESH_HEADLESS_SOURCES})
 target_link_libraries(hymesh_headless PUBLIC hymesh_render PkgConfig::OSMESA stb)
 target_compile_options(hymesh_headless PRIVATE ${HYMESH_WARNINGS})
 
-# ---- cli: the hymesh program ----
+# ---- cli: the hymesh program (its commands a library, so the command-line fuzz target runs them) ----
 file(GLOB HYMESH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(hymesh ${HYMESH_CLI_SOURCES})
+list(REMOVE_ITEM HYMESH_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+add_library(hymesh_cli STATIC ${HYMESH_CLI_SOURCES})
 # giflib (Debian libgif-dev) encodes `hymesh animate` GIFs; it ships no CMake or pkg-config file.
 find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
 find_library(GIF_LIBRARY gif REQUIRED)
-target_include_directories(hymesh PRIVATE ${GIF_INCLUDE_DIR} ${CLI11_INCLUDE_DIR})
-target_link_libraries(hymesh PRIVATE hymesh_headless ${GIF_LIBRARY})
+target_include_directories(hymesh_cli PUBLIC ${GIF_INCLUDE_DIR} ${CLI11_INCLUDE_DIR})
+target_link_libraries(hymesh_cli PUBLIC hymesh_headless ${GIF_LIBRARY})
+target_compile_options(hymesh_cli PRIVATE ${HYMESH_WARNINGS})
+add_executable(hymesh src/cli/main.cpp)
+target_link_libraries(hymesh PRIVATE hymesh_cli)
 target_compile_options(hymesh PRIVATE ${HYMESH_WARNINGS})
 
 # ---- viewer: GLFW + Dear ImGui window (with HYMESH_BUILD_VIEWER, when src/viewer has sources) ----
@@ -172,6 +176,9 @@ if(HYMESH_FUZZ)
     add_executable(${fname} ${src} tests/property/random_domain.cpp)
     target_include_directories(${fname} PRIVATE tests/property)
     target_link_libraries(${fname} PRIVATE hymesh_core)
+    if(fname STREQUAL "fuzz_command_line")
+      target_link_libraries(${fname} PRIVATE hymesh_cli)
+    endif()
     target_link_options(${fname} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -39,14 +39,14 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
   fuzz="$build-fuzz"
   cmake -S "$root" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DHYMESH_FUZZ=ON \
         -DBUILD_TESTING=OFF >/dev/null
-  cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline fuzz_writers
+  cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline fuzz_writers fuzz_lesson fuzz_command_line
   seconds="${HYMESH_FUZZ_SECONDS:-60}"
-  for target in domain_json airfoil pipeline writers; do
+  for target in domain_json airfoil pipeline writers lesson command_line; do
     work="$fuzz/run-$target"
     rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
     cp "$root/tests/fuzz/corpus/$target/"* "$work/corpus/"
     echo "fuzz: $target for $seconds s"
-    if ! "$fuzz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
+    if ! LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp" "$fuzz/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=8192 \
          -artifact_prefix="$work/artifacts/" "$work/corpus" > "$work/fuzz.log" 2>&1; then
       tail -60 "$work/fuzz.log"
       echo "fuzz: $target found a problem; the input is in $work/artifacts/"

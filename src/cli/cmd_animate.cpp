@@ -217,6 +217,11 @@ int run_animate(const AnimateArgs& args) {
   if (b < a)
     throw UsageError("--to (step " + std::to_string(b) + ") comes before --from (step " + std::to_string(a) + ")");
   const long every = args.every.value_or(long(std::max<std::uint64_t>(1, (b - a + 99) / 100)));
+  const std::uint64_t frame_count = (b - a + std::uint64_t(every) - 1) / std::uint64_t(every) + 1;
+  if (frame_count > resource_ceilings().max_frames)
+    throw UsageError("--every " + std::to_string(every) + " gives " + std::to_string(frame_count) +
+                     " frames between steps " + std::to_string(a) + " and " + std::to_string(b) + "; at most " +
+                     std::to_string(resource_ceilings().max_frames) + " (use a larger --every)");
   std::vector<std::uint64_t> frames;
   for (std::uint64_t s = a; s < b; s += std::uint64_t(every)) frames.push_back(s);
   frames.push_back(b);

@@ -42,7 +42,7 @@ int run_mesh(const MeshArgs& args) {
     p.run_to_stage_end(name);
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stages.push_back({{"name", name}, {"steps", p.step_count() - s0}, {"seconds", secs}});
-    if (show_progress) std::fprintf(stderr, "hymesh: %-12s %10llu steps %8.3f s\n", name.c_str(),
+    if (show_progress) std::fprintf(message_stream(), "hymesh: %-12s %10llu steps %8.3f s\n", name.c_str(),
                                     static_cast<unsigned long long>(p.step_count() - s0), secs);
     if (p.failed()) break;
   }

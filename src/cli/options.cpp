@@ -10,6 +10,22 @@
 
 namespace hymesh {
 
+ResourceCeilings& resource_ceilings() {
+  static ResourceCeilings ceilings;
+  return ceilings;
+}
+
+namespace {
+
+// The element budget a command applies: its --max-elements (0: none), lowered to the ceiling.
+double effective_budget(long max_elements) {
+  const long ceiling = resource_ceilings().max_elements;
+  if (ceiling > 0 && (max_elements <= 0 || max_elements > ceiling)) return double(ceiling);
+  return double(max_elements);
+}
+
+}  // namespace
+
 void add_budget_arg(CLI::App& cmd, long& max_elements) {
   max_elements = long(kDefaultMaxElements);
   cmd.add_option("--max-elements", max_elements,
@@ -37,7 +53,7 @@ std::shared_ptr<const Domain> load_domain(const std::string& path, const std::ve
   for (const std::string& o : overrides) apply_override(doc, o, path);
   std::string base = std::filesystem::path(path).parent_path().string();
   auto domain = std::make_shared<Domain>(parse_domain(doc, path, base.empty() ? "." : base));
-  if (max_elements > 0) enforce_element_budget(*domain, double(max_elements));
+  if (const double budget = effective_budget(max_elements); budget > 0) enforce_element_budget(*domain, budget);
   return domain;
 }
 
@@ -50,7 +66,7 @@ void check_lesson_inputs(const Lesson& lesson, long max_elements) {
   register_input_file(lesson.domain_file);
   std::set<const Domain*> checked;
   for (const LessonBeat& beat : lesson.beats)
-    if (checked.insert(beat.domain.get()).second) enforce_element_budget(*beat.domain, double(max_elements));
+    if (checked.insert(beat.domain.get()).second) enforce_element_budget(*beat.domain, effective_budget(max_elements));
 }
 
 void add_pipeline_args(CLI::App& cmd, PipelineArgs& args) {
@@ -75,9 +91,10 @@ PipelineOptions pipeline_options(const PipelineArgs& args, bool narrate) {
 ImageSize parse_size(const std::string& text, bool even) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
+  const int side = resource_ceilings().max_image_side;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 ||
-      w > kMaxImageSide || h > kMaxImageSide)
-    throw UsageError("--size expects WxH with 16 <= W, H <= " + std::to_string(kMaxImageSide) + ", got '" + text + "'");
+      w > side || h > side)
+    throw UsageError("--size expects WxH with 16 <= W, H <= " + std::to_string(side) + ", got '" + text + "'");
   if (even && (w % 2 || h % 2)) throw UsageError("--size must be even in both directions for MP4, got '" + text + "'");
   return {w, h};
 }

@@ -50,12 +50,24 @@ struct PipelineArgs {
 void add_pipeline_args(CLI::App& cmd, PipelineArgs& args);
 PipelineOptions pipeline_options(const PipelineArgs& args, bool narrate);
 
-// The largest image side any command renders.
+// The largest image side any command renders, and the most frames an animation has.
 inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::size_t kMaxAnimationFrames = 10000;
+
+// Upper bounds every command applies whatever its options say: the largest image side, the most
+// animation frames and (when non-zero) an element budget below --max-elements, which then also
+// applies to `check`. The defaults are the documented limits; the command-line fuzz target
+// (tests/fuzz/fuzz_command_line.cpp) lowers them so that each of its runs stays small.
+struct ResourceCeilings {
+  int max_image_side = kMaxImageSide;
+  std::size_t max_frames = kMaxAnimationFrames;
+  long max_elements = 0;
+};
+ResourceCeilings& resource_ceilings();
 struct ImageSize {
   int width = 0, height = 0;
 };
-// --size WxH with 16 <= W, H <= kMaxImageSide (even when `even`, for MP4).
+// --size WxH with 16 <= W, H <= the largest image side (even when `even`, for MP4).
 ImageSize parse_size(const std::string& text, bool even = false);
 // --view XMIN,YMIN,XMAX,YMAX.
 BBox parse_view(const std::string& text);

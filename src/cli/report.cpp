@@ -6,9 +6,20 @@
 
 namespace hymesh {
 
+namespace {
+std::FILE* g_messages = nullptr;
+std::set<std::string> g_printed_warnings;
+}  // namespace
+
+std::FILE* message_stream() { return g_messages ? g_messages : stderr; }
+
+void begin_run(std::FILE* messages) {
+  g_messages = messages;
+  g_printed_warnings.clear();
+}
+
 void print_warning(const std::string& warning) {
-  static std::set<std::string> printed;
-  if (printed.insert(warning).second) std::fprintf(stderr, "hymesh: warning: %s\n", warning.c_str());
+  if (g_printed_warnings.insert(warning).second) std::fprintf(message_stream(), "hymesh: warning: %s\n", warning.c_str());
 }
 
 void print_warnings(const Domain& domain) {

@@ -4,6 +4,7 @@
 // (which stage is current).
 #pragma once
 #include "stages/pipeline.hpp"
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -25,7 +26,11 @@ struct InternalError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Prints "hymesh: warning: W" on stderr unless W was printed before in this run.
+// Where the program's messages go: stderr, unless a run was begun with another stream (the
+// command-line fuzz target reads them back). begin_run also forgets the warnings printed so far.
+std::FILE* message_stream();
+void begin_run(std::FILE* messages);
+// Prints "hymesh: warning: W" on the message stream unless W was printed before in this run.
 void print_warning(const std::string& warning);
 // The domain's warnings and the pipeline's (state().warnings), each once.
 void print_warnings(const Domain& domain);

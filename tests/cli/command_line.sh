@@ -55,6 +55,10 @@ limit="--size expects WxH with 16 <= W, H <= 16384, got '16385x100'"
 usage_error "hymesh render: " "$limit" render "$dom" -o "$tmp/x.png" --size 16385x100
 usage_error "hymesh lesson: " "$limit" lesson "$lesson" --out "$tmp/l" --size 16385x100
 usage_error "hymesh animate: " "$limit" animate "$dom" --from 0 --to 5 -o "$tmp/a.gif" --size 16385x100
+# An animation has at most 10000 frames, checked before anything is drawn (not 10^5 frames rendered).
+usage_error "hymesh animate: " "frames between steps 0 and " animate "$dom" --set density.h0=0.02 --set density.hmax=0.04 \
+  --from 0 --to end --every 1 -o "$tmp/a.gif"
+[[ ! -e "$tmp/a.gif" ]] || fail "animate with too many frames left a.gif behind"
 timeout 120 "$hymesh" lesson "$lesson" --check --size 10000x16 >/dev/null 2>"$tmp/err" ||
   fail "lesson refuses a 10000 px size that render allows: $(cat "$tmp/err")"
 

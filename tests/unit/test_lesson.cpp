@@ -155,6 +155,39 @@ TEST_CASE("Markdown-lite: paragraphs, lists, emphasis, code, escaping", "[lesson
   CHECK(markdown_lite_paragraphs("x\n  \ny\nz\n\n\n") == std::vector<std::string>{"x", "y z"});
 }
 
+TEST_CASE("Markdown-lite escapes through the one XML escaper, in bounded time and depth", "[lesson]") {
+  // Quotes, apostrophes and control characters as in every other XML/HTML text (io/names.hpp).
+  CHECK(markdown_lite_to_html("it's \"q\" & <x>\x01") == "<p>it&#39;s &quot;q&quot; &amp; &lt;x&gt;\xef\xbf\xbd</p>\n");
+  CHECK(markdown_lite_to_html("`'&'`") == "<p><code>&#39;&amp;&#39;</code></p>\n");
+  CHECK(markdown_lite_to_html("*a*\xff") == "<p><em>a</em>\xef\xbf\xbd</p>\n");  // invalid UTF-8 replaced
+  // Nesting stops at four levels: deeper stars are literal.
+  CHECK(markdown_lite_to_html("*1 *2 *3 *4 *5 x* y* z* w* v*").find("<em>") != std::string::npos);
+  std::string deep;
+  for (int k = 0; k < 10000; ++k) deep += "**a ";
+  for (int k = 0; k < 10000; ++k) deep += "b** ";
+  const std::string html = markdown_lite_to_html(deep);  // neither a stack overflow nor quadratic
+  CHECK(html.size() > deep.size());
+  std::string unclosed;
+  for (int k = 0; k < 200000; ++k) unclosed += "*a ";
+  CHECK(markdown_lite_to_html(unclosed).size() == unclosed.size() + 7);  // literal: <p>...</p>\n, the last space kept
+}
+
+TEST_CASE("a lesson's size is bounded: beats, text, override variants", "[lesson]") {
+  json doc = minimal_lesson();
+  doc["beats"][0]["text"] = std::string(16385, 'x');
+  CHECK(error_of(doc) == "l.json: beats[0].text: longer than 16384 bytes (16385)");
+  doc = minimal_lesson();
+  for (int k = 0; k < 200; ++k) doc["beats"].push_back(doc["beats"][0]);
+  CHECK(error_of(doc) == "l.json: beats: 201 beats; a lesson has at most 200");
+  doc = minimal_lesson();
+  for (int k = 0; k < 17; ++k) {
+    json beat = doc["beats"][0];
+    beat["overrides"] = json::object({{"density.h0", 0.12 + 0.01 * k}});
+    doc["beats"].push_back(beat);
+  }
+  CHECK(error_of(doc).find("l.json: beats[17].overrides: more than 16 different sets of beat overrides") == 0);
+}
+
 TEST_CASE("every shipped lesson parses and reaches every beat", "[lesson]") {
   int count = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::string(HYMESH_SOURCE_DIR) + "/lessons")) {

@@ -255,6 +255,8 @@ void AtomicDirectory::commit() {
   remove_all();  // the old folder, now at the temporary name (nothing there after a plain rename)
 }
 
+void forget_input_files() { g_inputs.clear(); }
+
 void register_input_file(const std::string& path) {
   struct stat st {};
   std::error_code ec;

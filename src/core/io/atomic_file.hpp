@@ -74,6 +74,8 @@ class AtomicDirectory {
 
 // Records a file the run reads, so that no output replaces it.
 void register_input_file(const std::string& path);
+// Empties that list (a new run in the same process, as in the command-line fuzz target).
+void forget_input_files();
 // Throws OutputError "PATH: cannot write (why)" if path is an input or an existing node other
 // than a regular file.
 void check_output_path(const std::string& path);

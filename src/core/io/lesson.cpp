@@ -14,6 +14,12 @@ using nlohmann::json;
 
 namespace {
 
+// Limits that keep a lesson a lesson (README "Robustness"): each beat with overrides of its own
+// is one more pipeline to run, and a beat's text is read on a slide.
+constexpr std::size_t kMaxBeats = 200;
+constexpr std::size_t kMaxDomainVariants = 16;
+constexpr std::size_t kMaxBeatTextBytes = 16384;
+
 class LessonParser {
  public:
   LessonParser(std::string file) : file_(std::move(file)) {}
@@ -137,6 +143,8 @@ class LessonParser {
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
     if (j.contains("text")) b.text = string(j["text"], path + ".text");
+    if (b.text.size() > kMaxBeatTextBytes)
+      fail(path + ".text", "longer than " + std::to_string(kMaxBeatTextBytes) + " bytes (" + std::to_string(b.text.size()) + ")");
     if (!j.contains("at")) fail(path, "missing \"at\" (the pipeline position of the beat)");
     b.at = position(j["at"], path + ".at");
     if (j.contains("layers")) {
@@ -196,6 +204,8 @@ Lesson parse_lesson(const json& doc, const std::string& file_name, const std::st
   if (!doc.contains("beats")) p.fail("", "missing \"beats\"");
   const json& beats = doc["beats"];
   if (!beats.is_array() || beats.empty()) p.fail("beats", "expected a non-empty array of beats");
+  if (beats.size() > kMaxBeats)
+    p.fail("beats", std::to_string(beats.size()) + " beats; a lesson has at most " + std::to_string(kMaxBeats));
   std::vector<std::pair<std::vector<std::string>, std::shared_ptr<const Domain>>> variants;
   for (size_t k = 0; k < beats.size(); ++k) {
     const std::string path = "beats[" + std::to_string(k) + "]";
@@ -208,6 +218,9 @@ Lesson parse_lesson(const json& doc, const std::string& file_name, const std::st
       if (same != variants.end()) {
         beat.domain = same->second;
       } else {
+        if (variants.size() == kMaxDomainVariants)
+          p.fail(path + ".overrides", "more than " + std::to_string(kMaxDomainVariants) +
+                                          " different sets of beat overrides (each is a pipeline of its own)");
         beat.domain = std::make_shared<Domain>(parse_domain(variant_doc, lesson.domain_file, domain_base));
         variants.emplace_back(beat.overrides, beat.domain);
       }

@@ -1,6 +1,9 @@
-// The Markdown-lite reader of the lessons' text (see markdown_lite.hpp).
+// The Markdown-lite reader of the lessons' text (see markdown_lite.hpp). Literal text is escaped
+// by the one XML/HTML escaper of io/names.hpp.
 #include "io/markdown_lite.hpp"
+#include "io/names.hpp"
 #include <algorithm>
+#include <string_view>
 
 namespace hymesh {
 
@@ -27,21 +30,18 @@ bool is_list_paragraph(const std::string& paragraph) {
   return true;
 }
 
-void append_escaped(std::string& out, char c) {
-  switch (c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    default: out += c;
-  }
-}
+// Emphasis nests at most this deep; deeper stars are literal (so no text recurses without bound).
+constexpr int kMaxEmphasisDepth = 4;
+// How far a closing run is looked for: emphasis spans at most this many bytes (so a paragraph
+// of unclosed stars costs linear time, not quadratic).
+constexpr size_t kMaxEmphasisSpan = 2000;
 
 // A run of n stars opens emphasis when followed by a non-space and closed later by the same run
 // preceded by a non-space; otherwise the stars are literal (so "a * b" stays as written).
 size_t closing_stars(const std::string& s, size_t open, size_t n) {
   if (open + n >= s.size() || s[open + n] == ' ') return std::string::npos;
-  for (size_t k = open + n + 1; k + n <= s.size(); ++k) {
+  const size_t last = std::min(s.size(), open + n + kMaxEmphasisSpan);
+  for (size_t k = open + n + 1; k + n <= last; ++k) {
     if (s.compare(k, n, std::string(n, '*')) != 0 || s[k - 1] == ' ') continue;
     if (n == 1 && k + 1 < s.size() && s[k + 1] == '*') { ++k; continue; }
     return k;
@@ -49,32 +49,40 @@ size_t closing_stars(const std::string& s, size_t open, size_t n) {
   return std::string::npos;
 }
 
-std::string inline_html(const std::string& s) {
+std::string inline_html(const std::string& s, int depth = 0) {
   std::string out;
+  size_t literal = 0;  // the start of the literal text not yet written
+  auto flush = [&](size_t end) {
+    append_xml_escaped(out, std::string_view(s).substr(literal, end - literal));
+  };
   for (size_t i = 0; i < s.size(); ++i) {
     char c = s[i];
     if (c == '`') {
       size_t close = s.find('`', i + 1);
       if (close != std::string::npos) {
+        flush(i);
         out += "<code>";
-        for (size_t k = i + 1; k < close; ++k) append_escaped(out, s[k]);
+        append_xml_escaped(out, std::string_view(s).substr(i + 1, close - i - 1));
         out += "</code>";
         i = close;
+        literal = i + 1;
         continue;
       }
     }
-    if (c == '*') {
+    if (c == '*' && depth < kMaxEmphasisDepth) {
       size_t n = (i + 1 < s.size() && s[i + 1] == '*') ? 2 : 1;
       size_t close = closing_stars(s, i, n);
       if (close != std::string::npos) {
+        flush(i);
         const char* tag = n == 2 ? "strong" : "em";
-        out += std::string("<") + tag + ">" + inline_html(s.substr(i + n, close - i - n)) + "</" + tag + ">";
+        out += std::string("<") + tag + ">" + inline_html(s.substr(i + n, close - i - n), depth + 1) + "</" + tag + ">";
         i = close + n - 1;
+        literal = i + 1;
         continue;
       }
     }
-    append_escaped(out, c);
   }
+  flush(s.size());
   return out;
 }
 
