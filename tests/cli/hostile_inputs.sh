@@ -2,7 +2,8 @@
 # Generated hostile inputs, too large or too special for tests/data/bad/: a 100000-byte loop name,
 # 2·10^5 levels of JSON nesting (in a domain, a lesson and a --set value), a FIFO, /dev/zero, a
 # directory and a file over the 64 MiB input limit (as a domain and as an airfoil file), --set
-# indices and numbers that do not parse, and an airfoil path naming a file of secrets. Each must
+# indices and numbers that do not parse, an airfoil path naming a file of secrets, and `mesh` of
+# the out-of-range, touching and bad-ring files of tests/data/bad/ (listed in expected.txt). Each must
 # give one line on stderr naming the file (or --set) and the reason, exit status 2, no output file,
 # no crash, and no hang (every run under `timeout`). Usage: hostile_inputs.sh HYMESH SOURCE_DIR
 set -u
@@ -66,6 +67,16 @@ printf 'root:x:0:0\nroot:$6$SECRETHASH:19000:0:99999:7:::\n' > "$tmp/shadow"
 with_airfoil "$tmp/shadow" > "$tmp/af.json"
 expect "shadow:2: non-numeric text in the coordinates" "$hymesh" mesh "$tmp/af.json" -o "$tmp/out/m.msh"
 grep -q SECRET "$tmp/err" && { echo "FAIL: the message quotes the file: $(cat "$tmp/err")"; fails=$((fails + 1)); }
+
+# Geometry at any scale (README "Robustness", coordinate range): squares of side 1e-45 and 1e155
+# never finished meshing, 1e-170 and denormal ones failed in recovery, one near 1e308 hung; a hole
+# tangent to the outer loop gave a sliver; a ring offset of 1e6 and two rings on one hole ended in
+# an internal error. `mesh` (not only `check`, which tests/cli/bad_inputs.sh runs) must refuse each
+# within the timeout.
+bad="$src/tests/data/bad"
+while IFS=$'\t' read -r file fragment; do
+  expect "$file: $fragment" "$hymesh" mesh "$bad/$file" -o "$tmp/out/m.msh"
+done < <(grep -E '^(scale-|circle-radius-too-large|density-h-too-large|airfoil-placed-far|hole-touches-outer|holes-touch-between|ring-offset-too-large|two-rings-one-hole)' "$bad/expected.txt")
 
 echo "$n hostile inputs, $fails failed"
 [[ $fails -eq 0 ]]

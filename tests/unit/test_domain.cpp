@@ -111,3 +111,74 @@ TEST_CASE("overrides given with --set replace a scalar by its JSON path", "[doma
   CHECK_THROWS_WITH(apply_override(doc, "zonez.x=1", "d.json"), Catch::Contains("zonez: no such key"));
   CHECK_THROWS_WITH(apply_override(doc, "density=1", "d.json"), Catch::Contains("replaces scalars only"));
 }
+
+namespace {
+
+json square_domain(double side, double ox = 0, double oy = 0) {
+  json curves = json::array();
+  const double xs[5] = {0, 1, 1, 0, 0}, ys[5] = {0, 0, 1, 1, 0};
+  for (int i = 0; i < 4; ++i)
+    curves.push_back({{"type", "segment"},
+                      {"from", {ox + side * xs[i], oy + side * ys[i]}},
+                      {"to", {ox + side * xs[i + 1], oy + side * ys[i + 1]}}});
+  return {{"loops", {{{"name", "square"}, {"kind", "outer"}, {"curves", curves}}}}, {"density", {{"h", 0.1 * side}}}};
+}
+
+std::string error_of(const json& doc) {
+  try {
+    parse_domain(doc, "t.json", ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("domains inside the coordinate range read without warnings, others are refused", "[domain][range]") {
+  // kMaxCoordinate, kMinExtent and kMinRelativeExtent (domain.hpp); the square keeps its
+  // counter-clockwise orientation at every accepted scale and place.
+  for (double side : {1e-30, 1e-20, 1e-8, 1.0, 1e8, 1e20, 9.9e29}) {
+    INFO(side);
+    const Domain d = parse_domain(square_domain(side), "t.json", ".");
+    CHECK(d.warnings.empty());
+  }
+  for (double side : {1e-8, 1e-9}) {
+    INFO(side);
+    CHECK(parse_domain(square_domain(side, 1, 1), "t.json", ".").warnings.empty());
+  }
+  CHECK(error_of(square_domain(1e-31)).find("less than the smallest extent of 1e-30") != std::string::npos);
+  CHECK(error_of(square_domain(1e-320)).find("less than the smallest extent") != std::string::npos);
+  CHECK(error_of(square_domain(1e31)).find("loops[0].curves[0].to[0]: 1e+31 is out of range") != std::string::npos);
+  CHECK(error_of(square_domain(1e-11, 1e3, 0)).find("less than 1e-09 of that distance") != std::string::npos);
+  json zone = square_domain(1);
+  zone["density"]["h"] = -2e30;
+  CHECK(error_of(zone).find("density.h: -2e+30 is out of range") != std::string::npos);
+}
+
+TEST_CASE("a hole tangent to the outer loop between the vertices of its polyline is refused", "[domain][touch]") {
+  // The tangent points are no polyline vertices (start angles 10 and 77 degrees), so the exact
+  // crossing test on the polylines sees a gap of a sagitta; the curves themselves touch.
+  for (double start : {10.0, 33.0, 77.0}) {
+    json doc = square_domain(4);
+    doc["loops"].push_back(json::parse(R"({"name": "hole", "kind": "hole", "curves": [{"type": "circle", "center": [3.5, 2.3], "radius": 0.5}]})"));
+    doc["loops"][1]["curves"][0]["start_angle"] = start;
+    INFO(start);
+    CHECK(error_of(doc).find("loops[0]: loops 'square' and 'hole' touch: loops[0].curves[1] comes within") !=
+          std::string::npos);
+    // 1e-5 apart (more than the gap that closes a loop, 1e-6 of the domain's size): accepted.
+    doc["loops"][1]["curves"][0]["center"] = {3.5 - 1e-5, 2.3};
+    CHECK(error_of(doc).empty());
+  }
+}
+
+TEST_CASE("two rings round one hole and an offset that reaches another loop are refused when read", "[domain][zones]") {
+  json doc = square_domain(4);
+  doc["loops"].push_back(json::parse(R"({"name": "hole", "kind": "hole", "curves": [{"type": "circle", "center": [2, 2], "radius": 0.5}]})"));
+  doc["zones"] = json::parse(R"([{"type": "ring", "inner": "hole", "offset": 0.5, "layers": 3}])");
+  CHECK(error_of(doc).empty());
+  doc["zones"].push_back(json::parse(R"({"type": "ring", "inner": "hole", "offset": 0.25, "layers": 2})"));
+  CHECK(error_of(doc).find("zones[1]: a second ring around 'hole' (zones[0] has one)") != std::string::npos);
+  doc["zones"] = json::parse(R"([{"type": "ring", "inner": "hole", "offset": 1e6, "layers": 3}])");
+  CHECK(error_of(doc).find("zones[0].offset: the offset 1e+06 reaches loop 'square' (loops[0])") != std::string::npos);
+}

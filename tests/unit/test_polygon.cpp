@@ -77,3 +77,13 @@ TEST_CASE("polygon: self-intersection and loop crossing are the two kinds of con
   CHECK(c->segment_b == 0);
   CHECK(polygon_signed_area(square) == 1.0);
 }
+
+TEST_CASE("the signed area of a loop small against its distance from the origin keeps its sign", "[polygon]") {
+  // With the shoelace terms taken about the origin they are about 1 each and cancel to rounding
+  // noise: a counter-clockwise square 1e-8 across at (1, 1) came out clockwise.
+  for (double side : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    INFO(side);
+    const std::vector<Vec2> square{{1, 1}, {1 + side, 1}, {1 + side, 1 + side}, {1, 1 + side}};
+    CHECK(polygon_signed_area(square) == Approx(side * side).epsilon(1e-3));
+  }
+}

@@ -2,6 +2,7 @@
 // Crossing checks run on a fine polyline of every curve with the exact segment predicates, so two
 // loops that touch or cross are always reported, with the two curves and a place.
 #include "domain/domain.hpp"
+#include "domain/loop_clearance.hpp"
 #include "geometry/predicates.hpp"
 #include "io/input_error.hpp"
 #include <algorithm>
@@ -132,6 +133,43 @@ void check_crossings(const Domain& d) {
            " meets " + where(lb, contact->edge_b) + " near " + fmt_point(at));
 }
 
+// The domain's box against the coordinate range (kMaxCoordinate, kMinExtent, kMinRelativeExtent
+// of domain.hpp). The reader has checked every number of the file; this catches the points it
+// builds from them (a circle of radius 1e30 about 1e30, an airfoil of chord 1e30).
+void check_coordinate_range(const Domain& d, const BBox& box) {
+  const double largest = std::max({std::abs(box.lo.x), std::abs(box.lo.y), std::abs(box.hi.x), std::abs(box.hi.y)});
+  const double extent = box.diagonal();
+  char buf[200];
+  if (largest > kMaxCoordinate) {
+    std::snprintf(buf, sizeof buf, "the domain reaches %.3g: coordinates must be at most %g in magnitude", largest, kMaxCoordinate);
+    fail(d, "loops", buf);
+  }
+  if (extent < kMinExtent) {
+    std::snprintf(buf, sizeof buf, "the domain is %.3g across, less than the smallest extent of %g (scale it up)", extent,
+                  kMinExtent);
+    fail(d, "loops", buf);
+  }
+  if (extent < kMinRelativeExtent * largest) {
+    std::snprintf(buf, sizeof buf,
+                  "the domain is %.3g across at %.3g from the origin, less than %g of that distance (move it nearer the origin)",
+                  extent, largest, kMinRelativeExtent);
+    fail(d, "loops", buf);
+  }
+}
+
+// Loops that come within `tolerance` (the gap that closes a loop) without their polylines
+// meeting, e.g. a circular hole tangent to the outer loop (loop_clearance.hpp).
+void check_touching(const Domain& d, double tolerance) {
+  const auto touch = find_touching_loops(d.loops, tolerance);
+  if (!touch) return;
+  const Loop &a = d.loops[size_t(touch->loop_a)], &b = d.loops[size_t(touch->loop_b)];
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", touch->distance);
+  fail(d, a.json_path,
+       "loops '" + a.name + "' and '" + b.name + "' touch: " + a.curve_paths[size_t(touch->curve_a)] + " comes within " +
+           buf + " of " + b.curve_paths[size_t(touch->curve_b)] + " near " + fmt_point(touch->at));
+}
+
 void reverse_loop(Loop& loop) {
   std::reverse(loop.curves.begin(), loop.curves.end());
   std::reverse(loop.curve_paths.begin(), loop.curve_paths.end());
@@ -139,6 +177,43 @@ void reverse_loop(Loop& loop) {
 }
 
 }  // namespace
+
+void validate_zones(const Domain& d) {
+  std::vector<std::vector<Vec2>> polys(d.loops.size());
+  for (size_t z = 0; z < d.zones.size(); ++z) {
+    const ZoneSpec& zone = d.zones[z];
+    const Loop& inner = d.loops[size_t(zone.inner_loop)];
+    for (size_t o = 0; o < z; ++o)
+      if (d.zones[o].inner_loop == zone.inner_loop)
+        fail(d, zone.json_path, "a second ring around '" + inner.name + "' (" + d.zones[o].json_path + " has one)");
+    if (zone.outer_loop >= 0 || !(zone.offset_distance > 0)) continue;
+    // The ring's outer edge runs about the offset from the hole, so a loop with a point within
+    // the offset of the hole is crossed by it (which meshing reports) or lies wholly inside it
+    // (which no crossing test sees; the offset of 1e6 round an airfoil enclosed the far field).
+    // One point per loop, and only for loops whose point is near the hole's box.
+    const double offset = zone.offset_distance;
+    if (polys[size_t(zone.inner_loop)].empty()) polys[size_t(zone.inner_loop)] = loop_polygon(inner);
+    const std::vector<Vec2>& hole = polys[size_t(zone.inner_loop)];
+    BBox box;
+    for (Vec2 p : hole) box.add(p);
+    const BBox reach = box.inflated(offset);
+    for (size_t l = 0; l < d.loops.size(); ++l) {
+      if (int(l) == zone.inner_loop) continue;
+      const Vec2 p = start_point(d.loops[l].curves.front());
+      if (!reach.contains(p)) continue;
+      double nearest = INFINITY;
+      for (size_t i = 0; i < hole.size(); ++i)
+        nearest = std::min(nearest, point_segment_distance(p, hole[i], hole[(i + 1) % hole.size()]));
+      if (nearest <= offset) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "the offset %.6g reaches loop '%s' (%s): its point %s is %.3g from '%s'", offset,
+                      d.loops[l].name.c_str(), d.loops[l].json_path.c_str(), fmt_point(p).c_str(), nearest,
+                      inner.name.c_str());
+        fail(d, zone.json_path + ".offset", buf);
+      }
+    }
+  }
+}
 
 void validate_and_orient(Domain& d) {
   if (d.loops.empty()) fail(d, "loops", "the domain has no loops");
@@ -150,6 +225,7 @@ void validate_and_orient(Domain& d) {
   BBox box = d.bounds();
   if (box.empty() || !std::isfinite(box.diagonal()))
     fail(d, "loops", "coordinates must be finite numbers");
+  check_coordinate_range(d, box);
   const double tol = 1e-9 * box.diagonal();
   const double gap_tol = 1e-6 * box.diagonal();
 
@@ -170,6 +246,7 @@ void validate_and_orient(Domain& d) {
     }
   }
   check_crossings(d);
+  check_touching(d, gap_tol);
 
   // Nesting: holes and interior loops inside the outer loop; no hole inside another hole.
   std::vector<std::vector<Vec2>> polys;

@@ -15,6 +15,17 @@
 
 namespace hymesh {
 
+// The coordinate range hymesh meshes in (README "Robustness"), checked when a domain is read:
+// every coordinate and length of the file at most kMaxCoordinate in magnitude, and the domain at
+// least kMinExtent across and at least kMinRelativeExtent of its largest coordinate. Inside it the
+// squared and fourth-power terms of the predicates and the quality measures stay far from
+// overflow and underflow (a square of side 1e-45 or 1e155 never finished meshing, one of 1e-170
+// had its orientation underflow to zero), and the domain's own points keep 7 or more digits
+// beyond its place (a square 1e-15 across at (1, 1) has corners that coincide in doubles).
+inline constexpr double kMaxCoordinate = 1e30;
+inline constexpr double kMinExtent = 1e-30;
+inline constexpr double kMinRelativeExtent = 1e-9;
+
 enum class LoopKind { Outer, Hole, Interior };
 const char* loop_kind_name(LoopKind k);
 
@@ -61,6 +72,11 @@ std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve = 16);
 //  open loop (which curves, gap), self-intersecting loop or two crossing loops (which curves, where),
 //  not exactly one outer loop, hole outside the outer loop, degenerate curves, NaN/inf.
 void validate_and_orient(Domain& d);
+
+// Checks the structured-zone requests against the loops (after validate_and_orient), throwing
+// InputError "FILE: zones[i]: reason": two rings round one hole, and an offset ring reaching
+// another loop's first point (so it would enclose that loop, which no crossing test sees).
+void validate_zones(const Domain& d);
 
 // Area of the domain: outer loop minus holes (interior loops do not subtract).
 double domain_area(const Domain& d);

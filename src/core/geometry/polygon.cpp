@@ -12,8 +12,13 @@
 namespace hymesh {
 
 double polygon_signed_area(const std::vector<Vec2>& poly) {
+  // Relative to the first point: with absolute coordinates the terms are about |x| |y| each and
+  // cancel, so a loop small against its distance from the origin (1e-8 across at (1, 1)) got an
+  // area of rounding noise and could seem to run the wrong way round.
+  if (poly.empty()) return 0;
+  const Vec2 o = poly[0];
   double twice = 0;
-  for (size_t i = 0, n = poly.size(); i < n; ++i) twice += cross(poly[i], poly[(i + 1) % n]);
+  for (size_t i = 1, n = poly.size(); i + 1 < n; ++i) twice += cross(poly[i] - o, poly[i + 1] - o);
   return 0.5 * twice;
 }
 

@@ -78,6 +78,21 @@ class Reader {
   double number_or(const json& obj, const std::string& path, const char* key, double dflt) const {
     return obj.contains(key) ? number(obj, path, key) : dflt;
   }
+  // A coordinate or a length: a number of magnitude at most kMaxCoordinate (domain.hpp).
+  double in_range(double v, const std::string& path) const {
+    if (std::abs(v) > kMaxCoordinate) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "%.3g is out of range: coordinates and lengths must be at most %g in magnitude", v, kMaxCoordinate);
+      fail(path, buf);
+    }
+    return v;
+  }
+  double length(const json& obj, const std::string& path, const char* key) const {
+    return in_range(number(obj, path, key), path + "." + key);
+  }
+  double length_or(const json& obj, const std::string& path, const char* key, double dflt) const {
+    return obj.contains(key) ? length(obj, path, key) : dflt;
+  }
   int integer(const json& obj, const std::string& path, const char* key, int lo, int hi) const {
     const json& j = member(obj, path, key);
     std::string p = path + "." + key;
@@ -109,7 +124,7 @@ class Reader {
   }
   Vec2 point(const json& j, const std::string& path) const {
     if (!j.is_array() || j.size() != 2) fail(path, std::string("expected [x, y], got ") + type_of(j));
-    return {number(j[0], path + "[0]"), number(j[1], path + "[1]")};
+    return {in_range(number(j[0], path + "[0]"), path + "[0]"), in_range(number(j[1], path + "[1]"), path + "[1]")};
   }
   Vec2 point(const json& obj, const std::string& path, const char* key) const {
     return point(member(obj, path, key), path + "." + key);
@@ -139,7 +154,7 @@ class Reader {
     if (type == "circle") {
       only_keys(c, path, {"type", "center", "radius", "start_angle", "ccw"});
       Vec2 ctr = point(c, path, "center");
-      double r = number(c, path, "radius");
+      double r = length(c, path, "radius");
       if (!(r > 0)) fail(path + ".radius", "radius must be positive");
       double a0 = number_or(c, path, "start_angle", 0.0) * M_PI / 180.0;
       Vec2 s = ctr + r * Vec2{std::cos(a0), std::sin(a0)};
@@ -185,7 +200,7 @@ class Reader {
     } else {
       fail(path, "an airfoil needs 'naca' (4 digits) or 'file' (Selig or Lednicer .dat)");
     }
-    double chord = number_or(a, path, "chord", 1.0);
+    double chord = length_or(a, path, "chord", 1.0);
     if (!(chord > 0)) fail(path + ".chord", "chord must be positive");
     Vec2 le = a.contains("leading_edge") ? point(a, path, "leading_edge") : Vec2{0, 0};
     place_airfoil(af, chord, number_or(a, path, "angle", 0.0), le);
@@ -197,13 +212,18 @@ class Reader {
     // still starts and ends at the two ends of the blunt edge.
     if (as_hole) std::reverse(pts.begin() + (af.blunt_trailing_edge ? 0 : 1), pts.end());
     std::vector<Curve> curves;
-    if (af.blunt_trailing_edge) {
-      // pts[0] and pts.back() are the two ends of the blunt edge: one spline, then a segment.
-      curves.push_back(interpolate_bspline(pts, 3));
-      curves.push_back(Segment{pts.back(), pts.front()});
-    } else {
-      pts.push_back(pts.front());  // the sharp trailing edge is the loop's one corner
-      curves.push_back(interpolate_bspline(pts, 3));
+    // Placing can make points coincide in doubles (a chord of 1 at 1e13 from the origin).
+    try {
+      if (af.blunt_trailing_edge) {
+        // pts[0] and pts.back() are the two ends of the blunt edge: one spline, then a segment.
+        curves.push_back(interpolate_bspline(pts, 3));
+        curves.push_back(Segment{pts.back(), pts.front()});
+      } else {
+        pts.push_back(pts.front());  // the sharp trailing edge is the loop's one corner
+        curves.push_back(interpolate_bspline(pts, 3));
+      }
+    } catch (const std::invalid_argument& e) {
+      fail(path, "the placed outline: " + reason(e) + " (chord too small for its place?)");
     }
     return curves;
   }
@@ -216,7 +236,7 @@ class Reader {
     if (type == "constant") {
       only_keys(d, path, {"type", "h"});
       t.kind = DensityTerm::Kind::Constant;
-      t.h0 = number(d, path, "h");
+      t.h0 = length(d, path, "h");
       return t;
     }
     if (type == "min")
@@ -225,10 +245,10 @@ class Reader {
       fail(path + ".type", "unknown density type '" + type + "' (expected constant, distance or min)");
     only_keys(d, path, {"type", "h0", "growth", "hmin", "hmax", "points", "loops"});
     t.kind = DensityTerm::Kind::Distance;
-    t.h0 = number(d, path, "h0");
+    t.h0 = length(d, path, "h0");
     t.growth = number(d, path, "growth");
-    t.hmin = number_or(d, path, "hmin", 0.0);
-    t.hmax = number_or(d, path, "hmax", 0.0);
+    t.hmin = length_or(d, path, "hmin", 0.0);
+    t.hmax = length_or(d, path, "hmax", 0.0);
     if (d.contains("points")) t.points = points(d, path, "points", 1);
     if (d.contains("loops")) {
       const json& ls = d.at("loops");
@@ -263,7 +283,7 @@ class Reader {
     if (z.contains("outer")) {
       s.outer_loop = loop_ref("outer");
     } else if (z.contains("offset")) {
-      s.offset_distance = number(z, path, "offset");
+      s.offset_distance = length(z, path, "offset");
       if (!(s.offset_distance > 0)) fail(path + ".offset", "offset distance must be positive");
     } else {
       fail(path, "a ring needs 'outer' (a loop name) or 'offset' (a distance)");
@@ -272,7 +292,7 @@ class Reader {
     s.distribution = string_or(z, path, "distribution", "uniform");
     if (s.distribution != "uniform" && s.distribution != "geometric" && s.distribution != "tanh")
       fail(path + ".distribution", "unknown distribution '" + s.distribution + "' (expected uniform, geometric or tanh)");
-    s.first_height = number_or(z, path, "first_height", 0.0);
+    s.first_height = length_or(z, path, "first_height", 0.0);
     s.growth_ratio = number_or(z, path, "ratio", 1.2);
     s.tanh_beta = number_or(z, path, "beta", 2.0);
     if (s.first_height < 0) fail(path + ".first_height", "must not be negative");
@@ -347,6 +367,7 @@ class Reader {
       const json& zs = doc.at("zones");
       if (!zs.is_array()) fail("zones", "expected an array of zones");
       for (size_t i = 0; i < zs.size(); ++i) d.zones.push_back(zone(zs[i], "zones[" + std::to_string(i) + "]", loop_index));
+      validate_zones(d);
     }
     return d;
   }
