@@ -190,6 +190,7 @@ struct AnimateArgs {
   std::string out, from, to;
   std::optional<long> every;
   long fps = 10;
+  bool follow = false;
 };
 
 int run_animate(const AnimateArgs& args) {
@@ -202,6 +203,7 @@ int run_animate(const AnimateArgs& args) {
   const auto [w, h] = args.figure.image(ext == ".mp4");
   const Palette palette = parse_palette(args.figure.palette);
   const std::optional<BBox> view = args.figure.view_box();
+  if (view && args.follow) throw UsageError("give --view or --follow, not both");
   std::optional<std::string> ffmpeg;
   if (ext == ".mp4") {
     ffmpeg = find_on_path("ffmpeg");
@@ -252,7 +254,11 @@ int run_animate(const AnimateArgs& args) {
   p.seek(a);
   for (size_t k = 0; k < frames.size(); ++k) {
     while (p.step_count() < frames[k] && p.step()) {}
-    const std::vector<std::uint8_t> rgba = context.render_rgba(p.draw(draw_options), camera, palette);
+    const Scene scene = p.draw(draw_options);
+    // --follow: each frame framed on its own operation (the whole range's box when it has none).
+    const std::optional<BBox> follow = args.follow ? follow_view(scene.focus, box) : std::nullopt;
+    const std::vector<std::uint8_t> rgba =
+        context.render_rgba(scene, follow ? Camera::fit(*follow, w, h, 0.05) : camera, palette);
     const bool last = k + 1 == frames.size();
     if (gif) gif->frame(rgba, last ? 200 : delay);
     else mp4->frame(rgba, last ? hold_frames : 1);
@@ -279,6 +285,9 @@ CommandRun setup_animate(CLI::App& cmd) {
       ->type_name("K")
       ->check(CLI::Range(1L, 1L << 40));
   cmd.add_option("--fps", args->fps, "frames per second")->check(CLI::Range(1L, 50L))->capture_default_str();
+  cmd.add_flag("--follow", args->follow,
+               "frame each step's current operation (the point placed, the cavity, the front edge...) and its "
+               "neighbourhood instead of one camera for all frames");
   add_figure_args(cmd, args->figure, "800x600", true);
   add_pipeline_args(cmd, args->pipeline);
   return [args] { return run_animate(*args); };

@@ -116,9 +116,10 @@ int run_lesson(const LessonArgs& args) {
       std::snprintf(number, sizeof number, "%02zu", k + 1);
       const std::string stem = std::string(number) + "-" + slug(beat.title);
       const std::string png = stem + ".png";
-      headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, beat.view);
+      const std::optional<BBox> view = beat_view(beat, scene);
+      headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, view);
       if (args.svg)
-        headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, beat.view);
+        headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, view);
       std::string caption = p.caption();
       for (const std::string& o : beat.overrides) caption += " · " + o;
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +

@@ -103,7 +103,7 @@ void ViewTarget::set_palette(bool dark) {
   view_dirty_ = true;
 }
 
-void ViewTarget::apply_beat(const LessonBeat& beat) {
+void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& view) {
   beat_hidden_ = beat.hidden;
   const auto& groups = layer_groups();
   for (size_t g = 0; g < groups.size(); ++g) {
@@ -112,8 +112,8 @@ void ViewTarget::apply_beat(const LessonBeat& beat) {
     layers_.set(int(g), !all_hidden);
   }
   layers_.set(find_layer("labels"), beat.labels && !beat.hidden.count(Role::Label));
-  if (beat.view) {
-    camera_ = Camera::fit(*beat.view, camera_.width, camera_.height, 0.0);
+  if (view) {
+    camera_ = Camera::fit(*view, camera_.width, camera_.height, 0.0);
     need_fit_ = false;
   } else {
     need_fit_ = true;

@@ -43,7 +43,8 @@ class ViewTarget {
   bool dark() const { return dark_; }
   const Palette& palette() const { return palette_; }
   // A lesson beat's layers and camera; end_lesson() drops the roles it hid.
-  void apply_beat(const LessonBeat& beat);
+  // The beat's layers and labels, and its camera box (Session::beat_view; nullopt: fit the scene).
+  void apply_beat(const LessonBeat& beat, const std::optional<BBox>& view);
   void end_lesson() { beat_hidden_.clear(); }
   // The scene needs rebuilding for a change the session does not see (e.g. a pin cleared).
   void mark_dirty() { scene_dirty_ = true; }

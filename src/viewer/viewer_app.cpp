@@ -34,7 +34,9 @@ ViewerApp::ViewerApp(GLFWwindow* window, bool scripted, float ui_scale)
       glfwSetWindowTitle(window_, title.c_str());
     }
   };
-  session_.on_beat = [this] { view_->apply_beat(session_.lesson()->beats[size_t(session_.beat())]); };
+  session_.on_beat = [this] {
+    view_->apply_beat(session_.lesson()->beats[size_t(session_.beat())], session_.beat_view());
+  };
 }
 
 void ViewerApp::save_window_png(const std::string& path) const { ViewTarget::save_window_png(path, fb_w_, fb_h_); }

@@ -59,6 +59,14 @@ usage_error "hymesh animate: " "$limit" animate "$dom" --from 0 --to 5 -o "$tmp/
 usage_error "hymesh animate: " "frames between steps 0 and " animate "$dom" --set density.h0=0.02 --set density.hmax=0.04 \
   --from 0 --to end --every 1 -o "$tmp/a.gif"
 [[ ! -e "$tmp/a.gif" ]] || fail "animate with too many frames left a.gif behind"
+# animate --follow frames each step's operation: other pictures than one camera for all frames.
+usage_error "hymesh animate: " "give --view or --follow, not both" animate "$dom" --from front:1 --to front:3 --follow \
+  --view 0,0,1,1 -o "$tmp/f.gif"
+timeout 60 "$hymesh" animate "$dom" --from delaunay:5 --to delaunay:9 --size 64x48 -o "$tmp/whole.gif" >/dev/null 2>&1 &&
+  timeout 60 "$hymesh" animate "$dom" --from delaunay:5 --to delaunay:9 --size 64x48 --follow -o "$tmp/follow.gif" \
+    >/dev/null 2>&1 || fail "animate --follow did not run"
+cmp -s "$tmp/whole.gif" "$tmp/follow.gif" && fail "animate --follow drew the same frames as one camera"
+rm -f "$tmp/whole.gif" "$tmp/follow.gif"
 timeout 120 "$hymesh" lesson "$lesson" --check --size 10000x16 >/dev/null 2>"$tmp/err" ||
   fail "lesson refuses a 10000 px size that render allows: $(cat "$tmp/err")"
 

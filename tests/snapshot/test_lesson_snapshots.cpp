@@ -17,7 +17,8 @@ TEST_CASE("every beat of lesson 6 (advancing front) as a snapshot", "[snapshot][
     Pipeline p(beat.domain);
     p.seek(steps[k]);
     REQUIRE(p.step_count() == steps[k]);
-    snapshot::check_snapshot("lesson06-beat" + std::to_string(k + 1), beat_scene(p, beat), 480, 360, light_palette(),
-                             beat.view);
+    const Scene scene = beat_scene(p, beat);
+    snapshot::check_snapshot("lesson06-beat" + std::to_string(k + 1), scene, 480, 360, light_palette(),
+                             beat_view(beat, scene));
   }
 }

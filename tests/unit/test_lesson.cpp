@@ -2,6 +2,7 @@
 // beat positions against a finished pipeline, the layer filter and the Markdown-lite text.
 #include "io/input_error.hpp"
 #include "io/lesson.hpp"
+#include "scene/camera.hpp"
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -200,4 +201,57 @@ TEST_CASE("every shipped lesson parses and reaches every beat", "[lesson]") {
     ++count;
   }
   CHECK(count == 10);
+}
+
+TEST_CASE("every beat's camera holds its current operation, large enough to see", "[lesson][camera]") {
+  // The beat's figure must show what its text speaks of: the focus of the Scene (the point placed,
+  // the column mapped, the front edge and its candidates, the cavity, the segment recovered) lies
+  // inside the camera box, and, unless it is a single point, fills a fair part of it.
+  int framed = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HYMESH_SOURCE_DIR) + "/lessons")) {
+    if (e.path().extension() != ".json") continue;
+    const Lesson lesson = read_lesson_file(e.path().string());
+    const std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+    for (std::size_t k = 0; k < lesson.beats.size(); ++k) {
+      const LessonBeat& beat = lesson.beats[k];
+      INFO(e.path().filename().string() << " beat " << k + 1 << " '" << beat.title << "'");
+      Pipeline p(beat.domain);
+      p.seek(steps[k]);
+      const Scene scene = beat_scene(p, beat);
+      const std::optional<BBox> view = beat_view(beat, scene);
+      if (!view || scene.focus.empty()) continue;
+      ++framed;
+      CHECK(view->contains(scene.focus.lo));
+      CHECK(view->contains(scene.focus.hi));
+      const double focus_side = std::max(scene.focus.size().x, scene.focus.size().y);
+      const double view_side = std::max(view->size().x, view->size().y);
+      if (focus_side > 0.05 * scene.bounds().diagonal()) CHECK(focus_side >= view_side / 8);
+    }
+  }
+  CHECK(framed >= 6);  // 8 beats of the shipped lessons: the test is not vacuous
+}
+
+TEST_CASE("a beat with no camera follows its operation; at a stage's end or with \"all\" it shows everything", "[lesson][camera]") {
+  Scene scene;
+  scene.points.push_back({{0, 0}, Role::Sample});
+  scene.points.push_back({{100, 0}, Role::Sample});
+  scene.focus.add({10, 0});
+  scene.focus.add({12, 1});
+  LessonBeat beat;
+  beat.at.step = 5;
+  const auto follow = beat_view(beat, scene);
+  REQUIRE(follow);
+  CHECK(follow->contains({10, 0}));
+  CHECK(follow->contains({12, 1}));
+  CHECK(follow->size().x == Approx(6));  // three times the focus's larger side, centred on it
+  beat.at.end = true;
+  CHECK(!beat_view(beat, scene));
+  beat.at.end = false;
+  beat.view_all = true;
+  CHECK(!beat_view(beat, scene));
+  beat.view_all = false;
+  scene.focus = BBox{};
+  CHECK(!beat_view(beat, scene));  // nothing going on: the whole scene
+  scene.focus.add({50, 0});        // a single point: 1.5 % of the scene's diagonal round it
+  CHECK(beat_view(beat, scene)->size().x == Approx(kFollowMinimumFraction * 100));
 }

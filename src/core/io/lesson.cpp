@@ -4,6 +4,7 @@
 #include "io/lesson.hpp"
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
+#include "scene/camera.hpp"
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -102,7 +103,7 @@ class LessonParser {
   }
 
   BBox view(const json& j, const std::string& path) const {
-    if (!j.is_array() || j.size() != 4) fail(path, "expected [x0, y0, x1, y1]");
+    if (!j.is_array() || j.size() != 4) fail(path, "expected [x0, y0, x1, y1] or \"all\"");
     double v[4];
     for (int k = 0; k < 4; ++k) {
       const json& c = j[size_t(k)];
@@ -165,7 +166,10 @@ class LessonParser {
         for (size_t k = 0; k < hide.size(); ++k) b.hidden.insert(layer(hide[k], lp + ".hide[" + std::to_string(k) + "]"));
       }
     }
-    if (j.contains("view")) b.view = view(j["view"], path + ".view");
+    if (j.contains("view")) {
+      if (j["view"].is_string() && j["view"].get<std::string>() == "all") b.view_all = true;
+      else b.view = view(j["view"], path + ".view");
+    }
     if (j.contains("labels")) b.labels = boolean(j["labels"], path + ".labels");
     return b;
   }
@@ -254,6 +258,12 @@ std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
     }
   }
   return steps;
+}
+
+std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene) {
+  if (beat.view) return beat.view;
+  if (beat.view_all || beat.at.end) return std::nullopt;
+  return follow_view(scene.focus, scene.bounds());
 }
 
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {

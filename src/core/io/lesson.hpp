@@ -32,7 +32,8 @@ struct LessonBeat {
   std::string text;            // Markdown-lite: *emphasis*, `code`, paragraphs split by blank lines
   LessonPosition at;
   std::set<Role> hidden;       // roles not drawn at this beat
-  std::optional<BBox> view;    // camera box in world coordinates (default: the whole scene)
+  std::optional<BBox> view;    // camera box in world coordinates (default: see beat_view)
+  bool view_all = false;       // "view": "all": the whole scene whatever the step
   bool labels = false;         // number the boundary points
   // Overrides of this beat on top of the lesson's (e.g. another layer count, for a comparison),
   // and the domain the beat shows: the lesson's own unless the beat has overrides. Beats with
@@ -63,5 +64,10 @@ std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson);
 
 // The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers.
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat);
+// The camera box of a beat (nullopt: the whole scene). Its own "view" if it gives one; the whole
+// scene for "view": "all" and at a stage's end ("end": true, where the figure shows a result);
+// otherwise the current operation and its neighbourhood (scene/camera.hpp follow_view), so the
+// cavity, column or segment the text speaks of is in the picture and large enough to see.
+std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene);
 
 }  // namespace hymesh

@@ -6,6 +6,7 @@ namespace hymesh {
 Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
   Scene out;
   out.title = scene.title;
+  out.focus = scene.focus;  // hiding a highlight does not move the operation
   auto keep = [&](const auto& from, auto& to) {
     for (const auto& item : from)
       if (!hidden.count(item.role)) to.push_back(item);

@@ -4,6 +4,7 @@
 #include "scene/camera.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hymesh {
 
@@ -59,6 +60,18 @@ BBox Camera::visible_world() const {
   b.add(to_world({0, static_cast<double>(height)}));
   b.add(to_world({static_cast<double>(width), 0}));
   return b;
+}
+
+std::optional<BBox> follow_view(const BBox& focus, const BBox& scene_bounds) {
+  if (focus.empty()) return std::nullopt;
+  const Vec2 size = focus.size();
+  const double side = std::max({kFollowContext * std::max(size.x, size.y), kFollowMinimumFraction * scene_bounds.diagonal(),
+                                1e-12 * std::max(std::abs(focus.center().x), std::abs(focus.center().y))});
+  if (!(side > 0)) return std::nullopt;
+  BBox view;
+  view.add(focus.center() - 0.5 * Vec2{side, side});
+  view.add(focus.center() + 0.5 * Vec2{side, side});
+  return view;
 }
 
 }  // namespace hymesh

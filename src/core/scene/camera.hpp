@@ -3,6 +3,7 @@
 // chord) into a leading edge shows no float jitter.
 #pragma once
 #include "geometry/vec.hpp"
+#include <optional>
 
 namespace hymesh {
 
@@ -21,5 +22,14 @@ struct Camera {
   void pan_pixels(Vec2 delta_px);
   BBox visible_world() const;
 };
+
+// "Follow the current operation": a world box around the focus (the items of the current
+// operation, Scene::focus) with room for its neighbourhood: kFollowContext times its larger side,
+// and never less than kFollowMinimumFraction of the whole scene's diagonal (a single point
+// placed gets its surroundings). Clipped to nothing: the box may reach beyond the scene. nullopt
+// when focus is empty.
+inline constexpr double kFollowContext = 3.0;
+inline constexpr double kFollowMinimumFraction = 0.015;
+std::optional<BBox> follow_view(const BBox& focus, const BBox& scene_bounds);
 
 }  // namespace hymesh

@@ -58,6 +58,10 @@ struct Scene {
   std::vector<SceneArrow> arrows;
   std::vector<ScenePoint> points;
   std::vector<SceneLabel> labels;    // drawn last
+  // Where the current operation is (the point placed, the column mapped, the front edge and its
+  // candidates, the cavity, the segment recovered): what a "follow" camera frames (camera.hpp
+  // follow_view). Empty when the step has none. Not part of to_text: it is framing, not drawing.
+  BBox focus;
 
   // Box of everything in the scene (circles included); empty for an empty scene.
   BBox bounds() const;
@@ -80,6 +84,10 @@ class SceneBuilder {
   void label(Vec2 p, std::string text, Role r = Role::Label) {
     scene_.labels.push_back({p, std::move(text), r});
   }
+  // Adds to the Scene's focus (the current operation). Stages add the items of the operation,
+  // not its circumcircles: one of a large triangle would frame the whole domain.
+  void focus(Vec2 p) { scene_.focus.add(p); }
+  void focus(Vec2 a, Vec2 b) { scene_.focus.add(a), scene_.focus.add(b); }
   const Scene& peek() const { return scene_; }
   Scene build() && { return std::move(scene_); }
 

@@ -165,9 +165,12 @@ void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
       out.triangle(pts[r.triangle[0]], pts[r.triangle[1]], pts[r.triangle[2]], Role::NewTriangle);
       out.circle(r.circle.center, r.circle.radius, Role::Circumcircle);
       out.segment(pts[r.edge.a], pts[r.edge.b], Role::ActiveEdge);
+      for (int k = 0; k < 3; ++k) out.focus(pts[r.triangle[size_t(k)]]);
       for (const StepEvent& e : state.events)
-        if (const auto* c = std::get_if<event::DelaunayCandidate>(&e))
+        if (const auto* c = std::get_if<event::DelaunayCandidate>(&e)) {
           out.point(pts[c->point], c->outcome == DelaunayFrontOutcome::Chosen ? Role::NewPoint : Role::Rejected);
+          out.focus(pts[c->point]);
+        }
     }
     draw_boundary(state, out);
     return;
@@ -177,7 +180,10 @@ void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const InsertResult& r = t.last_insert;
   if (t.cursor.set_up && t.inserted > 0 && !t.cursor.done) {
     for (const auto& c : r.cavity) out.triangle(pts[size_t(c[0])], pts[size_t(c[1])], pts[size_t(c[2])], Role::Cavity);
-    for (const auto& c : r.created) out.triangle(pts[size_t(c[0])], pts[size_t(c[1])], pts[size_t(c[2])], Role::NewTriangle);
+    for (const auto& c : r.created) {
+      out.triangle(pts[size_t(c[0])], pts[size_t(c[1])], pts[size_t(c[2])], Role::NewTriangle);
+      for (int k = 0; k < 3; ++k) out.focus(pts[size_t(c[size_t(k)])]);  // the created fan covers the cavity
+    }
     for (const Circle& c : r.cavity_circles) out.circle(c.center, c.radius, Role::Circumcircle);
     out.point(pts[size_t(t.insert_order[t.inserted - 1])], Role::NewPoint);
   }

@@ -152,13 +152,18 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const FrontStepRecord& r = f.last_step();
   if (edge && !fs.cursor.done) {
     out.segment(pts[edge->a], pts[edge->b], Role::ActiveEdge);
+    out.focus(pts[edge->a], pts[edge->b]);
     Vec2 last = r.midpoint;
     for (const StepEvent& e : state.events)
       if (const auto* c = std::get_if<event::CandidateTested>(&e)) {
         out.point(c->at, c->outcome == CandidateOutcome::Accepted ? Role::NewPoint : Role::Rejected);
+        out.focus(c->at);
         last = c->at;
       }
-    if (r.circle_radius > 0) out.circle(r.circle_centre, r.circle_radius, Role::ProximityCircle);
+    if (r.circle_radius > 0) {
+      out.circle(r.circle_centre, r.circle_radius, Role::ProximityCircle);
+      out.focus(r.circle_centre - Vec2{r.circle_radius, r.circle_radius}, r.circle_centre + Vec2{r.circle_radius, r.circle_radius});
+    }
     out.arrow(r.midpoint, last, Role::Candidate);
   }
 }

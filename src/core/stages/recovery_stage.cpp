@@ -169,10 +169,13 @@ void RecoveryStage::draw(const PipelineState& state, SceneBuilder& out) const {
   if (r.active) {
     auto [a, b] = r.segments[r.segments_done];
     out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
+    out.focus(pts[size_t(a)], pts[size_t(b)]);
     for (const auto& e : r.active->crossing()) out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
   }
-  if (const auto* flip = find_event<event::EdgeFlipped>(state.events); flip && flip->added[0] >= 0 && !r.cursor.done)
+  if (const auto* flip = find_event<event::EdgeFlipped>(state.events); flip && flip->added[0] >= 0 && !r.cursor.done) {
     out.segment(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])], Role::NewTriangle);
+    out.focus(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])]);
+  }
   draw_boundary(state, out);
 }
 

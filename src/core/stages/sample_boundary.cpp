@@ -185,8 +185,10 @@ void draw_sample_points(const PipelineState& state, SceneBuilder& out) {
 void SampleBoundaryStage::draw(const PipelineState& state, SceneBuilder& out) const {
   draw_boundary(state, out);
   draw_sample_points(state, out);
-  if (const auto* e = find_event<event::PointPlaced>(state.events); e && !own(state).cursor.done)
+  if (const auto* e = find_event<event::PointPlaced>(state.events); e && !own(state).cursor.done) {
     out.point(e->at, Role::NewPoint);
+    out.focus(e->at);
+  }
 }
 
 }  // namespace hymesh

@@ -195,6 +195,7 @@ void draw_rings(const PipelineState& state, SceneBuilder& out) {
     for (const FoldedCell& f : ring.folded) {
       auto c = g.cell(f.i, f.j);
       out.polyline({c[0], c[1], c[2], c[3]}, Role::Highlight, true);
+      for (Vec2 p : c) out.focus(p);  // a fold is what the figure must show
     }
   }
 }
@@ -249,6 +250,7 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
       double u = ring.map.inner_params()[i];
       out.segment(ring.map.r(u), ring.map.s(u), Role::ActiveEdge);
       out.point(ring.grid.nodes[ring.mapped - 1], Role::NewPoint);
+      out.focus(ring.map.r(u), ring.map.s(u));
     }
     draw_unit_square(ring, out);
   }

@@ -301,6 +301,11 @@ void Session::go_to_beat(int index) {
   if (on_beat) on_beat();
 }
 
+std::optional<BBox> Session::beat_view() const {
+  if (!pipeline_ || !lesson_) return std::nullopt;
+  return hymesh::beat_view(lesson_->beats[size_t(beat_)], beat_scene());
+}
+
 Scene Session::beat_scene() const {
   if (!pipeline_ || !lesson_) return Scene{};
   return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)]);

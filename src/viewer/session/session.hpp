@@ -84,6 +84,8 @@ class Session {
   // The current beat's Scene as `hymesh lesson` draws it (its labels, its hidden layers); empty
   // outside a lesson.
   Scene beat_scene() const;
+  // The current beat's camera box as its lesson page frames it (io/lesson.hpp beat_view).
+  std::optional<BBox> beat_view() const;
   // The overrides of the beat shown (on top of the lesson's), empty outside a lesson.
   const std::vector<std::string>& beat_overrides() const { return beat_overrides_; }
   void previous_beat() { go_to_beat(beat_ - 1); }
