@@ -267,6 +267,7 @@ CommandRun setup_animate(CLI::App& cmd) {
                   "always the last frame (held 2 s). GIF is encoded with giflib; MP4 needs an ffmpeg program on PATH.");
   auto args = std::make_shared<AnimateArgs>();
   add_domain_args(cmd, args->domain);
+  args->domain.bytes_per_element = kSteppingBytesPerElement;  // it narrates: stepping mode
   cmd.add_option("-o", args->out, "the animation to write")->type_name("OUT.gif|OUT.mp4")->required();
   cmd.add_option("--from", args->from, std::string("the first frame: ") + kPositionHelp)->type_name("A")->required();
   cmd.add_option("--to", args->to, "the last frame, a position as --from")->type_name("B")->required();

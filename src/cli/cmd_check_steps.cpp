@@ -17,8 +17,7 @@ CommandRun setup_check(CLI::App& cmd) {
     print_warnings(*d);
     std::printf("%s: domain '%s' is valid\n", args->file.c_str(), d->name.c_str());
     for (const Loop& l : d->loops) {
-      std::vector<Vec2> poly = loop_polygon(l, 64);
-      double a = polygon_signed_area(poly);
+      double a = loop_signed_area(l, 64);
       std::printf("  %-10s %-9s %zu curve%s, %s, enclosed area %.6g\n", l.name.c_str(), loop_kind_name(l.kind),
                   l.curves.size(), l.curves.size() == 1 ? "" : "s", a > 0 ? "counter-clockwise" : "clockwise",
                   std::abs(a));
@@ -49,6 +48,7 @@ CommandRun setup_steps(CLI::App& cmd) {
                   "reaches position N.");
   auto args = std::make_shared<StepsArgs>();
   add_domain_args(cmd, args->domain);
+  args->domain.bytes_per_element = kSteppingBytesPerElement;  // it narrates: stepping mode
   cmd.add_option("--stage", args->stage, "list the steps of this stage only");
   cmd.add_option("--from", args->from,
                  std::string("start with the step that reaches this position: N (1 = the first step), STAGE:N (1 = the "

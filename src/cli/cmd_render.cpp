@@ -70,6 +70,7 @@ CommandRun setup_render(CLI::App& cmd) {
                   "(no display needed); SVG comes from the same Scene.");
   auto args = std::make_shared<RenderArgs>();
   add_domain_args(cmd, args->domain);
+  args->domain.bytes_per_element = kSteppingBytesPerElement;  // it narrates: stepping mode
   cmd.add_option("-o", args->out, "the figure to write")->type_name("OUT.png|OUT.svg")->required();
   cmd.add_option("--at", args->at, kPositionHelp)->type_name("POS");
   cmd.add_option("--stage", args->stage, "the same as --at NAME, or with --step N as --at NAME:N")->type_name("NAME");

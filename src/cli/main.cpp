@@ -7,6 +7,7 @@
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "sizing/memory_estimate.hpp"
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -103,6 +104,9 @@ int main(int argc, char** argv) {
   } catch (const OutputError& e) {
     std::fprintf(stderr, "hymesh: %s\n", e.what());
     return kExitOutput;
+  } catch (const OutOfMemoryError& e) {
+    std::fprintf(stderr, "hymesh: %s\n", e.what());
+    return kExitOutOfMemory;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "hymesh: %s: out of memory (use a larger h, a smaller --max-elements, or a smaller --size)\n",
                  command.empty() ? "error" : command.c_str());

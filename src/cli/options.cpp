@@ -4,6 +4,7 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "sizing/element_estimate.hpp"
+#include "sizing/memory_estimate.hpp"
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -31,18 +32,18 @@ void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional, bo
 }
 
 std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides,
-                                          long max_elements) {
+                                          long max_elements, const BytesPerElement& bytes_per_element) {
   register_input_file(path);
   nlohmann::json doc = read_json_file(path);
   for (const std::string& o : overrides) apply_override(doc, o, path);
   std::string base = std::filesystem::path(path).parent_path().string();
   auto domain = std::make_shared<Domain>(parse_domain(doc, path, base.empty() ? "." : base));
-  if (max_elements > 0) enforce_element_budget(*domain, double(max_elements));
+  if (max_elements > 0) enforce_run_budget(*domain, double(max_elements), bytes_per_element);
   return domain;
 }
 
 std::shared_ptr<const Domain> load_domain(const DomainArgs& args) {
-  return load_domain(args.file, args.overrides, args.max_elements);
+  return load_domain(args.file, args.overrides, args.max_elements, args.bytes_per_element);
 }
 
 void check_lesson_inputs(const Lesson& lesson, long max_elements) {
@@ -50,7 +51,8 @@ void check_lesson_inputs(const Lesson& lesson, long max_elements) {
   register_input_file(lesson.domain_file);
   std::set<const Domain*> checked;
   for (const LessonBeat& beat : lesson.beats)
-    if (checked.insert(beat.domain.get()).second) enforce_element_budget(*beat.domain, double(max_elements));
+    if (checked.insert(beat.domain.get()).second)
+      enforce_run_budget(*beat.domain, double(max_elements), kSteppingBytesPerElement);
 }
 
 void add_pipeline_args(CLI::App& cmd, PipelineArgs& args) {

@@ -7,6 +7,7 @@
 #include "domain/domain.hpp"
 #include "io/lesson.hpp"
 #include "io/stage_position.hpp"
+#include "sizing/memory_estimate.hpp"
 #include "scene/camera.hpp"
 #include "stages/pipeline.hpp"
 #include <CLI/CLI.hpp>
@@ -28,18 +29,23 @@ struct DomainArgs {
   std::string file;
   std::vector<std::string> overrides;
   long max_elements = 0;  // 0: no element budget (check)
+  // The memory a run costs per estimated element: batch (mesh) or stepping (the commands that
+  // narrate); checked with the element budget.
+  BytesPerElement bytes_per_element = kBatchBytesPerElement;
 };
 void add_domain_args(CLI::App& cmd, DomainArgs& args, const char* positional = "DOMAIN.json", bool with_budget = true);
 // --max-elements N (default kDefaultMaxElements): the element budget of every command that meshes.
 void add_budget_arg(CLI::App& cmd, long& max_elements);
 // Reads the domain file with the --set overrides applied, records it as an input (no output may
 // replace it) and refuses a density whose estimated element count exceeds max_elements (0: no
-// limit) before anything runs. Its warnings are printed by print_warnings (cli/report.hpp) once
+// limit), or whose elements at bytes_per_element exceed the memory available (OutOfMemoryError),
+// before anything runs. Its warnings are printed by print_warnings (cli/report.hpp) once
 // the pipeline has run.
 std::shared_ptr<const Domain> load_domain(const DomainArgs& args);
 std::shared_ptr<const Domain> load_domain(const std::string& path, const std::vector<std::string>& overrides,
-                                          long max_elements);
-// The lesson file and its domain file as inputs, and every beat's domain within the budget.
+                                          long max_elements, const BytesPerElement& bytes_per_element = kSteppingBytesPerElement);
+// The lesson file and its domain file as inputs, and every beat's domain within the element and
+// memory budgets (stepping mode).
 void check_lesson_inputs(const Lesson& lesson, long max_elements);
 
 // --triangulator bowyer-watson|delaunay-front and --smoothing-sweeps N.

@@ -95,9 +95,11 @@ expect 2 "hymesh: *: density: asks for about * elements, more than the limit of 
 [[ $SECONDS -le 20 ]] || fail "the budget checks took $SECONDS s"
 [[ -z "$(ls -A "$tmp/b")" ]] || fail "over budget, written: $(ls -A "$tmp/b")"
 
-# 7. Out of memory inside the budget: its own status and message.
+# 7. Out of memory inside the budget: its own status and message, at once from the memory
+# estimate (tests/cli/large_inputs.sh has more), or from std::bad_alloc should the estimate fit.
 (ulimit -v 200000; timeout 60 "$hymesh" mesh "$dom" --set density.h0=1e-4 -o "$tmp/b/m.msh" >/dev/null 2>"$tmp/err"); rc=$?
-[[ $rc -eq 5 && "$(cat "$tmp/err")" == "hymesh: mesh: out of memory ("* ]] || fail "out of memory: rc=$rc: $(cat "$tmp/err")"
+[[ $rc -eq 5 && ( "$(cat "$tmp/err")" == "hymesh: $dom: density: about "*" MiB available (under ulimit -v / ulimit -d); use a larger h" ||
+                  "$(cat "$tmp/err")" == "hymesh: mesh: out of memory ("* ) ]] || fail "out of memory: rc=$rc: $(cat "$tmp/err")"
 [[ -z "$(ls -A "$tmp/b")" ]] || fail "out of memory, written: $(ls -A "$tmp/b")"
 
 [[ $fails -eq 0 && $skips -eq 0 ]] && echo "hostile outputs: all checks passed"

@@ -1,4 +1,4 @@
-// The one loop-crossing check (geometry/polygon.hpp): its sweep finds the same first contact as
+// The one loop-crossing check (geometry/polygon.hpp): its tree finds the same first contact as
 // testing every pair of edges in order, on random loops full of crossings, collinear overlaps and
 // shared vertices (small integer coordinates make such contacts common).
 #include "geometry/polygon.hpp"
@@ -48,7 +48,7 @@ std::optional<std::tuple<int, int, int, int>> first_pair(const std::vector<std::
 
 }  // namespace
 
-TEST_CASE("polygon: the sweep finds the first contact of testing every pair", "[polygon]") {
+TEST_CASE("polygon: the tree finds the first contact of testing every pair", "[polygon]") {
   std::mt19937 rng(12345);
   int contacts = 0;
   for (int trial = 0; trial < 2000; ++trial) {

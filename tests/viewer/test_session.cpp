@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -260,6 +261,26 @@ TEST_CASE("a lesson's beats land at their positions", "[session]") {
 
   s.open(kSquare);  // another document ends the lesson
   CHECK_FALSE(s.in_lesson());
+}
+
+TEST_CASE("a lesson beat over the element budget is refused before any run", "[session]") {
+  // A beat's overrides give it a domain of its own, which resolve_beat_steps would run to its end:
+  // the budget is checked on every beat's domain first, as on opening a file.
+  TempDir tmp("lesson-budget");
+  json lesson = json::parse(R"({"title": "t", "beats": [
+      {"title": "a", "text": "x", "at": {"stage": "sample", "end": true}},
+      {"title": "b", "text": "y", "at": {"end": true}, "overrides": {"density.h0": 1e-12}}]})");
+  lesson["domain"] = kSquare;
+  const std::string file = tmp.write("lesson.json", lesson.dump());
+  Session s;
+  s.open(kSquare);
+  const std::string good = session_scene(s);
+  const auto start = std::chrono::steady_clock::now();
+  s.open_lesson(file);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+  CHECK(s.error().find("asks for about") != std::string::npos);
+  CHECK_FALSE(s.in_lesson());
+  CHECK(session_scene(s) == good);  // the last good state is kept
 }
 
 TEST_CASE("a bad file keeps the last good state, a bad first file leaves nothing loaded", "[session]") {

@@ -41,11 +41,34 @@ std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve) {
   return poly;
 }
 
+double loop_signed_area(const Loop& loop, int min_pieces_per_curve) {
+  // The shoelace sum curve by curve, without the whole polygon: a loop of 10^5 segments would
+  // otherwise be 5·10^7 points at 512 pieces a curve.
+  double twice = 0;
+  bool have_first = false;
+  Vec2 first{}, last{};
+  auto add = [&](Vec2 p) {
+    if (!have_first) first = p, have_first = true;
+    else twice += cross(last, p);
+    last = p;
+  };
+  for (const Curve& c : loop.curves) {
+    if (const auto* s = std::get_if<Segment>(&c)) {  // straight: one piece is exact
+      add(s->a);
+      continue;
+    }
+    std::vector<Vec2> pts = flatten(c, min_pieces_per_curve);
+    for (size_t k = 0; k + 1 < pts.size(); ++k) add(pts[k]);  // the end is the next curve's start
+  }
+  if (have_first) twice += cross(last, first);
+  return 0.5 * twice;
+}
+
 double domain_area(const Domain& d) {
   double area = 0;
   for (const Loop& l : d.loops) {
     if (l.kind == LoopKind::Interior) continue;
-    area += polygon_signed_area(loop_polygon(l, 512));  // holes are clockwise: negative
+    area += loop_signed_area(l, 512);  // holes are clockwise: negative
   }
   return area;
 }
@@ -174,18 +197,22 @@ void validate_and_orient(Domain& d) {
   // Nesting: holes and interior loops inside the outer loop; no hole inside another hole.
   std::vector<std::vector<Vec2>> polys;
   for (const Loop& l : d.loops) polys.push_back(loop_polygon(l));
+  // The loops are simple and apart, so a loop's first point tells where all of it lies; the
+  // polygons it is inside of come from one index over all edges (PolygonSet), not a scan of
+  // every loop for every loop.
   int outer = d.outer_index();
+  const PolygonSet index(polys);
   for (size_t i = 0; i < d.loops.size(); ++i) {
     if (int(i) == outer) continue;
-    if (!point_in_polygon(polys[outer], polys[i][0]))
+    const std::vector<int> inside = index.containing(polys[i][0]);
+    if (!std::binary_search(inside.begin(), inside.end(), outer))
       fail(d, d.loops[i].json_path,
            std::string(d.loops[i].kind == LoopKind::Hole ? "hole" : "interior loop") + " '" +
                d.loops[i].name + "' lies outside the outer loop '" + d.loops[outer].name + "'");
-    for (size_t j = 0; j < d.loops.size(); ++j) {
-      if (j == i || int(j) == outer || d.loops[j].kind != LoopKind::Hole) continue;
-      if (point_in_polygon(polys[j], polys[i][0]))
-        fail(d, d.loops[i].json_path,
-             "loop '" + d.loops[i].name + "' lies inside the hole '" + d.loops[j].name + "'");
+    for (int j : inside) {
+      if (j == int(i) || j == outer || d.loops[size_t(j)].kind != LoopKind::Hole) continue;
+      fail(d, d.loops[i].json_path,
+           "loop '" + d.loops[i].name + "' lies inside the hole '" + d.loops[size_t(j)].name + "'");
     }
   }
 

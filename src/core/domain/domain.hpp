@@ -62,6 +62,10 @@ std::vector<Vec2> loop_polygon(const Loop& loop, int min_pieces_per_curve = 16);
 //  not exactly one outer loop, hole outside the outer loop, degenerate curves, NaN/inf.
 void validate_and_orient(Domain& d);
 
+// The signed area of loop_polygon(loop, min_pieces_per_curve) (segments taken in one piece, which
+// is the same area up to rounding), computed curve by curve without building the polygon.
+double loop_signed_area(const Loop& loop, int min_pieces_per_curve);
+
 // Area of the domain: outer loop minus holes (interior loops do not subtract).
 double domain_area(const Domain& d);
 

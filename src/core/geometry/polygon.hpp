@@ -5,6 +5,7 @@
 // The crossing checks decide with the exact predicates of geometry/predicates.hpp.
 #pragma once
 #include "geometry/vec.hpp"
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -26,9 +27,32 @@ struct EdgeContact {
 };
 // The first contact, in (loop_a, edge_a, loop_b, edge_b) order, among the edges of `loops`:
 // consecutive edges of one loop count only when they overlap beyond their common point, every
-// other pair when the closed segments share a point. A sweep over the edges sorted by x, so the
-// cost is about n log n plus the pairs whose boxes meet.
+// other pair when the closed segments share a point. A bounding-box tree over the edges gives
+// each edge the later edges whose boxes meet its own, so the cost is about n log n plus the pairs
+// whose boxes meet (edges that are long, thin and packed closely side by side along a diagonal
+// have many such pairs; no loop of curves flattened as the domain's are comes near).
 std::optional<EdgeContact> find_first_contact(const std::vector<std::vector<Vec2>>& loops);
+
+// The point_in_polygon test of many points against many polygons, through a bounding-box tree
+// over all their edges: containing(p) visits only the edges whose y-range holds p.y and that
+// reach (within a margin far wider than any rounding) to the right of p, and applies to each
+// the very expression point_in_polygon does, so the answer is the same bit for bit; the cost
+// is about log n plus the edges a ray from p to the right meets. The first four queries scan
+// every polygon instead (the tree is built at the fifth), so a domain of few loops does not pay
+// for it. Not for concurrent use (containing builds the tree).
+class PolygonSet {
+ public:
+  explicit PolygonSet(const std::vector<std::vector<Vec2>>& polygons);
+  ~PolygonSet();
+  PolygonSet(const PolygonSet&) = delete;
+  PolygonSet& operator=(const PolygonSet&) = delete;
+  // The indices, increasing, of the polygons p is inside of (point_in_polygon(polygons[i], p)).
+  std::vector<int> containing(Vec2 p) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 struct LoopCrossing {
   int segment_a = -1, segment_b = -1;  // segment s runs from point s to point s+1 (mod n)

@@ -3,6 +3,8 @@
 // foot-point vector as the reference scan; the final distance is std::hypot of that vector for
 // every segment within a relative 1e-6 of the smallest squared distance, so the minimum is the
 // very value a scan over all segments gives. Tree branches are pruned only with the same margin.
+// Point sources go the same way through a tree of their own, every point within the margin
+// contributing its dist() (std::hypot of p - q) to the minimum.
 #include "sizing/density.hpp"
 #include "io/input_error.hpp"
 #include <algorithm>
@@ -66,9 +68,63 @@ double DensityTerm::distance_to_sources(Vec2 p) const {
   return distance_to_sources_capped(p, std::numeric_limits<double>::infinity());
 }
 
-double DensityTerm::distance_to_sources_capped(Vec2 p, double cap) const {
+const SegmentTree& LazySegmentTree::get(const std::vector<Vec2>& points) const {
+  std::call_once(state_->once, [&] {
+    std::vector<std::pair<Vec2, Vec2>> degenerate;  // a point as a segment of length zero
+    degenerate.reserve(points.size());
+    for (Vec2 q : points) degenerate.emplace_back(q, q);
+    SegmentTree& tree = state_->tree;
+    tree.order.resize(points.size());
+    std::iota(tree.order.begin(), tree.order.end(), 0u);
+    if (!points.empty()) build_node(tree, degenerate, 0, std::uint32_t(points.size()));
+  });
+  return state_->tree;
+}
+
+double DensityTerm::distance_to_points_capped(Vec2 p, double cap) const {
   double d = std::numeric_limits<double>::infinity();
-  for (Vec2 q : points) d = std::min(d, dist(p, q));
+  if (points.size() < kScanBelow || !is_finite(p)) {
+    for (Vec2 q : points) d = std::min(d, dist(p, q));
+    return d;
+  }
+  // Every point whose squared distance is within the tie margin of the least found so far has
+  // its distance computed as the scan does (dist = hypot of p - q); the point that gives the
+  // scan's minimum is never pruned, so the minimum is the scan's, bit for bit.
+  const SegmentTree& tree = point_index.get(points);
+  const double cap2 = cap * cap;
+  double best2 = std::numeric_limits<double>::infinity();
+  std::array<std::int32_t, 64> stack{};
+  std::size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const SegmentTree::Node& node = tree.nodes[std::size_t(stack[--top])];
+    const double reach2 = std::min(best2, cap2) * (1 + kTieMargin);
+    if (box_distance2(p, node.lo, node.hi) > reach2) continue;
+    if (node.left < 0) {
+      for (std::uint32_t k = node.begin; k < node.end; ++k) {
+        const Vec2 v = p - points[tree.order[k]];
+        const double d2 = dot2(v, v);
+        if (d2 > std::min(best2, cap2) * (1 + kTieMargin)) continue;
+        best2 = std::min(best2, d2);
+        d = std::min(d, std::hypot(v.x, v.y));
+      }
+      continue;
+    }
+    const SegmentTree::Node& l = tree.nodes[std::size_t(node.left)];
+    const SegmentTree::Node& r = tree.nodes[std::size_t(node.right)];
+    const bool left_first = box_distance2(p, l.lo, l.hi) <= box_distance2(p, r.lo, r.hi);
+    if (top + 2 > stack.size()) {  // deeper than any tree of 2^60 points: scan instead
+      for (Vec2 q : points) d = std::min(d, dist(p, q));
+      return d;
+    }
+    stack[top++] = left_first ? node.right : node.left;
+    stack[top++] = left_first ? node.left : node.right;
+  }
+  return d;
+}
+
+double DensityTerm::distance_to_sources_capped(Vec2 p, double cap) const {
+  double d = distance_to_points_capped(p, cap);
   if (segments.size() < kScanBelow || !is_finite(p)) {
     for (const auto& [a, b] : segments) d = std::min(d, point_segment_distance(p, a, b));
     return d;

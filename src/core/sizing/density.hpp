@@ -5,11 +5,11 @@
 //  - distance:  h = clamp(h0 + growth * d, hmin, hmax), d the distance to a set of points and/or
 //               loops (the paper's "affine function of the distance from the heads and tails").
 // Construction validates that h is positive and finite everywhere (see validate()).
-// The distance to many source segments is answered by a bounding-volume tree over them (built on
-// the first evaluation; branches are skipped when their box is farther than the nearest segment
-// found so far, or so far that h reaches hmax anyway): the result is bit for bit that of a scan
-// over every segment. The sources must not change after the first evaluation (copies of a term
-// build their own tree).
+// The distance to many source segments, and to many source points, is answered by a
+// bounding-volume tree over them (built on the first evaluation; branches are skipped when their
+// box is farther than the nearest source found so far, or so far that h reaches hmax anyway): the
+// result is bit for bit that of a scan over every source. The sources must not change after the
+// first evaluation (copies of a term build their own trees).
 #pragma once
 #include "geometry/vec.hpp"
 #include <cstdint>
@@ -46,6 +46,8 @@ class LazySegmentTree {
   LazySegmentTree(LazySegmentTree&&) noexcept = default;
   LazySegmentTree& operator=(LazySegmentTree&&) noexcept = default;
   const SegmentTree& get(const std::vector<std::pair<Vec2, Vec2>>& segments) const;
+  // The same tree over points (each a segment of length zero). One holder serves one kind.
+  const SegmentTree& get(const std::vector<Vec2>& points) const;
 
  private:
   struct State {
@@ -73,10 +75,14 @@ struct DensityTerm {
   // evaluate_below(p, infinity).
   double evaluate_below(Vec2 p, double below) const;
 
-  // The tree over `segments` (internal; built on first use).
+  // The trees over `segments` and over `points` (internal; built on first use).
   LazySegmentTree segment_index;
+  LazySegmentTree point_index;
 
  private:
+  // The distance to the nearest point source, or, when every point is at least `cap` away, some
+  // value of at least `cap`; the same double as a scan over every point otherwise.
+  double distance_to_points_capped(Vec2 p, double cap) const;
   // The distance to the sources, or, when every source is at least `cap` away, some value of
   // at least `cap` (the caller clamps h there anyway).
   double distance_to_sources_capped(Vec2 p, double cap) const;

@@ -3,6 +3,7 @@
 // clock, and the inspector cache. No paper equation: presentation only.
 #include "viewer/session/session.hpp"
 #include "sizing/element_estimate.hpp"
+#include "sizing/memory_estimate.hpp"
 
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <new>
+#include <set>
 #include <stdexcept>
 
 namespace hymesh::viewer {
@@ -60,7 +62,8 @@ std::unique_ptr<Pipeline> Session::make_pipeline(const std::map<std::string, std
   for (const std::string& o : base_overrides_) apply_override(doc, o, path_);
   for (const auto& [name, value] : overrides) apply_override(doc, name + "=" + value, path_);
   auto domain = std::make_shared<const Domain>(parse_domain(doc, path_, base_dir_));
-  enforce_element_budget(*domain, kDefaultMaxElements);  // a file or a parameter change alike
+  // A file or a parameter change alike: the element budget and the memory of a stepping run.
+  enforce_run_budget(*domain, kDefaultMaxElements, kSteppingBytesPerElement);
   auto p = std::make_unique<Pipeline>(domain, options);
   if (step > 0) p->seek(step);
   return p;
@@ -223,6 +226,12 @@ std::vector<Parameter> Session::parameters() const {
 void Session::open_lesson(const std::string& path) {
   try {
     Lesson lesson = read_lesson_file(path);
+    // Every beat's domain (a beat's overrides give it its own) within the budgets before
+    // resolve_beat_steps runs each of them to its end.
+    std::set<const Domain*> checked;
+    for (const LessonBeat& beat : lesson.beats)
+      if (checked.insert(beat.domain.get()).second)
+        enforce_run_budget(*beat.domain, kDefaultMaxElements, kSteppingBytesPerElement);
     std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
     lesson_.reset();
     overrides_.clear();
