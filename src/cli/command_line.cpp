@@ -9,6 +9,7 @@
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "sizing/memory_estimate.hpp"
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -107,6 +108,9 @@ int hymesh::run_command_line(int argc, char** argv, std::FILE* messages) {
   } catch (const OutputError& e) {
     std::fprintf(err, "hymesh: %s\n", e.what());
     return kExitOutput;
+  } catch (const OutOfMemoryError& e) {
+    std::fprintf(err, "hymesh: %s\n", e.what());
+    return kExitOutOfMemory;
   } catch (const std::bad_alloc&) {
     std::fprintf(err, "hymesh: %s: out of memory (use a larger h, a smaller --max-elements, or a smaller --size)\n",
                  command.empty() ? "error" : command.c_str());

@@ -78,6 +78,10 @@ void validate_and_orient(Domain& d);
 // another loop's first point (so it would enclose that loop, which no crossing test sees).
 void validate_zones(const Domain& d);
 
+// The signed area of loop_polygon(loop, min_pieces_per_curve) (segments taken in one piece, which
+// is the same area up to rounding), computed curve by curve without building the polygon.
+double loop_signed_area(const Loop& loop, int min_pieces_per_curve);
+
 // Area of the domain: outer loop minus holes (interior loops do not subtract).
 double domain_area(const Domain& d);
 
