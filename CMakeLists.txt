@@ -67,21 +67,22 @@ add_library(hymesh_render STATIC ${HYMESH_RENDER_SOURCES} ${HYMESH_SHADER_CPP})
 target_link_libraries(hymesh_render PUBLIC hymesh_core)
 target_compile_options(hymesh_render PRIVATE ${HYMESH_WARNINGS})
 
-# ---- headless: OSMesa context + render + PNG ----
+# ---- headless: OSMesa context + render + PNG + GIF ----
+# giflib (Debian libgif-dev) encodes `hymesh animate` GIFs; it ships no CMake or pkg-config file.
+find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
+find_library(GIF_LIBRARY gif REQUIRED)
 file(GLOB HYMESH_HEADLESS_SOURCES CONFIGURE_DEPENDS src/headless/*.cpp)
 add_library(hymesh_headless STATIC ${HYMESH_HEADLESS_SOURCES})
-target_link_libraries(hymesh_headless PUBLIC hymesh_render PkgConfig::OSMESA stb)
+target_include_directories(hymesh_headless PUBLIC ${GIF_INCLUDE_DIR})
+target_link_libraries(hymesh_headless PUBLIC hymesh_render PkgConfig::OSMESA stb ${GIF_LIBRARY})
 target_compile_options(hymesh_headless PRIVATE ${HYMESH_WARNINGS})
 
 # ---- cli: the hymesh program (its commands a library, so the command-line fuzz target runs them) ----
 file(GLOB HYMESH_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 list(REMOVE_ITEM HYMESH_CLI_SOURCES ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
 add_library(hymesh_cli STATIC ${HYMESH_CLI_SOURCES})
-# giflib (Debian libgif-dev) encodes `hymesh animate` GIFs; it ships no CMake or pkg-config file.
-find_path(GIF_INCLUDE_DIR gif_lib.h REQUIRED)
-find_library(GIF_LIBRARY gif REQUIRED)
-target_include_directories(hymesh_cli PUBLIC ${GIF_INCLUDE_DIR} ${CLI11_INCLUDE_DIR})
-target_link_libraries(hymesh_cli PUBLIC hymesh_headless ${GIF_LIBRARY})
+target_include_directories(hymesh_cli PUBLIC ${CLI11_INCLUDE_DIR})
+target_link_libraries(hymesh_cli PUBLIC hymesh_headless)
 target_compile_options(hymesh_cli PRIVATE ${HYMESH_WARNINGS})
 add_executable(hymesh src/cli/main.cpp)
 target_link_libraries(hymesh PRIVATE hymesh_cli)

@@ -1,12 +1,13 @@
-// `hymesh animate`: the pipeline states between two positions, every K steps, as a GIF (giflib)
-// or an MP4 (raw RGBA frames piped into an `ffmpeg` found on PATH, started without a shell).
+// `hymesh animate`: the pipeline states between two positions, every K steps, as a GIF
+// (headless/gif_writer.hpp: each frame's changed rectangle only) or an MP4 (raw RGBA frames piped
+// into an `ffmpeg` found on PATH, started without a shell).
 // Both are written through io/atomic_file.hpp: an interrupted run leaves no file behind.
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
+#include "headless/gif_writer.hpp"
 #include "headless/headless.hpp"
 #include "io/atomic_file.hpp"
 #include "stages/pipeline.hpp"
-#include <gif_lib.h>
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -23,82 +24,6 @@ namespace hymesh {
 namespace {
 
 namespace fs = std::filesystem;
-
-// GIF encoding with giflib: one local colour table per frame (median-cut quantisation by
-// GifQuantizeBuffer), a Netscape loop extension, and a graphics control block per frame.
-class GifWriter {
- public:
-  // Writes into out's file (giflib gets a duplicate of its descriptor, which it closes).
-  GifWriter(const AtomicOutput& out, int width, int height) : path_(out.path()), width_(width), height_(height) {
-    const int fd = ::dup(out.fd());
-    if (fd < 0) throw OutputError(path_ + ": cannot write (" + std::strerror(errno) + ")");
-    int error = 0;
-    gif_ = EGifOpenFileHandle(fd, &error);
-    if (!gif_) {
-      ::close(fd);
-      throw OutputError(path_ + ": cannot write GIF (" + GifErrorString(error) + ")");
-    }
-    EGifSetGifVersion(gif_, true);
-    check(EGifPutScreenDesc(gif_, width, height, 8, 0, nullptr), "screen descriptor");
-    static const char kApplication[] = "NETSCAPE2.0";
-    static const unsigned char kLoopForever[] = {1, 0, 0};
-    check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), "loop extension");
-    check(EGifPutExtensionBlock(gif_, 11, kApplication), "loop extension");
-    check(EGifPutExtensionBlock(gif_, 3, kLoopForever), "loop extension");
-    check(EGifPutExtensionTrailer(gif_), "loop extension");
-  }
-  ~GifWriter() {
-    if (gif_) EGifCloseFile(gif_, nullptr);
-  }
-  GifWriter(const GifWriter&) = delete;
-  GifWriter& operator=(const GifWriter&) = delete;
-
-  void frame(const std::vector<std::uint8_t>& rgba, int delay_centiseconds) {
-    const size_t n = size_t(width_) * size_t(height_);
-    std::vector<GifByteType> r(n), g(n), b(n), indices(n);
-    for (size_t k = 0; k < n; ++k) {
-      r[k] = rgba[4 * k];
-      g[k] = rgba[4 * k + 1];
-      b[k] = rgba[4 * k + 2];
-    }
-    int colours = 256;
-    GifColorType table[256] = {};
-    check(GifQuantizeBuffer(unsigned(width_), unsigned(height_), &colours, r.data(), g.data(), b.data(),
-                            indices.data(), table),
-          "colour quantisation");
-    GraphicsControlBlock gcb{};
-    gcb.DisposalMode = DISPOSE_DO_NOT;
-    gcb.UserInputFlag = false;
-    gcb.DelayTime = delay_centiseconds;
-    gcb.TransparentColor = NO_TRANSPARENT_COLOR;
-    GifByteType extension[4];
-    EGifGCBToExtension(&gcb, extension);
-    check(EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, 4, extension), "frame delay");
-    ColorMapObject* map = GifMakeMapObject(256, table);
-    if (!map) throw std::runtime_error(path_ + ": out of memory for a colour map");
-    int ok = EGifPutImageDesc(gif_, 0, 0, width_, height_, false, map);
-    GifFreeMapObject(map);
-    check(ok, "image descriptor");
-    for (int y = 0; y < height_; ++y) check(EGifPutLine(gif_, indices.data() + size_t(y) * size_t(width_), width_), "pixels");
-  }
-
-  void close() {
-    int error = 0;
-    GifFileType* g = gif_;
-    gif_ = nullptr;
-    if (EGifCloseFile(g, &error) != GIF_OK)
-      throw std::runtime_error(path_ + ": cannot finish the GIF (" + GifErrorString(error) + ")");
-  }
-
- private:
-  void check(int status, const char* what) const {
-    if (status != GIF_OK)
-      throw std::runtime_error(path_ + ": GIF " + what + " failed (" + GifErrorString(gif_ ? gif_->Error : 0) + ")");
-  }
-  std::string path_;
-  int width_, height_;
-  GifFileType* gif_ = nullptr;
-};
 
 // MP4 through an ffmpeg process started without a shell: raw RGBA frames on its standard input,
 // H.264 in yuv420p written to out's file, which ffmpeg gets as its descriptor 3 (so it never
@@ -228,13 +153,17 @@ int run_animate(const AnimateArgs& args) {
 
   Pipeline::DrawOptions draw_options;
   draw_options.labels = args.figure.labels;
+  // The first frame of --from STAGE:0 is that stage's picture of its start (its set-up's), not the
+  // previous stage's last picture; later frames are global steps.
+  Pipeline::DrawOptions first_options = draw_options;
+  first_options.stage_start = is_stage_start(from);
   // One camera for every frame, so the picture does not jump as the drawing grows.
   BBox box;
   if (view) {
     box = *view;
   } else {
     p.seek(a);
-    box.add(p.draw(draw_options).bounds());
+    box.add(p.draw(first_options).bounds());
     p.seek(b);
     box.add(p.draw(draw_options).bounds());
   }
@@ -245,14 +174,14 @@ int run_animate(const AnimateArgs& args) {
   const int hold_frames = int(2 * fps);  // the last frame stays about 2 s
   headless::HeadlessContext context;
   AtomicOutput file(out);
-  std::optional<GifWriter> gif;
+  std::optional<headless::GifWriter> gif;
   std::optional<FfmpegWriter> mp4;
   if (ffmpeg) mp4.emplace(*ffmpeg, file, w, h, int(fps));
   else gif.emplace(file, w, h);
   p.seek(a);
   for (size_t k = 0; k < frames.size(); ++k) {
     while (p.step_count() < frames[k] && p.step()) {}
-    const std::vector<std::uint8_t> rgba = context.render_rgba(p.draw(draw_options), camera, palette);
+    const std::vector<std::uint8_t> rgba = context.render_rgba(p.draw(k == 0 ? first_options : draw_options), camera, palette);
     const bool last = k + 1 == frames.size();
     if (gif) gif->frame(rgba, last ? 200 : delay);
     else mp4->frame(rgba, last ? hold_frames : 1);

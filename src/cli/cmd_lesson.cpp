@@ -119,7 +119,9 @@ int run_lesson(const LessonArgs& args) {
       headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, beat.view);
       if (args.svg)
         headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, beat.view);
-      std::string caption = p.caption();
+      Pipeline::DrawOptions caption_options;
+      caption_options.stage_start = is_stage_start(beat.at);  // as beat_scene draws it
+      std::string caption = p.caption(caption_options);
       for (const std::string& o : beat.overrides) caption += " · " + o;
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +

@@ -117,6 +117,7 @@ CommandRun setup_render(CLI::App& cmd) {
       Pipeline::DrawOptions draw_options;
       draw_options.labels = args->figure.labels;
       draw_options.quality = args->quality;
+      draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
       headless::render_scene_to_file(p.draw(draw_options), out, size.width, size.height, palette, view);
     }
     std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),

@@ -259,6 +259,7 @@ std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
   Pipeline::DrawOptions options;
   options.labels = beat.labels;
+  options.stage_start = is_stage_start(beat.at);
   return filter_scene(pipeline.draw(options), beat.hidden);
 }
 

@@ -25,6 +25,10 @@ struct StagePosition {
   bool end = false;
 };
 
+// STAGE:0, a stage's start: drawn by that stage (Pipeline::DrawOptions::stage_start), while the
+// same global step as a plain number or as the previous stage's end is drawn by the previous stage.
+inline bool is_stage_start(const StagePosition& at) { return at.stage && !at.end && at.step == 0; }
+
 // Parses "STAGE", "STAGE:N", "N", "STAGE:end" or "end". Throws InputError "WHAT: ..." for an
 // unknown stage or a malformed position; what names the option, e.g. "--from".
 StagePosition parse_stage_position(const std::string& text, const std::string& what);

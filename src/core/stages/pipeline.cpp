@@ -139,7 +139,8 @@ void Pipeline::seek(std::uint64_t n) {
 }
 
 // A stage that has not taken a step yet has nothing of its own to show: the last stage that did
-// is drawn instead (the title then says which state this is).
+// is drawn instead (the title then says which state this is), unless the drawing is asked for at
+// the stage's start (DrawOptions::stage_start).
 const Stage* Pipeline::drawn_stage() const {
   const int last = std::min(state_.stage, int(stages_.size()) - 1);
   for (int k = last; k >= 0; --k)
@@ -147,12 +148,31 @@ const Stage* Pipeline::drawn_stage() const {
   return stages_.empty() ? nullptr : stages_[size_t(std::max(last, 0))].get();
 }
 
-std::string Pipeline::caption() const {
+bool Pipeline::at_stage_start() const {
+  return !finished() && state_.stages[size_t(state_.stage)].steps == 0;
+}
+
+// The current stage's set-up step run on a copy of the state: what that stage shows at its start.
+// Nothing when the set-up fails (the real step will say why) or throws.
+std::optional<PipelineState> Pipeline::set_up_preview(const DrawOptions& options) const {
+  if (!options.stage_start || !at_stage_start()) return std::nullopt;
+  try {
+    PipelineState copy = state_;
+    copy.events.clear();
+    stages_[size_t(state_.stage)]->step(copy);
+    if (!copy.error.empty()) return std::nullopt;
+    return copy;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::string Pipeline::caption(const DrawOptions& options) const {
   if (failed()) {
     const int k = std::min(state_.stage, int(stages_.size()) - 1);
     return narrate("{}: stopped at step {}", stages_[size_t(k)]->title(), state_.step);
   }
-  const Stage* s = drawn_stage();
+  const Stage* s = options.stage_start && at_stage_start() ? current_stage() : drawn_stage();
   if (!s) return narrate("step {}", state_.step);
   if (state_.stage >= int(stages_.size())) return narrate("{}: step {}, the final mesh", s->title(), state_.step);
   return narrate("{}: step {}", s->title(), state_.step);
@@ -160,10 +180,14 @@ std::string Pipeline::caption() const {
 
 Scene Pipeline::draw(const DrawOptions& options) const {
   SceneBuilder b;
-  if (const Stage* s = drawn_stage()) {
-    s->draw(state_, b);
+  // Asked at a stage's start, the stage itself draws the state as its set-up leaves it (the set-up
+  // only prepares: it orders the points, makes the empty triangulation, gathers the mesh, ...).
+  const std::optional<PipelineState> preview = set_up_preview(options);
+  const PipelineState& shown = preview ? *preview : state_;
+  if (const Stage* s = preview ? current_stage() : drawn_stage()) {
+    s->draw(shown, b);
     if (options.labels)
-      if (const auto* sample = state_.find<SampleState>())
+      if (const auto* sample = shown.find<SampleState>())
         for (const LoopSamples& loop : sample->loops)
           for (size_t i = 0; i < loop.points.size(); ++i) b.label(loop.points[i], std::to_string(i));
     b.title(narrate("{}: step {}", s->title(), state_.step));  // caption() without its suffixes

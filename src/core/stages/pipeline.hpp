@@ -51,20 +51,28 @@ class Pipeline {
   const std::vector<StepEvent>& events() const { return state_.events; }
   const std::string& narration() const;
   // The Scene of the current state: the current stage's drawing, or the last stage's at the end.
+  // With stage_start, asked at a stage's start (the position STAGE:0: that stage current, no step
+  // of it taken), the stage draws the state as its first step, the set-up, leaves it (run on a
+  // copy): the set-up only prepares (orders the points, makes the empty triangulation, ...), so
+  // STAGE:0 is that stage's picture of its input, alike STAGE:1, not the previous stage's last
+  // picture. The same global step is also the previous stage's end (`front` is `delaunay:0`),
+  // which without stage_start draws that previous stage, as every global position does.
   // With labels, every boundary point is labelled with its index in its loop.
   // With quality, the elements are coloured by their quality: triangles by their smallest angle
   // (>= 30, 20..30, < 20 degrees), quads by their scaled Jacobian (>= 0.7, 0.4..0.7, < 0.4).
   struct DrawOptions {
     bool labels = false;
     bool quality = false;
+    bool stage_start = false;  // the position is STAGE:0 (is_stage_start in io/stage_position.hpp)
   };
   Scene draw(const DrawOptions& options) const;
   Scene draw() const { return draw(DrawOptions{}); }
-  // What the drawing shows, in words: the stage whose work is drawn and the global step,
-  // "Structured zones: step 155"; "..., the final mesh" at the end; "...: stopped at step N" in
-  // the stage that failed. The lesson pages' captions say this; the Scene's title is the same
-  // without the two suffixes.
-  std::string caption() const;
+  // What draw(options) shows, in words: the stage whose work is drawn (at a stage's start with
+  // stage_start, that stage) and the global step, "Structured zones: step 155"; "..., the final
+  // mesh" at the end; "...: stopped at step N" in the stage that failed. The lesson pages'
+  // captions say this; the Scene's title is the same without the two suffixes.
+  std::string caption(const DrawOptions& options) const;
+  std::string caption() const { return caption(DrawOptions{}); }
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
   // Steps the last seek() (or back()) had to execute after restoring a checkpoint.
@@ -74,6 +82,8 @@ class Pipeline {
   void enter_stage(int index);  // makes stage `index` current, skipping those that do not apply
   void maybe_checkpoint();
   const Stage* drawn_stage() const;
+  bool at_stage_start() const;  // the current stage has taken no step yet (STAGE:0)
+  std::optional<PipelineState> set_up_preview(const DrawOptions& options) const;
 
   std::vector<std::unique_ptr<Stage>> stages_;  // configuration only
   PipelineState state_;
