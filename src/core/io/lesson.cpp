@@ -269,6 +269,7 @@ std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene) {
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
   Pipeline::DrawOptions options;
   options.labels = beat.labels;
+  options.stage_start = is_stage_start(beat.at);
   return filter_scene(pipeline.draw(options), beat.hidden);
 }
 
