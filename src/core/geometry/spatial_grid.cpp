@@ -43,112 +43,16 @@ SpatialGrid::SpatialGrid(const BBox& box, double cell_size, std::size_t max_cell
   }
   origin_ = b.lo;
   cell_ = cell_size;
-  head_.assign(std::size_t(nx_) * std::size_t(ny_), -1);
-}
-
-int SpatialGrid::column_of(double x) const {
-  double v = std::floor((x - origin_.x) / cell_);
-  if (!(v >= 0)) return 0;  // also NaN
-  return v >= nx_ ? nx_ - 1 : int(v);
-}
-
-int SpatialGrid::row_of(double y) const {
-  double v = std::floor((y - origin_.y) / cell_);
-  if (!(v >= 0)) return 0;
-  return v >= ny_ ? ny_ - 1 : int(v);
+  points_ = PointQuadtree(origin_, Vec2{cell_, cell_}, nx_, ny_, kLeafCapacity, kMaxDepth);
 }
 
 Vec2 SpatialGrid::cell_centre(int ix, int iy) const {
   return origin_ + cell_ * Vec2{ix + 0.5, iy + 0.5};
 }
 
-double SpatialGrid::box_distance2(Vec2 p, const NodeBox& b) {
-  double dx = 0, dy = 0;
-  if (!(b.open & 1) && p.x < b.x0) dx = b.x0 - p.x;
-  if (!(b.open & 2) && p.x > b.x0 + b.size) dx = p.x - (b.x0 + b.size);
-  if (!(b.open & 4) && p.y < b.y0) dy = b.y0 - p.y;
-  if (!(b.open & 8) && p.y > b.y0 + b.size) dy = p.y - (b.y0 + b.size);
-  return dx * dx + dy * dy;
-}
-
-SpatialGrid::NodeBox SpatialGrid::root_box(int ix, int iy, std::int32_t root) const {
-  std::uint8_t open = std::uint8_t((ix == 0 ? 1 : 0) | (ix == nx_ - 1 ? 2 : 0) | (iy == 0 ? 4 : 0) | (iy == ny_ - 1 ? 8 : 0));
-  return {root, open, 0, origin_.x + ix * cell_, origin_.y + iy * cell_, cell_};
-}
-
-// Quadrant q: bit 0 east, bit 1 north. A child keeps the open sides it shares with its parent.
-SpatialGrid::NodeBox SpatialGrid::child_box(const NodeBox& b, std::int32_t first_child, int q) {
-  const double half = 0.5 * b.size;
-  const bool east = q & 1, north = q & 2;
-  std::uint8_t open = std::uint8_t(b.open & ((east ? 2 : 1) | (north ? 8 : 4)));
-  return {first_child + q, open, std::uint8_t(b.depth + 1), east ? b.x0 + half : b.x0, north ? b.y0 + half : b.y0, half};
-}
-
 std::uint32_t SpatialGrid::add_point(Vec2 p) {
-  if (head_.empty()) throw std::logic_error("SpatialGrid::add_point on a default-constructed grid");
-  if (points_.size() >= std::size_t(INT32_MAX)) throw std::length_error("SpatialGrid: too many points");
-  auto index = std::uint32_t(points_.size());
-  const int ix = column_of(p.x), iy = row_of(p.y);
-  std::int32_t& root = head_[cell_index(ix, iy)];
-  if (root < 0) {
-    root = std::int32_t(nodes_.size());
-    nodes_.push_back({});
-  }
-  points_.push_back(p);
-  next_.push_back(-1);
-  NodeBox b = root_box(ix, iy, root);
-  while (nodes_[std::size_t(b.node)].first_child >= 0) {
-    const double half = 0.5 * b.size;
-    int q = (p.x >= b.x0 + half ? 1 : 0) | (p.y >= b.y0 + half ? 2 : 0);
-    b = child_box(b, nodes_[std::size_t(b.node)].first_child, q);
-  }
-  PointNode& leaf = nodes_[std::size_t(b.node)];
-  next_[index] = leaf.head;
-  leaf.head = std::int32_t(index);
-  if (++leaf.count > kLeafCapacity && b.depth < kMaxDepth) split(b);
-  return index;
-}
-
-// Moves an overflowing leaf's points into four new children (the list order within a child is
-// not used by any query).
-void SpatialGrid::split(const NodeBox& b) {
-  const auto first = std::int32_t(nodes_.size());
-  nodes_.resize(nodes_.size() + 4);
-  PointNode& leaf = nodes_[std::size_t(b.node)];
-  const double half = 0.5 * b.size;
-  for (std::int32_t i = leaf.head; i >= 0;) {
-    std::int32_t next = next_[std::size_t(i)];
-    Vec2 p = points_[std::size_t(i)];
-    int q = (p.x >= b.x0 + half ? 1 : 0) | (p.y >= b.y0 + half ? 2 : 0);
-    PointNode& child = nodes_[std::size_t(first + q)];
-    next_[std::size_t(i)] = child.head;
-    child.head = i;
-    ++child.count;
-    i = next;
-  }
-  leaf.head = -1;
-  leaf.count = 0;
-  leaf.first_child = first;
-}
-
-GridHit SpatialGrid::nearest_point_within(Vec2 p, double r) const {
-  GridHit hit;
-  if (!(r > 0) || points_.empty()) return hit;
-  double best = r * r;
-  const double r2 = best;
-  visit_nodes_within(p, r, [&](const PointNode& node) {
-    for (std::int32_t i = node.head; i >= 0; i = next_[std::size_t(i)]) {
-      Vec2 d = points_[std::size_t(i)] - p;
-      double d2 = dot2(d, d);
-      if (d2 < r2 && (d2 < best || !hit.found() || (d2 == best && i < hit.index))) {
-        best = d2;
-        hit.index = i;
-      }
-    }
-    return best;  // a leaf farther than the best so far cannot hold a nearer point (or a tie: >)
-  });
-  if (hit.found()) hit.distance = std::sqrt(best);
-  return hit;
+  if (nx_ == 0) throw std::logic_error("SpatialGrid::add_point on a default-constructed grid");
+  return points_.insert(p);
 }
 
 const std::vector<GridSegment>& SpatialGrid::boundary() const {
@@ -157,10 +61,10 @@ const std::vector<GridSegment>& SpatialGrid::boundary() const {
 }
 
 void SpatialGrid::set_boundary(std::vector<GridSegment> segments) {
-  if (head_.empty()) throw std::logic_error("SpatialGrid::set_boundary on a default-constructed grid");
+  if (nx_ == 0) throw std::logic_error("SpatialGrid::set_boundary on a default-constructed grid");
   auto b = std::make_shared<Boundary>();
   b->segments = std::move(segments);
-  const std::size_t ncells = head_.size();
+  const std::size_t ncells = cell_count();
   const double eps = 1e-7 * cell_;
   const double inf = std::numeric_limits<double>::infinity();
 
@@ -202,7 +106,7 @@ void SpatialGrid::set_boundary(std::vector<GridSegment> segments) {
 // half-open rule (a.y > y) != (b.y > y). A centre within rounding distance of a crossing or of a
 // segment is marked unknown; points in such cells use the exact ray casting.
 void SpatialGrid::classify_cell_centres(Boundary& b) const {
-  const std::size_t ncells = head_.size();
+  const std::size_t ncells = cell_count();
   b.centre_state.assign(ncells, kOutside);
   struct Crossing {
     int row;

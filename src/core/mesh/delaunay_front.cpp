@@ -1,11 +1,10 @@
-// Delaunay advancing-front triangulation (paper §3.2, after Lo 1989): grid set-up, the ring
-// search for the Delaunay point of a front edge, the visibility test against the front, and the
-// front update (see delaunay_front.hpp for the algorithm and its invariants).
+// Delaunay advancing-front triangulation (paper §3.2, after Lo 1989): quadtree set-up, the
+// nearest-first search for the Delaunay point of a front edge, the visibility test against the
+// front, and the front update (see delaunay_front.hpp for the algorithm and its invariants).
 #include "mesh/delaunay_front.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -58,8 +57,8 @@ const char* delaunay_front_outcome_name(DelaunayFrontOutcome o) {
 
 DelaunayFront::DelaunayFront(std::vector<Vec2> points, std::size_t boundary_count,
                              std::vector<std::uint32_t> loop_offsets)
-    : points_(std::move(points)), boundary_count_(boundary_count), loop_offsets_(std::move(loop_offsets)) {
-  const std::size_t n = points_.size();
+    : boundary_count_(boundary_count), loop_offsets_(std::move(loop_offsets)) {
+  const std::size_t n = points.size();
   if (n >= (std::size_t{1} << 31)) throw std::invalid_argument("delaunay front: too many points");
   if (boundary_count_ > n)
     throw std::invalid_argument("delaunay front: boundary_count exceeds the number of points");
@@ -71,19 +70,18 @@ DelaunayFront::DelaunayFront(std::vector<Vec2> points, std::size_t boundary_coun
       throw std::invalid_argument("delaunay front: loop " + std::to_string(l) + " has fewer than 3 points");
   BBox box;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!is_finite(points_[i]))
+    if (!is_finite(points[i]))
       throw std::invalid_argument("delaunay front: point " + std::to_string(i) + " is not finite");
-    box.add(points_[i]);
+    box.add(points[i]);
   }
   const std::size_t loops = loop_offsets_.size() - 1;
 
+  // One root cell, the bounding box; leaves of at most 16 points, down to 40 levels (below that
+  // coincident or extremely clustered points share a leaf).
   if (box.empty()) box.add(Vec2{0, 0});
-  nodes_.emplace_back();
-  nodes_[0].box = box;
-  nodes_[0].end = nodes_[0].live_end = nodes_[0].live = std::uint32_t(n);
-  leaf_points_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) leaf_points_[i] = std::uint32_t(i);
-  build_tree();
+  tree_ = PointQuadtree(box.lo, box.size(), 1, 1, 16, 40);
+  for (Vec2 p : points) tree_.insert(p);
+  edge_head_.assign(tree_.node_count(), -1);
 
   front_degree_.assign(n, 0);
   for (std::size_t l = 0; l < loops; ++l) {
@@ -98,69 +96,9 @@ DelaunayFront::DelaunayFront(std::vector<Vec2> points, std::size_t boundary_coun
   if (live_edges_ == 0) status_ = DelaunayFrontStatus::Done;
 }
 
-// Quadrants split at the box centre until a node holds at most kLeafSize points (or the depth
-// limit stops coincident or extremely clustered points). Each node's points are the contiguous
-// range [begin, end) of leaf_points_.
-void DelaunayFront::build_tree() {
-  constexpr std::uint32_t kLeafSize = 16;
-  constexpr int kMaxDepth = 40;
-  std::vector<std::pair<std::uint32_t, int>> todo{{0u, 0}};
-  std::vector<std::uint32_t> scratch;
-  while (!todo.empty()) {
-    const auto [k, depth] = todo.back();
-    todo.pop_back();
-    const std::uint32_t begin = nodes_[k].begin, end = nodes_[k].end;
-    if (end - begin <= kLeafSize || depth >= kMaxDepth) continue;
-    const BBox box = nodes_[k].box;
-    const Vec2 c = box.center();
-    auto quadrant = [&](std::uint32_t p) { return int(points_[p].x >= c.x) + 2 * int(points_[p].y >= c.y); };
-    std::uint32_t count[5] = {0, 0, 0, 0, 0};
-    for (std::uint32_t i = begin; i < end; ++i) ++count[quadrant(leaf_points_[i]) + 1];
-    for (int q = 0; q < 4; ++q) count[q + 1] += count[q];
-    scratch.assign(end - begin, 0);
-    std::uint32_t fill[4] = {count[0], count[1], count[2], count[3]};
-    for (std::uint32_t i = begin; i < end; ++i) scratch[fill[quadrant(leaf_points_[i])]++] = leaf_points_[i];
-    std::copy(scratch.begin(), scratch.end(), leaf_points_.begin() + begin);
-    for (int q = 0; q < 4; ++q) {
-      Node child;
-      child.box.lo = {q & 1 ? c.x : box.lo.x, q & 2 ? c.y : box.lo.y};
-      child.box.hi = {q & 1 ? box.hi.x : c.x, q & 2 ? box.hi.y : c.y};
-      child.parent = std::int32_t(k);
-      child.begin = begin + count[q];
-      child.end = child.live_end = begin + count[q + 1];
-      child.live = child.end - child.begin;
-      nodes_[k].child[q] = std::int32_t(nodes_.size());
-      todo.push_back({std::uint32_t(nodes_.size()), depth + 1});
-      nodes_.push_back(child);
-    }
-  }
-  const std::size_t n = points_.size();
-  leaf_coords_.resize(n);
-  slot_of_.resize(n);
-  leaf_of_.resize(n);
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    if (!nodes_[k].is_leaf()) continue;
-    for (std::uint32_t slot = nodes_[k].begin; slot < nodes_[k].end; ++slot) {
-      const std::uint32_t p = leaf_points_[slot];
-      leaf_coords_[slot] = points_[p];
-      slot_of_[p] = slot;
-      leaf_of_[p] = std::uint32_t(k);
-    }
-  }
-}
-
 void DelaunayFront::collect_leaves(const BBox& box) {
   leaves_scratch_.clear();
-  stack_.assign(1, 0);
-  while (!stack_.empty()) {
-    const Node& node = nodes_[stack_.back()];
-    const std::uint32_t k = stack_.back();
-    stack_.pop_back();
-    if (!node.box.overlaps(box)) continue;
-    if (node.is_leaf()) leaves_scratch_.push_back(k);
-    else
-      for (std::int32_t c : node.child) stack_.push_back(std::uint32_t(c));
-  }
+  tree_.for_each_leaf_meeting(box, [&](std::int32_t leaf) { leaves_scratch_.push_back(leaf); });
 }
 
 void DelaunayFront::add_edge(std::uint32_t a, std::uint32_t b) {
@@ -171,13 +109,13 @@ void DelaunayFront::add_edge(std::uint32_t a, std::uint32_t b) {
   ++front_degree_[a], ++front_degree_[b];
   ++live_edges_;
   BBox box;
-  box.add(points_[a]);
-  box.add(points_[b]);
+  box.add(points()[a]);
+  box.add(points()[b]);
   collect_leaves(box);
-  for (std::uint32_t leaf : leaves_scratch_) {
+  for (std::int32_t leaf : leaves_scratch_) {
     entry_edge_.push_back(id);
-    entry_next_.push_back(nodes_[leaf].edge_head);
-    nodes_[leaf].edge_head = std::int32_t(entry_edge_.size() - 1);
+    entry_next_.push_back(edge_head_[std::size_t(leaf)]);
+    edge_head_[std::size_t(leaf)] = std::int32_t(entry_edge_.size() - 1);
   }
 }
 
@@ -191,16 +129,7 @@ void DelaunayFront::kill_edge(std::uint32_t id) {
   if (--front_degree_[e.b] == 0) retire_enclosed_point(e.b);
 }
 
-void DelaunayFront::retire_enclosed_point(std::uint32_t p) {
-  const std::uint32_t leaf = leaf_of_[p];
-  const std::uint32_t slot = slot_of_[p], last = --nodes_[leaf].live_end;
-  const std::uint32_t q = leaf_points_[last];
-  std::swap(leaf_points_[slot], leaf_points_[last]);
-  std::swap(leaf_coords_[slot], leaf_coords_[last]);
-  slot_of_[q] = slot;
-  slot_of_[p] = last;
-  for (std::int32_t k = std::int32_t(leaf); k >= 0; k = nodes_[std::size_t(k)].parent) --nodes_[std::size_t(k)].live;
-}
+void DelaunayFront::retire_enclosed_point(std::uint32_t p) { tree_.remove(p); }
 
 std::int64_t DelaunayFront::find_live_edge(std::uint32_t a, std::uint32_t b) const {
   auto it = live_by_key_.find(key(a, b));
@@ -216,14 +145,15 @@ std::int64_t DelaunayFront::crossing_front_edge(Vec2 p, Vec2 q) {
   box.add(p);
   box.add(q);
   collect_leaves(box);
-  for (std::uint32_t leaf : leaves_scratch_) {
+  for (std::int32_t leaf : leaves_scratch_) {
+    std::int32_t& head = edge_head_[std::size_t(leaf)];
     std::int32_t prev = -1;
-    for (std::int32_t k = nodes_[leaf].edge_head; k >= 0;) {
+    for (std::int32_t k = head; k >= 0;) {
       const std::int32_t next = entry_next_[std::size_t(k)];
       const std::uint32_t id = entry_edge_[std::size_t(k)];
       const Edge& e = edges_[id];
       if (!e.alive) {  // unlink: dead edges never come back
-        if (prev < 0) nodes_[leaf].edge_head = next;
+        if (prev < 0) head = next;
         else entry_next_[std::size_t(prev)] = next;
         k = next;
         continue;
@@ -232,7 +162,7 @@ std::int64_t DelaunayFront::crossing_front_edge(Vec2 p, Vec2 q) {
       k = next;
       if (edge_stamp_[id] == stamp_) continue;
       edge_stamp_[id] = stamp_;
-      if (segments_cross_properly(p, q, points_[e.a], points_[e.b])) return id;
+      if (segments_cross_properly(p, q, points()[e.a], points()[e.b])) return id;
     }
   }
   return -1;
@@ -253,7 +183,7 @@ void DelaunayFront::process_next_edge(bool record) {
   while (!edges_[next_edge_].alive) ++next_edge_;  // live_edges_ > 0, all at ids >= next_edge_
   const std::uint32_t id = std::uint32_t(next_edge_);
   const std::uint32_t a = edges_[id].a, b = edges_[id].b;
-  const Vec2 pa = points_[a], pb = points_[b];
+  const Vec2 pa = points()[a], pb = points()[b];
   const Vec2 mid = 0.5 * (pa + pb);
 
   DelaunayFrontStep rec;
@@ -268,7 +198,7 @@ void DelaunayFront::process_next_edge(bool record) {
   Circle best_circle;
   // p beats q: p is strictly inside the circle through a, b, q; on it, the smaller index wins.
   auto beats = [&](std::uint32_t p, std::uint32_t q) {
-    const double s = incircle(pa, pb, points_[q], points_[p]);
+    const double s = incircle(pa, pb, points()[q], points()[p]);
     return s > 0 || (s == 0 && p < q);
   };
   auto note = [&](std::uint32_t p, DelaunayFrontOutcome outcome, std::int64_t blocker) {
@@ -300,7 +230,7 @@ void DelaunayFront::process_next_edge(bool record) {
       const std::uint32_t p = pending_[m];
       pending_[m] = pending_.back();
       pending_.pop_back();
-      const Vec2 pp = points_[p];
+      const Vec2 pp = points()[p];
       std::int64_t blocker = crossing_front_edge(pa, pp);
       if (blocker < 0) blocker = crossing_front_edge(pb, pp);
       if (blocker >= 0) {
@@ -321,36 +251,16 @@ void DelaunayFront::process_next_edge(bool record) {
 
   // Leaves nearest to the midpoint first (ties by node index); a node farther than the bound
   // holds nothing that could beat the best point.
-  auto box_distance_squared = [&](const BBox& box) {
-    const double dx = std::max({box.lo.x - mid.x, 0.0, mid.x - box.hi.x});
-    const double dy = std::max({box.lo.y - mid.y, 0.0, mid.y - box.hi.y});
-    return dx * dx + dy * dy;
-  };
-  heap_.clear();
-  auto push_node = [&](std::uint32_t k) {
-    if (nodes_[k].live == 0) return;
-    heap_.push_back({box_distance_squared(nodes_[k].box), k});
-    std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-  };
-  push_node(0);
   std::uint32_t leaves = 0;
-  while (!heap_.empty()) {
-    const auto [distance_squared, k] = heap_.front();
-    if (best >= 0 && distance_squared > bound * bound) break;
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    heap_.pop_back();
-    const Node& node = nodes_[k];
-    if (node.is_leaf()) {
-      ++leaves;
-      for (std::uint32_t slot = node.begin; slot < node.live_end; ++slot) examine(leaf_points_[slot], leaf_coords_[slot]);
-      resolve_pending();
-    } else {
-      for (std::int32_t c : node.child) push_node(std::uint32_t(c));
-    }
-  }
+  const double unseen_distance2 = tree_.visit_leaves_nearest_first(mid, heap_, [&](std::int32_t leaf) {
+    ++leaves;
+    tree_.for_each_in_leaf(leaf, examine);
+    resolve_pending();
+    return best >= 0 ? bound * bound : kInfinity;
+  });
   if (record) {
     rec.leaves_searched = leaves;
-    rec.search_radius = heap_.empty() ? kInfinity : std::sqrt(heap_.front().first);
+    rec.search_radius = std::sqrt(unseen_distance2);
   }
 
   if (best < 0) {

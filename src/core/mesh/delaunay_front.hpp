@@ -17,8 +17,9 @@
 //   inside the circle through a, b, c); cocircular ties go to the smaller point index, a total
 //   order, so the choice does not depend on the search order. Any tied point gives an empty
 //   triangle, so ties never break validity.
-// - The points are kept in a quadtree (leaves of at most 16 points, so graded point sets cost the
-//   same per point as uniform ones). The search visits the leaves nearest to the edge's midpoint
+// - The points are kept in the point quadtree (geometry/point_quadtree.hpp: one root cell, the
+//   points' bounding box, leaves of at most 16 points, so graded point sets cost the same per
+//   point as uniform ones). The search visits the leaves nearest to the edge's midpoint
 //   first and stops once a leaf is farther than the left part of the best circle found so far
 //   (whose farthest point from the midpoint is at most |centre - midpoint| + radius). After each
 //   leaf the points that beat the best so far are tested for visibility best first, so usually
@@ -36,6 +37,7 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/point_quadtree.hpp"
 #include "geometry/vec.hpp"
 #include "mesh/delaunay.hpp"  // Circle
 
@@ -114,7 +116,7 @@ class DelaunayFront {
   std::size_t steps() const { return triangles_.size(); }
   std::size_t max_steps() const { return max_steps_; }
 
-  const std::vector<Vec2>& points() const { return points_; }
+  const std::vector<Vec2>& points() const { return tree_.points(); }
   std::size_t boundary_point_count() const { return boundary_count_; }
   const std::vector<std::uint32_t>& loop_offsets() const { return loop_offsets_; }
   // Counter-clockwise vertex triples into points(), in creation order.
@@ -129,19 +131,6 @@ class DelaunayFront {
     std::uint32_t a, b;
     bool alive;
   };
-  // Quadtree node: a quadrant of its parent's box. A leaf holds the points
-  // leaf_points_[begin, end) (coordinates alongside in leaf_coords_), the not yet enclosed ones
-  // first, up to live_end; `live` counts the not yet enclosed points of the whole subtree.
-  struct Node {
-    BBox box;
-    std::int32_t child[4] = {-1, -1, -1, -1};
-    std::int32_t parent = -1;
-    std::uint32_t begin = 0, end = 0, live_end = 0, live = 0;
-    std::int32_t edge_head = -1;  // leaf: linked list of the front edges registered here
-    bool is_leaf() const { return child[0] < 0; }
-  };
-
-  void build_tree();
   void process_next_edge(bool record);
   void add_edge(std::uint32_t a, std::uint32_t b);
   void kill_edge(std::uint32_t id);
@@ -149,25 +138,20 @@ class DelaunayFront {
   // Id of a front edge crossing segment p-q properly, -1 if none.
   std::int64_t crossing_front_edge(Vec2 p, Vec2 q);
   void retire_enclosed_point(std::uint32_t p);
-  // Appends to leaves_scratch_ the leaves whose box meets `box`.
+  // Sets leaves_scratch_ to the quadtree leaves whose box meets `box`.
   void collect_leaves(const BBox& box);
   static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; }
 
-  std::vector<Vec2> points_;
+  PointQuadtree tree_;  // all points (points()); those enclosed by triangles leave it
   std::size_t boundary_count_ = 0;
   std::vector<std::uint32_t> loop_offsets_;
 
-  std::vector<Node> nodes_;  // nodes_[0] is the root (the bounding box of the points)
-  std::vector<std::uint32_t> leaf_points_;
-  std::vector<Vec2> leaf_coords_;
-  std::vector<std::uint32_t> slot_of_;  // position of each point in leaf_points_
-  std::vector<std::uint32_t> leaf_of_;  // its leaf
-
-  // Front edges: every edge ever created (dead ones kept, ids stable); per leaf a linked list of
-  // the edges whose bounding box meets the leaf (entry_edge_/entry_next_; dead ones unlinked
-  // when met).
+  // Front edges: every edge ever created (dead ones kept, ids stable); per quadtree leaf a linked
+  // list of the edges whose bounding box meets the leaf (edge_head_ per node, entry_edge_ /
+  // entry_next_; dead ones unlinked when met).
   std::vector<Edge> edges_;
   std::unordered_map<std::uint64_t, std::uint32_t> live_by_key_;
+  std::vector<std::int32_t> edge_head_;
   std::vector<std::uint32_t> entry_edge_;
   std::vector<std::int32_t> entry_next_;
   std::vector<std::uint32_t> edge_stamp_;  // visibility-query dedupe
@@ -179,9 +163,8 @@ class DelaunayFront {
 
   // Scratch of the searches (contents irrelevant between calls).
   std::vector<std::uint32_t> pending_;
-  std::vector<std::pair<double, std::uint32_t>> heap_;
-  std::vector<std::uint32_t> leaves_scratch_;
-  std::vector<std::uint32_t> stack_;
+  std::vector<PointQuadtree::QueuedNode> heap_;
+  std::vector<std::int32_t> leaves_scratch_;
 
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::size_t expected_triangles_ = 0;
