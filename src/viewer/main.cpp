@@ -28,7 +28,7 @@ using hymesh::viewer::ViewerApp;
 
 constexpr const char* kUsage =
     "usage: hymesh-view [DOMAIN.json | --lesson LESSON.json] [--size WxH] [--script SCRIPT]\n"
-    "                   [--screenshot OUT.png]\n"
+    "                   [--screenshot OUT.png] [--check-layout]\n"
     "Steps through the mesh generation of a domain in a window. With --script, runs the script's\n"
     "commands (step N, back N, seek N, play FRAMES, speed S|max, stage NAME, layer NAME on|off,\n"
     "zoom F, pan DX DY, click X Y, key NAME, frames N, open PATH, reload, palette dark|light,\n"
@@ -37,13 +37,16 @@ constexpr const char* kUsage =
     "step (Shift x10, Ctrl x100), Space play/pause, Home reset, End run all, PageDown end of stage\n"
     "(in a lesson: PageDown/PageUp next/previous beat),\n"
     "F fit, R reload, P palette, +/- zoom, Esc unpin/dismiss. Mouse: wheel zoom, drag pan,\n"
-    "double-click fit, click pins a point.";
+    "double-click fit, click pins a point.\n"
+    "--check-layout (implies the script mode): prints 'hymesh-view: clipped: WINDOW: WHAT' for every\n"
+    "panel whose content does not fit, after each script command, and exits 3 if there was one.";
 
 struct Options {
   std::string file;
   std::optional<std::string> lesson;
   int width = 1400, height = 900;
   std::optional<std::string> script, screenshot;
+  bool check_layout = false;
 };
 
 struct UsageError {
@@ -70,6 +73,8 @@ Options parse_args(int argc, char** argv) {
         throw UsageError{"--size expects WxH with W >= 320, H >= 240, got '" + s + "'"};
       o.width = w;
       o.height = h;
+    } else if (a == "--check-layout") {
+      o.check_layout = true;
     } else if (a == "--lesson") {
       o.lesson = value();
     } else if (a == "--script") {
@@ -183,7 +188,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hymesh-view: %s\n", e.what());
     return 2;
   }
-  const bool scripted = opt.script.has_value() || opt.screenshot.has_value();
+  const bool scripted = opt.script.has_value() || opt.screenshot.has_value() || opt.check_layout;
 
   glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "hymesh-view: GLFW error %d: %s\n", code, what); });
   if (!glfwInit()) {
@@ -215,6 +220,18 @@ int main(int argc, char** argv) {
       else if (!opt.file.empty()) app.session().open(opt.file);
       if (scripted) {
         for (int i = 0; i < 2; ++i) app.frame(), glfwSwapBuffers(window), glfwPollEvents();  // settle the layout
+        // --check-layout: what does not fit after each command (its last frame, when the layout
+        // has settled), once per window and kind of problem.
+        std::vector<hymesh::viewer::LayoutProblem> clipped;
+        auto collect = [&] {
+          for (const hymesh::viewer::LayoutProblem& p : app.layout_problems()) {
+            const std::string kind = p.what.substr(0, p.what.find_first_of("0123456789"));
+            const bool seen = std::any_of(clipped.begin(), clipped.end(), [&](const hymesh::viewer::LayoutProblem& q) {
+              return q.window == p.window && q.what.substr(0, q.what.find_first_of("0123456789")) == kind;
+            });
+            if (!seen) clipped.push_back(p);
+          }
+        };
         for (const ScriptCommand& c : script) {
           const int frames = run_command(app, c);
           for (int f = 0; f < frames; ++f) {
@@ -222,6 +239,7 @@ int main(int argc, char** argv) {
             app.frame();
             glfwSwapBuffers(window);
           }
+          collect();
           if (c.op == ScriptOp::Play) app.session().set_playing(false);
           if ((c.op == ScriptOp::Export && app.session().status().rfind("export failed", 0) == 0) ||
               (c.op == ScriptOp::Set && app.session().status().rfind("set failed", 0) == 0))
@@ -230,7 +248,13 @@ int main(int argc, char** argv) {
         app.frame();  // the final frame is read back before it is swapped
         if (opt.screenshot) app.save_window_png(*opt.screenshot);
         glfwSwapBuffers(window);
+        collect();
         std::printf("hymesh-view: %s\n", app.session().summary().c_str());
+        if (opt.check_layout) {
+          for (const hymesh::viewer::LayoutProblem& p : clipped)
+            std::printf("hymesh-view: clipped: %s: %s\n", p.window.c_str(), p.what.c_str());
+          if (!clipped.empty()) status = 3;
+        }
       } else {
         while (!glfwWindowShouldClose(window)) {
           if (app.animating()) glfwPollEvents();

@@ -69,6 +69,12 @@ void ViewTarget::set_viewport(int width, int height) {
   if (width == camera_.width && height == camera_.height) return;
   camera_.width = width;
   camera_.height = height;
+  // A fitted view stays fitted when the window (or the layout) changes size: a camera moved by
+  // hand keeps its scale.
+  if (fitted_) {
+    if (fitted_box_) camera_ = Camera::fit(*fitted_box_, width, height, 0.0);
+    else need_fit_ = true;
+  }
   view_dirty_ = true;
 }
 
@@ -76,11 +82,13 @@ void ViewTarget::zoom(double factor) { zoom_about({0.5 * camera_.width, 0.5 * ca
 
 void ViewTarget::zoom_about(Vec2 pixel, double factor) {
   camera_.zoom_about(pixel, factor);
+  fitted_ = false;
   view_dirty_ = true;
 }
 
 void ViewTarget::pan(double dx, double dy) {
   camera_.pan_pixels({dx, dy});
+  fitted_ = false;
   view_dirty_ = true;
 }
 
@@ -88,6 +96,8 @@ void ViewTarget::fit() {
   if (stale()) rebuild_scene();
   camera_ = Camera::fit(scene_.bounds(), camera_.width, camera_.height, 0.05);
   need_fit_ = false;
+  fitted_ = true;
+  fitted_box_.reset();
   view_dirty_ = true;
 }
 
@@ -115,6 +125,8 @@ void ViewTarget::apply_beat(const LessonBeat& beat) {
   if (beat.view) {
     camera_ = Camera::fit(*beat.view, camera_.width, camera_.height, 0.0);
     need_fit_ = false;
+    fitted_ = true;
+    fitted_box_ = *beat.view;
   } else {
     need_fit_ = true;
   }

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -75,6 +76,8 @@ class ViewTarget {
   Palette palette_;
   Camera camera_;
   bool need_fit_ = true;
+  bool fitted_ = false;               // the camera is as fit() or a beat's view left it
+  std::optional<BBox> fitted_box_;    // the beat's view it was fitted to (else the scene)
   Scene scene_;  // the session's drawing of the current step
   Scene shown_;  // filtered by the layers, plus the highlights
   bool scene_dirty_ = true, view_dirty_ = true;

@@ -13,6 +13,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>  // the windows' content extents, for the layout check
 
 #include <algorithm>
 #include <cmath>
@@ -28,11 +29,7 @@ ViewerApp::ViewerApp(GLFWwindow* window, bool scripted, float ui_scale)
     std::snprintf(ui_.open_field, sizeof ui_.open_field, "%s", path.c_str());
     if (!session_.in_lesson()) view_->end_lesson();
     if (new_file) view_->request_fit();
-    if (ok) {
-      ui_.editing.clear();
-      const std::string title = "hymesh-view - " + std::filesystem::path(path).filename().string();
-      glfwSetWindowTitle(window_, title.c_str());
-    }
+    if (ok) ui_.editing.clear();
   };
   session_.on_beat = [this] { view_->apply_beat(session_.lesson()->beats[size_t(session_.beat())]); };
 }
@@ -156,13 +153,51 @@ void ViewerApp::layout() {
   ui_.win_h = float(std::max(wh, 1));
   fb_sx_ = float(fb_w_) / ui_.win_w;
   fb_sy_ = float(fb_h_) / ui_.win_h;
-  const float left = std::min(330.0f * ui_.scale, ui_.win_w * 0.3f);
-  ui_.right_w = std::min(340.0f * ui_.scale, ui_.win_w * 0.3f);
-  const float bottom = std::min(250.0f * ui_.scale, ui_.win_h * 0.45f);
+  // The side windows give up width first on a narrow window (a 1024-pixel projector), down to
+  // what their rows need.
+  const float left = std::min({330.0f * ui_.scale, std::max(250.0f * ui_.scale, ui_.win_w * 0.22f), ui_.win_w * 0.3f});
+  ui_.right_w = std::min({340.0f * ui_.scale, std::max(260.0f * ui_.scale, ui_.win_w * 0.24f), ui_.win_w * 0.3f});
+  // The bottom window is as tall as its timeline (one to three rows of stages, one or two of
+  // buttons) and four narration lines need, at least 250 at scale 1, at most half the window.
+  const float bottom = std::min(std::max(250.0f * ui_.scale, ui_.bottom_needed), ui_.win_h * 0.5f);
   ui_.view = {left, 0, std::max(1.0f, ui_.win_w - left - ui_.right_w), std::max(1.0f, ui_.win_h - bottom)};
   const int vw = std::max(1, fb_w_ - int(std::lround(left * fb_sx_)) - int(std::lround(ui_.right_w * fb_sx_)));
   const int vh = std::max(1, fb_h_ - int(std::lround(bottom * fb_sy_)));
   view_->set_viewport(vw, vh);
+}
+
+// ImGui names a child window "Parent/child_0123ABCD"; the hash is dropped.
+static std::string window_label(const char* name) {
+  std::string s = name;
+  for (size_t slash = s.find('/'); slash != std::string::npos; slash = s.find('/', slash + 1)) {
+    const size_t under = s.rfind('_');
+    if (under != std::string::npos && under > slash && s.size() - under == 9) s.erase(under);
+  }
+  return s;
+}
+
+void ViewerApp::check_layout() {
+  layout_problems_.clear();
+  const ImGuiContext& g = *GImGui;
+  for (const ImGuiWindow* w : g.Windows) {
+    if (!w->Active || w->Hidden) continue;
+    if (w->Flags & (ImGuiWindowFlags_Tooltip | ImGuiWindowFlags_Popup | ImGuiWindowFlags_AlwaysAutoResize)) continue;
+    const std::string name = window_label(w->Name);
+    char buf[160];
+    const float over_x = w->DC.CursorMaxPos.x - w->WorkRect.Max.x;
+    if (over_x > 1.0f) {
+      std::snprintf(buf, sizeof buf, "content %.0f px wide in %.0f px", double(w->DC.CursorMaxPos.x - w->WorkRect.Min.x),
+                    double(w->WorkRect.GetWidth()));
+      layout_problems_.push_back({name, buf});
+    }
+    const bool scrolls = (w->Flags & ImGuiWindowFlags_ChildWindow) || name == "hymesh-view" || name == "Inspector";
+    const float over_y = w->DC.CursorMaxPos.y - (w->InnerRect.Max.y - w->WindowPadding.y);
+    if (!scrolls && over_y > 1.0f) {
+      std::snprintf(buf, sizeof buf, "content %.0f px taller than the window", double(over_y));
+      layout_problems_.push_back({name, buf});
+    }
+  }
+  layout_problems_.insert(layout_problems_.end(), ui_.cut.begin(), ui_.cut.end());
 }
 
 void ViewerApp::frame() {
@@ -183,6 +218,7 @@ void ViewerApp::frame() {
     io.MouseDown[0] = script_mouse_down_;
   }
   ImGui::NewFrame();
+  ui_.cut.clear();
   handle_keys();
   session_.advance_play();
   draw_left_window(*this);
@@ -191,7 +227,12 @@ void ViewerApp::frame() {
   draw_error_panel(*this);
   handle_view_mouse();
   draw_hover_overlay(*this);
+  check_layout();
   ImGui::Render();
+  if (std::string title = session_.window_title(); title != window_title_) {
+    window_title_ = std::move(title);
+    glfwSetWindowTitle(window_, window_title_.c_str());
+  }
 
   view_->render();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

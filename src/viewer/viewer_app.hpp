@@ -27,6 +27,12 @@ struct Rect {
   float x = 0, y = 0, w = 0, h = 0;
 };
 
+// Where the layout check found content that does not fit (see ViewerApp::layout_problems).
+struct LayoutProblem {
+  std::string window;  // "Timeline", "Inspector", "hymesh-view" (the left window), a child "Timeline/narration"
+  std::string what;    // "content 905 px wide in 693 px", "content 40 px taller than the window", "stage bar: 'Sample boundary' cut"
+};
+
 // What the panels share besides the session and the view: the layout, the hover readout and the
 // text fields being edited.
 struct UiState {
@@ -39,9 +45,14 @@ struct UiState {
   std::string hover_item, hover_element;
   char open_field[1024] = {};
   char export_field[1024] = {};
-  std::uint64_t seek_field = 0;
+  std::uint64_t seek_field = 0;  // the current step, unless seek_editing
+  bool seek_editing = false;
+  float bottom_needed = 0;       // the bottom window's height for its timeline and 4 narration lines
   std::map<std::string, double> editing;  // numeric parameter fields being typed into
   std::array<std::vector<Rect>, MeshInspector::kHistogramCount> bar_rects;  // where the bars were drawn
+  // Text a panel had to cut this frame (drawn by hand with a clip rectangle, so ImGui cannot
+  // tell); the layout check reports it.
+  std::vector<LayoutProblem> cut;
 };
 
 class ViewerApp {
@@ -71,10 +82,18 @@ class ViewerApp {
   void clear_selection();  // unpin, clear the highlighted bar, dismiss the error (Esc)
   bool animating() const { return session_.playing() || dragging_; }
 
+  // What the last frame drew that does not fit, read from ImGui's windows after the panels: any
+  // window's content wider than the window (cut at the right edge), content taller than a window
+  // that does not scroll (the bottom window; the left and right windows and the lists scroll),
+  // and text the panels cut themselves (UiState::cut). Tooltips, popups and the floating
+  // auto-sized windows are left out. Empty when everything fits.
+  const std::vector<LayoutProblem>& layout_problems() const { return layout_problems_; }
+
  private:
   void layout();
   void handle_keys();
   void handle_view_mouse();
+  void check_layout();
 
   GLFWwindow* window_;
   bool scripted_;
@@ -85,6 +104,8 @@ class ViewerApp {
   float fb_sx_ = 1, fb_sy_ = 1;  // framebuffer pixels per window unit
   int fb_w_ = 0, fb_h_ = 0;
   bool dragging_ = false;
+  std::vector<LayoutProblem> layout_problems_;
+  std::string window_title_;
 
   struct MouseEvent { float x, y; bool down; };
   std::deque<MouseEvent> injected_;

@@ -426,3 +426,81 @@ TEST_CASE("every beat of every shipped lesson shows in the session the Scene its
   CHECK(lessons == 10);
   CHECK(beats_with_overrides > 0);
 }
+
+TEST_CASE("a stage's progress is its steps so far over its step count", "[session][timeline]") {
+  // The step counts, independently: a full run of the same domain.
+  const std::string file = kSrc + "/lessons/domains/naca0012-8-layers.json";
+  Pipeline full(std::make_shared<const Domain>(parse_domain(read_json_file(file), file, fs::path(file).parent_path().string())));
+  full.run_to_end();
+  const std::vector<StageInfo> totals = full.stages();
+  Session s;
+  s.open(file);
+  REQUIRE(s.loaded());
+  // 466 of the structured stage (once shown as 0 %) and 2645 of the front (once 95 %), then a
+  // few more in every stage that takes steps, forwards and backwards.
+  for (std::uint64_t n : {466ull, 2645ull, 3ull, 8000ull, 1000ull, 5000ull, 200ull, 7000ull}) {
+    s.seek(n);
+    const PipelinePosition at = s.position();
+    if (at.finished) continue;
+    const StageInfo& st = s.stages()[size_t(at.stage_index)];
+    const StageInfo& total = totals[size_t(at.stage_index)];
+    INFO("step " << n << ", " << st.name << ": " << st.steps << " of " << total.steps << " steps");
+    CHECK(st.first_step + st.steps == n);
+    CHECK(at.progress == Approx(double(st.steps) / double(total.steps)));
+    CHECK(s.stage_progress(at.stage_index) == Approx(at.progress));
+  }
+  s.seek(466);
+  const StageInfo& structured = s.stages()[1];
+  char pct[16];
+  std::snprintf(pct, sizeof pct, "%.0f%%", 100.0 * double(structured.steps) / double(totals[1].steps));
+  CHECK(s.status_line() == "Structured zones H(u,v): step 466   stage 2/6, " + std::string(pct));
+  // A parameter change gives another pipeline, whose stages are counted again.
+  REQUIRE(s.set_parameter("zones[0].layers", "5"));
+  const PipelinePosition at = s.position();
+  Pipeline five(std::make_shared<const Domain>(*s.pipeline()->state().domain));
+  five.run_to_end();
+  CHECK(at.progress == Approx(double(s.stages()[size_t(at.stage_index)].steps) / double(five.stages()[size_t(at.stage_index)].steps)));
+}
+
+TEST_CASE("the status line names the stage the view's title names", "[session][timeline]") {
+  Session s;
+  s.open(kSquare);
+  REQUIRE(s.loaded());
+  // Every step of the way, including the first step of each stage and the step before it, where
+  // the drawn stage and the current one differ.
+  std::vector<std::uint64_t> steps = {0, 1, 2};
+  {
+    Pipeline full(std::make_shared<const Domain>(*s.pipeline()->state().domain));
+    full.run_to_end();
+    for (const StageInfo& st : full.stages())
+      if (st.started) steps.insert(steps.end(), {st.first_step, st.first_step + 1, st.first_step + st.steps});
+  }
+  for (std::uint64_t n : steps) {
+    s.seek(n);
+    const std::string title = s.draw(false).title;
+    INFO("step " << n << ": title '" << title << "', status '" << s.status_line() << "'");
+    REQUIRE_FALSE(title.empty());
+    CHECK(s.status_line().rfind(title, 0) == 0);
+    CHECK(s.status_line().rfind(s.pipeline()->caption(), 0) == 0);
+    const PipelinePosition at = s.position();
+    if (!at.finished && s.pipeline()->drawn_stage_index() != at.stage_index)
+      CHECK(s.status_line().find("done, next: " + at.stage_title) != std::string::npos);
+  }
+  s.run_all();
+  CHECK(s.status_line() == s.pipeline()->caption());
+  CHECK(s.status_line().ends_with(", the final mesh"));
+}
+
+TEST_CASE("the window title names the file or the lesson, the beat and the step", "[session][timeline]") {
+  Session s;
+  CHECK(s.window_title() == "hymesh-view");
+  s.open(kSquare);
+  s.seek(12);
+  CHECK(s.window_title() == "hymesh-view - square-hole.json - step 12");
+  s.open_lesson(kSrc + "/lessons/06-advancing-front.json");
+  REQUIRE(s.in_lesson());
+  s.go_to_beat(1);
+  const Lesson& l = *s.lesson();
+  CHECK(s.window_title() == "hymesh-view - " + l.title + " - beat 2/" + std::to_string(l.beats.size()) + " " + l.beats[1].title +
+                                " - step " + std::to_string(s.step()));
+}

@@ -140,11 +140,15 @@ void Pipeline::seek(std::uint64_t n) {
 
 // A stage that has not taken a step yet has nothing of its own to show: the last stage that did
 // is drawn instead (the title then says which state this is).
-const Stage* Pipeline::drawn_stage() const {
+int Pipeline::drawn_stage_index() const {
   const int last = std::min(state_.stage, int(stages_.size()) - 1);
   for (int k = last; k >= 0; --k)
-    if (state_.stages[size_t(k)].steps > 0) return stages_[size_t(k)].get();
-  return stages_.empty() ? nullptr : stages_[size_t(std::max(last, 0))].get();
+    if (state_.stages[size_t(k)].steps > 0) return k;
+  return std::max(last, 0);
+}
+
+const Stage* Pipeline::drawn_stage() const {
+  return stages_.empty() ? nullptr : stages_[size_t(drawn_stage_index())].get();
 }
 
 std::string Pipeline::caption() const {

@@ -65,6 +65,9 @@ class Pipeline {
   // the stage that failed. The lesson pages' captions say this; the Scene's title is the same
   // without the two suffixes.
   std::string caption() const;
+  // The index of the stage whose work draw() and caption() show: the current stage once it has
+  // taken a step, else the last stage before it that did (the last stage at the end).
+  int drawn_stage_index() const;
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
   // Steps the last seek() (or back()) had to execute after restoring a checkpoint.

@@ -15,8 +15,11 @@ void draw_domain_panel(ViewerApp& app) {
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!ImGui::CollapsingHeader("Domain")) return;
   if (!s.domain_name().empty()) ImGui::TextWrapped("%s", s.domain_name().c_str());
-  ImGui::TextDisabled("%s", s.path().empty() ? "no file" : s.path().c_str());
-  ImGui::BeginChild("domains", ImVec2(0, 7.2f * ImGui::GetTextLineHeightWithSpacing()), true);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", s.path().empty() ? "no file" : s.path().c_str());
+  ImGui::PopStyleColor();
+  const float rows = ui.win_h < 900 * ui.scale ? 4.2f : 7.2f;  // the left window fits 768 pixels
+  ImGui::BeginChild("domains", ImVec2(0, rows * ImGui::GetTextLineHeightWithSpacing()), true);
   std::string chosen;
   for (const std::string& d : s.domain_list()) {
     const std::string name = std::filesystem::path(d).filename().string();
@@ -34,7 +37,7 @@ void draw_domain_panel(ViewerApp& app) {
   ImGui::SameLine();
   if (ImGui::Button("Open") || enter) s.open(ui.open_field);
   if (ImGui::Button("Reload (R)")) s.reload();
-  ImGui::SameLine();
+  same_line_if_fits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + text_width("reload on change"));
   ImGui::Checkbox("reload on change", &s.watch_file);
 }
 

@@ -24,9 +24,10 @@ void draw_export_panel(ViewerApp& app) {
     if (tooltip && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip);
   };
   button("PNG of the view", ".png", nullptr);
-  ImGui::SameLine();
+  same_line_if_fits(button_width("SVG"));
   button("SVG", ".svg", nullptr);
-  ImGui::SameLine();
+  // "mesh .msh .vtu" stays together.
+  same_line_if_fits(text_width("mesh") + button_width(".msh") + button_width(".vtu") + 2 * ImGui::GetStyle().ItemSpacing.x);
   ImGui::TextDisabled("mesh");
   ImGui::SameLine();
   button(".msh", ".msh", "the assembled mesh of this step, Gmsh MSH 4.1 (as hymesh mesh)");

@@ -29,7 +29,7 @@ void draw_lesson_panel(ViewerApp& app) {
   ImGui::BeginDisabled(beat == 0);
   if (ImGui::Button("< Previous (PgUp)")) s.previous_beat();
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  same_line_if_fits(button_width("Next (PgDn) >"));
   ImGui::BeginDisabled(beat + 1 >= int(lesson.beats.size()));
   if (ImGui::Button("Next (PgDn) >")) s.next_beat();
   ImGui::EndDisabled();

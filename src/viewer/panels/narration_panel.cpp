@@ -1,10 +1,11 @@
-// The Narration panel: the narration of the last steps, newest first; a click on a line goes back
-// to that step. No paper equation.
+// The Narration panel: the narration of the last steps, newest first, each wrapped at the panel's
+// right edge after its step number; a click on a line goes back to that step. No paper equation.
 #include "viewer/panels/panels.hpp"
 #include "viewer/viewer_app.hpp"
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -16,12 +17,19 @@ void draw_narration_panel(ViewerApp& app) {
   ImGui::BeginChild("narration", ImVec2(0, 0), true);
   if (s.narration().empty()) ImGui::TextDisabled("Narration of each step appears here (step with Right, play with Space).");
   std::optional<std::uint64_t> target;
+  const float head_w = ImGui::CalcTextSize("00000000  ").x;
+  const float wrap_w = std::max(4 * head_w, ImGui::GetContentRegionAvail().x - head_w);
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
   for (const NarrationLine& n : s.narration()) {
     char head[32];
-    std::snprintf(head, sizeof head, "%8llu  ", static_cast<unsigned long long>(n.step));
-    const std::string label = head + (n.text.empty() ? std::string("(no narration)") : n.text) + "##n" + std::to_string(n.step);
-    if (ImGui::Selectable(label.c_str(), n.step == step)) target = n.step;
-    if (ImGui::IsItemHovered() && n.text.size() > 80) ImGui::SetTooltip("%s", n.text.c_str());
+    std::snprintf(head, sizeof head, "%8llu", static_cast<unsigned long long>(n.step));
+    const char* body = n.text.empty() ? "(no narration)" : n.text.c_str();
+    const float h = ImGui::CalcTextSize(body, nullptr, false, wrap_w).y;
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    if (ImGui::Selectable(("##n" + std::to_string(n.step)).c_str(), n.step == step, 0, ImVec2(0, h))) target = n.step;
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddText(at, text, head);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(at.x + head_w, at.y), text, body, nullptr, wrap_w);
   }
   ImGui::EndChild();
   if (target) s.seek(*target);  // after the loop: seeking trims the ring

@@ -29,6 +29,12 @@ void draw_quality_panel(ViewerApp& app);
 void draw_element_panel(ViewerApp& app);
 void draw_events_panel(ViewerApp& app);
 void draw_parameters_panel(ViewerApp& app);
+// Flow layout for rows of buttons and labels that must not run past the window's right edge:
+// the next item goes on the current line when `width` more pixels fit there, else on a new one.
+void same_line_if_fits(float width);
+float button_width(const char* label);  // of ImGui::Button(label)
+float text_width(const char* text);
+
 // Floating over the view.
 void draw_error_panel(ViewerApp& app);
 void draw_hover_overlay(ViewerApp& app);

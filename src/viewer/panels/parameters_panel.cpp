@@ -7,6 +7,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 #include <cstdio>
 #include <optional>
 #include <utility>
@@ -20,8 +22,13 @@ void draw_parameters_panel(ViewerApp& app) {
   if (!ImGui::CollapsingHeader("Parameters")) return;
   std::optional<std::pair<std::string, std::string>> change;
   std::string group;
-  const float field_w = 0.5f * ImGui::GetContentRegionAvail().x;
-  for (const Parameter& p : s.parameters()) {
+  const std::vector<Parameter> params = s.parameters();
+  // Half the width for the fields, less when the longest label would not fit beside them.
+  float label_w = 0;
+  for (const Parameter& p : params) label_w = std::max(label_w, text_width(p.label.c_str()));
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const float field_w = std::max(0.35f * avail, std::min(0.5f * avail, avail - label_w - ImGui::GetStyle().ItemSpacing.x));
+  for (const Parameter& p : params) {
     if (p.group != group) {
       group = p.group;
       ImGui::TextDisabled("%s", group.c_str());
@@ -58,8 +65,10 @@ void draw_parameters_panel(ViewerApp& app) {
   if (!s.has_domain_parameters()) ImGui::TextDisabled("the domain has no density terms or zones");
   if (ImGui::Button("Reset to the file's values")) s.reset_parameters();
   if (s.changed_parameter_count() > 0) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%zu changed)", s.changed_parameter_count());
+    char changed[48];
+    std::snprintf(changed, sizeof changed, "(%zu changed)", s.changed_parameter_count());
+    same_line_if_fits(text_width(changed));
+    ImGui::TextDisabled("%s", changed);
   }
   if (change) s.set_parameter(change->first, change->second);
 }

@@ -23,7 +23,9 @@ void draw_histogram(ViewerApp& app, int which) {
     ImGui::TextDisabled(which == 0 ? "no triangles in the mesh yet" : "no quadrilaterals in the mesh yet");
     return;
   }
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("%zu elements, min %.3g, max %.3g", h.total, h.min, h.max);
+  ImGui::PopTextWrapPos();
   const int bins = int(h.counts.size());
   const float w = ImGui::GetContentRegionAvail().x, bar_h = 70.0f * app.ui().scale;
   const float bar_w = w / float(bins);
@@ -64,7 +66,9 @@ void draw_quality_panel(ViewerApp& app) {
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!ImGui::CollapsingHeader("Quality")) return;
   const HybridMesh& m = s.inspector().mesh();
+  ImGui::PushTextWrapPos(0);
   ImGui::TextDisabled("assembled mesh: %zu nodes, %zu quads, %zu triangles", m.nodes.size(), m.quads.size(), m.triangles.size());
+  ImGui::PopTextWrapPos();
   for (int k = 0; k < MeshInspector::kHistogramCount; ++k) draw_histogram(app, k);
   if (s.selected_histogram() >= 0) {
     ImGui::Text("%zu highlighted", s.selected_elements().size());

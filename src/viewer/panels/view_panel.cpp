@@ -5,6 +5,8 @@
 
 #include <imgui.h>
 
+#include <cstdio>
+
 namespace hymesh::viewer {
 
 void draw_view_panel(ViewerApp& app) {
@@ -19,9 +21,11 @@ void draw_view_panel(ViewerApp& app) {
   ImGui::SameLine();
   if (ImGui::RadioButton("light (P)", &pal, 1)) view.set_palette(false);
   if (ImGui::Button("Fit (F)")) view.fit();
-  ImGui::SameLine();
   const Camera& c = view.camera();
-  ImGui::Text("%d x %d px, %.4g px/unit", c.width, c.height, c.pixels_per_unit);
+  char size[96];
+  std::snprintf(size, sizeof size, "%d x %d px, %.4g px/unit", c.width, c.height, c.pixels_per_unit);
+  same_line_if_fits(text_width(size));
+  ImGui::TextUnformatted(size);
   if (ui.hover_world) ImGui::Text("cursor  (%.6g, %.6g)", ui.hover_world->x, ui.hover_world->y);
   else ImGui::TextDisabled("cursor  outside the view");
   if (const auto& pinned = app.session().pinned()) {

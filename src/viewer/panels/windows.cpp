@@ -15,13 +15,25 @@ constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_N
 
 }  // namespace
 
+void same_line_if_fits(float width) {
+  const float x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (x + width <= right + 0.5f) ImGui::SameLine();
+}
+
+float button_width(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+float text_width(const char* text) { return ImGui::CalcTextSize(text, nullptr, true).x; }
+
 void draw_left_window(ViewerApp& app) {
   const UiState& ui = app.ui();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImVec2(ui.view.x, ui.win_h));
   ImGui::Begin("hymesh-view", nullptr, kFixed);
   ImGui::TextColored(ImVec4(0.35f, 0.71f, 0.91f, 1), "hymesh-view");
-  ImGui::SameLine();
+  same_line_if_fits(text_width("hybrid meshes step by step"));
   ImGui::TextDisabled("hybrid meshes step by step");
   draw_domain_panel(app);
   draw_warnings_panel(app);
@@ -42,6 +54,9 @@ void draw_bottom_window(ViewerApp& app) {
   ImGui::Begin("Timeline", nullptr, kFixed);
   if (app.session().loaded()) {
     draw_timeline_panel(app);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    app.ui().bottom_needed = ImGui::GetCursorPosY() + 4 * ImGui::GetTextLineHeightWithSpacing() + 2 * style.WindowPadding.y +
+                             style.WindowPadding.y;
     draw_narration_panel(app);
   } else {
     ImGui::TextDisabled("No domain loaded: pick one on the left or type a path.");

@@ -444,9 +444,78 @@ PipelinePosition Session::position() const {
   if (const Stage* s = pipeline_->current_stage()) {
     p.stage_name = std::string(s->name());
     p.stage_title = std::string(s->title());
-    p.progress = pipeline_->current_progress();
+    p.progress = stage_progress(p.stage_index);
   }
   return p;
+}
+
+Session::StageCount::StageCount(std::shared_ptr<const Domain> domain, const PipelineOptions& options)
+    : thread_([this, domain = std::move(domain), options](std::stop_token stop) {
+        Pipeline p(domain, options);
+        while (!stop.stop_requested() && p.step()) {
+        }
+        if (stop.stop_requested()) return;
+        for (const StageInfo& st : p.stages()) totals_.push_back(st.finished ? st.steps : kUnknown);
+        done_.store(true, std::memory_order_release);
+        done_.notify_all();
+      }) {}
+
+const std::vector<std::uint64_t>* Session::StageCount::totals(bool wait) const {
+  if (!done_.load(std::memory_order_acquire)) {
+    if (!wait) return nullptr;
+    done_.wait(false, std::memory_order_acquire);
+  }
+  return &totals_;
+}
+
+const std::vector<std::uint64_t>* Session::stage_totals() const {
+  if (!pipeline_) return nullptr;
+  if (stage_count_serial_ != pipeline_serial_) {
+    stage_count_.reset();  // stops the count of the pipeline before
+    stage_count_ = std::make_unique<StageCount>(pipeline_->state().domain, pipeline_->state().options);
+    stage_count_serial_ = pipeline_serial_;
+  }
+  return stage_count_->totals(scripted_);
+}
+
+double Session::stage_progress(int index) const {
+  if (!pipeline_ || index < 0 || index >= int(pipeline_->stages().size())) return 0;
+  const StageInfo& st = pipeline_->stages()[size_t(index)];
+  if (st.finished) return 1;
+  if (!st.started) return 0;
+  if (const auto* totals = stage_totals(); totals && size_t(index) < totals->size()) {
+    const std::uint64_t total = (*totals)[size_t(index)];
+    if (total != StageCount::kUnknown && total > 0) return std::min(1.0, double(st.steps) / double(total));
+  }
+  return index == pipeline_->current_stage_index() ? pipeline_->current_progress() : 0;
+}
+
+std::string Session::status_line() const {
+  if (!pipeline_) return "no domain loaded";
+  std::string out = pipeline_->caption();
+  if (pipeline_->finished()) return out;
+  const int drawn = pipeline_->drawn_stage_index(), current = pipeline_->current_stage_index();
+  const std::size_t n = pipeline_->stages().size();
+  char buf[160];
+  if (drawn == current) {
+    std::snprintf(buf, sizeof buf, "   stage %d/%zu, %.0f%%", current + 1, n, 100.0 * stage_progress(current));
+  } else {
+    std::snprintf(buf, sizeof buf, "   stage %d/%zu done, next: %s", drawn + 1, n,
+                  pipeline_->stages()[size_t(current)].title.c_str());
+  }
+  return out + buf;
+}
+
+std::string Session::window_title() const {
+  std::string out = "hymesh-view";
+  if (lesson_) {
+    out += " - " + lesson_->title + " - beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size()) +
+           " " + lesson_->beats[size_t(beat_)].title;
+  } else if (!path_.empty()) {
+    out += " - " + std::filesystem::path(path_).filename().string();
+  }
+  if (pipeline_) out += " - step " + std::to_string(pipeline_->step_count());
+  return out;
 }
 
 std::vector<std::string> Session::step_events(std::size_t limit) const {

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace hymesh::viewer {
@@ -37,7 +39,7 @@ struct PipelinePosition {
   int stage_index = 0;            // the current stage, or where the pipeline stopped
   std::size_t stage_count = 0;
   std::string stage_name, stage_title;  // empty once finished
-  double progress = 0;            // of the current stage, 0..1
+  double progress = 0;            // of the current stage, 0..1 (stage_progress)
   bool finished = false, failed = false;
 };
 
@@ -123,6 +125,18 @@ class Session {
   std::uint64_t step() const { return pipeline_ ? pipeline_->step_count() : 0; }
   PipelinePosition position() const;
   const std::vector<StageInfo>& stages() const;
+  // How far stage `index` is, 0..1: its steps so far over its step count, once a run of the same
+  // pipeline in the background has counted them (scripted: waited for), else the stage's own
+  // estimate (Stage::progress); 1 when finished, 0 before it starts.
+  double stage_progress(int index) const;
+  // The timeline's line of where the pipeline stands, naming the stage whose work is drawn as
+  // the view's title does (Pipeline::caption): "Structured zones H(u,v): step 466   stage 2/6,
+  // 39%"; "...   stage 1/6 done, next: Structured zones H(u,v)" before the next stage's first
+  // step; the caption alone at the end or after a stage stopped.
+  std::string status_line() const;
+  // The window's title: the lesson, its beat and the step ("hymesh-view - 6. Advancing-front
+  // point generation - beat 1/5 The initial front - step 106"), or the file and the step.
+  std::string window_title() const;
   Scene draw(bool labels) const;  // empty without a domain
   const std::deque<NarrationLine>& narration() const { return narration_; }
   // The typed events of the last step, one line each (describe_event), the first `limit` of them;
@@ -179,6 +193,23 @@ class Session {
   void after_move(std::uint64_t from);
   template <class Pred> void step_while(Pred keep_going);
   void changed() { ++revision_; }
+  const std::vector<std::uint64_t>* stage_totals() const;
+
+  // Counts every stage's steps by running a copy of the pipeline to its end on its own thread
+  // (stopped and joined when dropped).
+  class StageCount {
+   public:
+    StageCount(std::shared_ptr<const Domain> domain, const PipelineOptions& options);
+    // The step count of each stage (kUnknown for one the run did not finish), or nullptr while
+    // the run goes on; wait: until it has ended.
+    const std::vector<std::uint64_t>* totals(bool wait) const;
+    static constexpr std::uint64_t kUnknown = ~0ull;
+
+   private:
+    std::vector<std::uint64_t> totals_;
+    std::atomic<bool> done_{false};
+    std::jthread thread_;  // last: stopped and joined before the rest goes
+  };
 
   bool scripted_;
   std::function<double()> clock_;
@@ -220,6 +251,9 @@ class Session {
   int selected_histogram_ = -1, selected_bin_ = -1;
   std::vector<ElementRef> selected_elements_;
   std::optional<Vec2> pinned_;
+
+  mutable std::unique_ptr<StageCount> stage_count_;  // of the pipeline of stage_count_serial_
+  mutable std::uint64_t stage_count_serial_ = ~0ull;
 };
 
 }  // namespace hymesh::viewer
