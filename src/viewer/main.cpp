@@ -33,11 +33,8 @@ constexpr const char* kUsage =
     "commands (step N, back N, seek N, play FRAMES, speed S|max, stage NAME, layer NAME on|off,\n"
     "zoom F, pan DX DY, click X Y, key NAME, frames N, open PATH, reload, palette dark|light,\n"
     "export OUT.png|.svg|.msh|.vtu, set NAME VALUE, reset-parameters, histogram min-angle|jacobian\n"
-    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev), saves the window to --screenshot and exits. Keys: Right/Left\n"
-    "step (Shift x10, Ctrl x100), Space play/pause, Home reset, End run all, PageDown end of stage\n"
-    "(in a lesson: PageDown/PageUp next/previous beat),\n"
-    "F fit, R reload, P palette, +/- zoom, Esc unpin/dismiss. Mouse: wheel zoom, drag pan,\n"
-    "double-click fit, click pins a point.\n"
+    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev), saves the window to --screenshot\n"
+    "and exits.\n"
     "--check-layout (implies the script mode): prints 'hymesh-view: clipped: WINDOW: WHAT' for every\n"
     "panel whose content does not fit, after each script command, and exits 3 if there was one.";
 
@@ -63,6 +60,8 @@ Options parse_args(int argc, char** argv) {
     };
     if (a == "--help" || a == "-h") {
       std::puts(kUsage);
+      std::puts("Keys and mouse (F1 or ? in the window):");
+      for (const auto& [keys, what] : hymesh::viewer::binding_help()) std::printf("  %-24s %s\n", keys.c_str(), what.c_str());
       std::exit(0);
     } else if (a == "--size") {
       const std::string s = value();
@@ -124,8 +123,12 @@ float setup_imgui(GLFWwindow* window) {
   style.Colors[ImGuiCol_Header] = ImVec4(0.2f, 0.3f, 0.42f, 0.8f);
   style.ScaleAllSizes(ui_scale);
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  if (std::filesystem::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale);
-  else io.FontGlobalScale = ui_scale;
+  if (std::filesystem::exists(font)) {
+    io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale);
+    io.Fonts->AddFontFromFileTTF(font, 30.0f * ui_scale);  // presentation mode's caption (Fonts[1])
+  } else {
+    io.FontGlobalScale = ui_scale;
+  }
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   return ui_scale;

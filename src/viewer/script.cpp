@@ -8,8 +8,6 @@
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 
-#include <GLFW/glfw3.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -18,15 +16,6 @@
 namespace hymesh::viewer {
 
 namespace {
-
-struct NamedKey { const char* name; int key; };
-const NamedKey kKeys[] = {
-    {"Right", GLFW_KEY_RIGHT}, {"Left", GLFW_KEY_LEFT}, {"Space", GLFW_KEY_SPACE},
-    {"Home", GLFW_KEY_HOME},   {"End", GLFW_KEY_END},   {"PageDown", GLFW_KEY_PAGE_DOWN},
-    {"PageUp", GLFW_KEY_PAGE_UP},
-    {"F", GLFW_KEY_F},         {"R", GLFW_KEY_R},       {"P", GLFW_KEY_P},
-    {"Plus", GLFW_KEY_EQUAL},  {"Minus", GLFW_KEY_MINUS}, {"Escape", GLFW_KEY_ESCAPE},
-};
 
 bool parse_number(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -41,25 +30,8 @@ bool parse_count(const std::string& s, double& out) {
 
 }  // namespace
 
-std::string key_name_list() {
-  std::string out;
-  for (const NamedKey& k : kKeys) out += (out.empty() ? "" : ", ") + std::string(k.name);
-  return out + " (with Shift+ or Ctrl+)";
-}
-
 KeyChord parse_key_chord(const std::string& name) {
-  KeyChord chord;
-  std::string rest = name;
-  for (;;) {
-    if (rest.rfind("Shift+", 0) == 0) chord.shift = true, rest = rest.substr(6);
-    else if (rest.rfind("Ctrl+", 0) == 0) chord.ctrl = true, rest = rest.substr(5);
-    else break;
-  }
-  for (const NamedKey& k : kKeys)
-    if (rest == k.name) {
-      chord.key = k.key;
-      return chord;
-    }
+  if (auto chord = find_key_chord(name)) return *chord;
   throw ScriptError("unknown key '" + name + "' (keys: " + key_name_list() + ")");
 }
 

@@ -8,7 +8,7 @@
 //   layer NAME on|off               toggle a layer group
 //   zoom FACTOR | pan DX DY         camera about the view centre / by pixels
 //   click X Y                       a left click at window coordinates (through ImGui)
-//   key NAME                        a key press, e.g. Right, Shift+Right, Ctrl+Left, Space, F
+//   key NAME                        a key press, e.g. Right, Shift+Right, Ctrl+Left, Space, F, F1, Tab
 //   frames N                        just render N frames
 //   open PATH | reload              open a domain file / reload the current one
 //   palette dark|light              on-screen palette
@@ -22,6 +22,8 @@
 //   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
 // No paper equation.
 #pragma once
+#include "viewer/session/bindings.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,15 +46,9 @@ struct ScriptCommand {
   bool on = true;              // layer on|off
 };
 
-// A key as the viewer handles it: a GLFW key code plus modifiers.
-struct KeyChord {
-  int key = 0;
-  bool shift = false, ctrl = false;
-};
-// "Right", "Shift+Right", "Ctrl+Left", "Space", "F", ...; throws ScriptError listing the names.
+// "Right", "Shift+Right", "Ctrl+Left", "Space", "F", "F1", ... (session/bindings.hpp); throws
+// ScriptError listing the names.
 KeyChord parse_key_chord(const std::string& name);
-// The key names parse_key_chord accepts, comma-separated.
-std::string key_name_list();
 
 // The most frames one `frames N` may play (N above it is an error naming the line; about
 // 4.6 hours at 60 frames a second).

@@ -45,28 +45,48 @@ void ViewerApp::clear_selection() {
 }
 
 void ViewerApp::press_key(const KeyChord& key) {
+  const KeyBinding* b = binding_of(key);
+  if (!b) return;
   const std::uint64_t n = key.ctrl ? 100 : key.shift ? 10 : 1;
-  switch (key.key) {
-    case GLFW_KEY_RIGHT: session_.step_forward(n); break;
-    case GLFW_KEY_LEFT: session_.step_back(n); break;
-    case GLFW_KEY_SPACE: session_.set_playing(!session_.playing()); break;
-    case GLFW_KEY_HOME: session_.seek(0); break;
-    case GLFW_KEY_END: session_.run_all(); break;
-    case GLFW_KEY_PAGE_DOWN:
+  switch (b->command) {
+    case KeyCommand::StepForward: session_.step_forward(n); break;
+    case KeyCommand::StepBack: session_.step_back(n); break;
+    case KeyCommand::PlayPause: session_.set_playing(!session_.playing()); break;
+    case KeyCommand::Reset: session_.seek(0); break;
+    case KeyCommand::RunAll: session_.run_all(); break;
+    case KeyCommand::NextBeatOrStageEnd:
       if (session_.in_lesson()) session_.next_beat();
       else session_.run_to_stage_end();
       break;
-    case GLFW_KEY_PAGE_UP:
+    case KeyCommand::PreviousBeat:
       if (session_.in_lesson()) session_.previous_beat();
       break;
-    case GLFW_KEY_F: view_->fit(); break;
-    case GLFW_KEY_R: session_.reload(); break;
-    case GLFW_KEY_P: view_->set_palette(!view_->dark()); break;
-    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: view_->zoom(1.25); break;
-    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: view_->zoom(0.8); break;
-    case GLFW_KEY_ESCAPE: clear_selection(); break;
-    default: break;
+    case KeyCommand::Fit: view_->fit(); break;
+    case KeyCommand::Reload: session_.reload(); break;
+    case KeyCommand::Palette: view_->set_palette(!view_->dark()); break;
+    case KeyCommand::ZoomIn: view_->zoom(1.25); break;
+    case KeyCommand::ZoomOut: view_->zoom(0.8); break;
+    case KeyCommand::Dismiss:
+      if (ui_.show_help) ui_.show_help = false;
+      else clear_selection();
+      break;
+    case KeyCommand::Help: ui_.show_help = !ui_.show_help; break;
+    case KeyCommand::Presentation: ui_.presentation = !ui_.presentation; break;
+    case KeyCommand::Fullscreen: toggle_fullscreen(); break;
   }
+}
+
+void ViewerApp::toggle_fullscreen() {
+  if (glfwGetWindowMonitor(window_)) {
+    glfwSetWindowMonitor(window_, nullptr, windowed_[0], windowed_[1], windowed_[2], windowed_[3], GLFW_DONT_CARE);
+    return;
+  }
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (!mode) return;
+  glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
+  glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
+  glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
 }
 
 void ViewerApp::inject_click(double x, double y) {
@@ -87,13 +107,12 @@ bool ViewerApp::click_histogram_bar(int which, int bin) {
 void ViewerApp::handle_keys() {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
-  static const int keys[] = {GLFW_KEY_RIGHT, GLFW_KEY_LEFT, GLFW_KEY_SPACE, GLFW_KEY_HOME, GLFW_KEY_END,
-                             GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_F, GLFW_KEY_R, GLFW_KEY_P, GLFW_KEY_EQUAL,
-                             GLFW_KEY_MINUS, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT, GLFW_KEY_ESCAPE};
-  for (int k : keys) {
-    const bool repeat = k == GLFW_KEY_RIGHT || k == GLFW_KEY_LEFT;
-    if (ImGui::IsKeyPressed(k, repeat)) press_key({k, io.KeyShift, io.KeyCtrl});
-  }
+  for (const KeyBinding& b : key_bindings())
+    for (int k : b.keys)
+      if (ImGui::IsKeyPressed(k, b.repeats) && (!b.shift_required || io.KeyShift)) {
+        press_key({k, io.KeyShift, io.KeyCtrl});
+        break;
+      }
 }
 
 void ViewerApp::handle_view_mouse() {
@@ -160,6 +179,11 @@ void ViewerApp::layout() {
   // The bottom window is as tall as its timeline (one to three rows of stages, one or two of
   // buttons) and four narration lines need, at least 250 at scale 1, at most half the window.
   const float bottom = std::min(std::max(250.0f * ui_.scale, ui_.bottom_needed), ui_.win_h * 0.5f);
+  if (ui_.presentation) {  // the view is the whole window
+    ui_.view = {0, 0, ui_.win_w, ui_.win_h};
+    view_->set_viewport(std::max(1, fb_w_), std::max(1, fb_h_));
+    return;
+  }
   ui_.view = {left, 0, std::max(1.0f, ui_.win_w - left - ui_.right_w), std::max(1.0f, ui_.win_h - bottom)};
   const int vw = std::max(1, fb_w_ - int(std::lround(left * fb_sx_)) - int(std::lround(ui_.right_w * fb_sx_)));
   const int vh = std::max(1, fb_h_ - int(std::lround(bottom * fb_sy_)));
@@ -190,7 +214,7 @@ void ViewerApp::check_layout() {
                     double(w->WorkRect.GetWidth()));
       layout_problems_.push_back({name, buf});
     }
-    const bool scrolls = (w->Flags & ImGuiWindowFlags_ChildWindow) || name == "hymesh-view" || name == "Inspector";
+    const bool scrolls = (w->Flags & ImGuiWindowFlags_ChildWindow) || name == "hymesh-view" || name == "Inspector";  // not Timeline, Help, Caption
     const float over_y = w->DC.CursorMaxPos.y - (w->InnerRect.Max.y - w->WindowPadding.y);
     if (!scrolls && over_y > 1.0f) {
       std::snprintf(buf, sizeof buf, "content %.0f px taller than the window", double(over_y));
@@ -221,12 +245,17 @@ void ViewerApp::frame() {
   ui_.cut.clear();
   handle_keys();
   session_.advance_play();
-  draw_left_window(*this);
-  draw_bottom_window(*this);
-  draw_right_window(*this);
+  if (ui_.presentation) {
+    draw_presentation_caption(*this);
+  } else {
+    draw_left_window(*this);
+    draw_bottom_window(*this);
+    draw_right_window(*this);
+  }
   draw_error_panel(*this);
   handle_view_mouse();
   draw_hover_overlay(*this);
+  if (ui_.show_help) draw_help_overlay(*this);
   check_layout();
   ImGui::Render();
   if (std::string title = session_.window_title(); title != window_title_) {

@@ -47,6 +47,8 @@ struct UiState {
   char export_field[1024] = {};
   std::uint64_t seek_field = 0;  // the current step, unless seek_editing
   bool seek_editing = false;
+  bool show_help = false;        // the key and mouse help over everything (F1, ?)
+  bool presentation = false;     // panels hidden, the view the whole window, a large caption (Tab)
   float bottom_needed = 0;       // the bottom window's height for its timeline and 4 narration lines
   std::map<std::string, double> editing;  // numeric parameter fields being typed into
   std::array<std::vector<Rect>, MeshInspector::kHistogramCount> bar_rects;  // where the bars were drawn
@@ -94,6 +96,7 @@ class ViewerApp {
   void handle_keys();
   void handle_view_mouse();
   void check_layout();
+  void toggle_fullscreen();
 
   GLFWwindow* window_;
   bool scripted_;
@@ -106,6 +109,7 @@ class ViewerApp {
   bool dragging_ = false;
   std::vector<LayoutProblem> layout_problems_;
   std::string window_title_;
+  int windowed_[4] = {0, 0, 1400, 900};  // position and size before full screen
 
   struct MouseEvent { float x, y; bool down; };
   std::deque<MouseEvent> injected_;

@@ -4,7 +4,9 @@
 # at 1024x768 (a common projector), 1280x720, 1920x1080 and 3840x2160, stepping through every
 # stage of NACA0012 with 8 layers, a parameter change, a bad value, and a lesson's beats, nothing
 # is clipped (exit 0, no "clipped:" line) and the screenshot has the window's size; a window too
-# small for the panels (640x480) is reported, one line per clipped panel, with exit 3.
+# small for the panels (640x480) is reported, one line per clipped panel, with exit 3. The help
+# overlay (F1) fits too, and presentation mode (Tab) gives the view the whole window (its PNG
+# export has the window's size) and comes back with the panels.
 # Usage: viewer_layout.sh HYMESH SOURCE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2
@@ -28,10 +30,16 @@ set zones[0].layers 5
 set zones[0].layers -3
 key Escape
 seek 300
+key F1
+frames 1
 S
 cat > "$out/lesson.txt" <<'S'
 next
 next
+key Tab
+frames 2
+export viewer_layout.out/presentation.png
+key Tab
 next
 next
 S
@@ -43,6 +51,9 @@ for size in 1024x768 1280x720 1920x1080 3840x2160; do
   log=$(run --lesson "$src/lessons/06-advancing-front.json" --size "$size" --script "$out/lesson.txt" --check-layout \
         --screenshot "$out/lesson-$size.png" 2>&1); rc=$?
   [[ $rc -eq 0 && "$log" != *"clipped:"* && "$log" == *"beat 5/5"* ]] || fail "$size, lesson: exit $rc: $log"
+  [[ "$(size_of "$out/presentation.png")" == "$size" ]] || fail "$size: presentation mode's view is $(size_of "$out/presentation.png")"
+  [[ "$(size_of "$out/lesson-$size.png")" == "$size" ]] || fail "$size: the lesson screenshot is $(size_of "$out/lesson-$size.png")"
+  rm -f "$out/presentation.png"
 done
 
 # The check sees clipping: 640x480 is too narrow for the side windows' rows.

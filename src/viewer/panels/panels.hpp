@@ -2,7 +2,8 @@
 // that reads the session and the view of the ViewerApp and commands them. The three fixed
 // windows (windows.cpp) hold them: left Domain, Warnings, Layers, View and Export; bottom the
 // Timeline and the Narration; right Lesson, Quality, Element and Parameters. The Error panel and
-// the hover readout float over the view. Presentation only; no paper equation.
+// the hover readout float over the view, the help over everything; presentation mode shows only
+// the view and its caption. Presentation only; no paper equation.
 #pragma once
 
 namespace hymesh::viewer {
@@ -38,5 +39,10 @@ float text_width(const char* text);
 // Floating over the view.
 void draw_error_panel(ViewerApp& app);
 void draw_hover_overlay(ViewerApp& app);
+// Over everything: every key and mouse binding (session/bindings.hpp), F1 or ?.
+void draw_help_overlay(ViewerApp& app);
+// Presentation mode (Tab): the current step's caption in large type and its narration (or the
+// lesson beat's title), wrapped at the view's width, along the bottom of the view.
+void draw_presentation_caption(ViewerApp& app);
 
 }  // namespace hymesh::viewer
