@@ -73,6 +73,9 @@ class Pipeline {
   // captions say this; the Scene's title is the same without the two suffixes.
   std::string caption(const DrawOptions& options) const;
   std::string caption() const { return caption(DrawOptions{}); }
+  // The index of the stage whose work draw() and caption() show without stage_start: the current
+  // stage once it has taken a step, else the last stage before it that did (the last at the end).
+  int drawn_stage_index() const;
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
   // Steps the last seek() (or back()) had to execute after restoring a checkpoint.
