@@ -64,6 +64,7 @@ std::pair<double, Vec2> nearest(const Curve& p, double p0, double p1, const Curv
 }  // namespace
 
 std::optional<LoopTouch> find_touching_loops(const std::vector<Loop>& loops, double tolerance) {
+  if (loops.size() < 2) return std::nullopt;  // touching is between two loops (a comb's teeth would crowd the grid)
   std::vector<Piece> pieces;
   BBox all;
   for (size_t l = 0; l < loops.size(); ++l)
