@@ -13,6 +13,7 @@
 // tested by tests/cli/hostile_outputs.sh). The resources are capped below the program's own limits
 // (cli/options.hpp ResourceCeilings: 2000 elements, 160-pixel images, 12 frames) so a run stays
 // small; the checks that enforce them are the program's own.
+#include "fixture_domain.hpp"
 #include "cli/command_line.hpp"
 #include "cli/options.hpp"
 #include <cstdint>
@@ -29,20 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kDomain = R"({
-  "name": "fuzz square with a ringed hole",
-  "loops": [
-    { "name": "outer", "kind": "outer", "curves": [
-        { "type": "segment", "from": [-2, -2], "to": [2, -2] },
-        { "type": "segment", "from": [2, -2], "to": [2, 2] },
-        { "type": "segment", "from": [2, 2], "to": [-2, 2] },
-        { "type": "segment", "from": [-2, 2], "to": [-2, -2] } ] },
-    { "name": "hole", "kind": "hole", "curves": [
-        { "type": "circle", "center": [0, 0], "radius": 0.5, "ccw": false } ] }
-  ],
-  "density": { "type": "distance", "h0": 0.1, "growth": 0.3, "hmax": 0.6, "loops": ["hole"] },
-  "zones": [ { "type": "ring", "inner": "hole", "offset": 0.2, "layers": 2 } ]
-})";
+const char* const kDomain = hymesh::fuzz::kFixtureDomain;
 
 const char* const kLesson = R"({
   "title": "fuzz lesson",

@@ -6,6 +6,7 @@
 // against the finished pipeline, its Scene drawn, and its title and text turned into HTML that
 // must be well-formed (xml_check.hpp) whatever the text holds. Any other exception, a crash, a
 // leak, a hang or undefined behaviour is a finding.
+#include "fixture_domain.hpp"
 #include "xml_check.hpp"
 #include "io/input_error.hpp"
 #include "io/lesson.hpp"
@@ -21,21 +22,6 @@
 
 namespace {
 
-const char* const kDomain = R"({
-  "name": "fuzz lesson domain",
-  "loops": [
-    { "name": "outer", "kind": "outer", "curves": [
-        { "type": "segment", "from": [-2, -2], "to": [2, -2] },
-        { "type": "segment", "from": [2, -2], "to": [2, 2] },
-        { "type": "segment", "from": [2, 2], "to": [-2, 2] },
-        { "type": "segment", "from": [-2, 2], "to": [-2, -2] } ] },
-    { "name": "hole", "kind": "hole", "curves": [
-        { "type": "circle", "center": [0, 0], "radius": 0.5, "ccw": false } ] }
-  ],
-  "density": { "type": "distance", "h0": 0.1, "growth": 0.3, "hmax": 0.6, "loops": ["hole"] },
-  "zones": [ { "type": "ring", "inner": "hole", "offset": 0.2, "layers": 2 } ]
-})";
-
 bool one_line(const std::exception& e) { return std::string(e.what()).find('\n') == std::string::npos; }
 
 }  // namespace
@@ -43,7 +29,7 @@ bool one_line(const std::exception& e) { return std::string(e.what()).find('\n')
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   char dir[] = "/tmp/hymesh-fuzz-lesson-XXXXXX";
   if (!::mkdtemp(dir) || ::chdir(dir) != 0) std::abort();
-  std::ofstream("d.json", std::ios::binary) << kDomain;
+  std::ofstream("d.json", std::ios::binary) << hymesh::fuzz::kFixtureDomain;
   return 0;
 }
 
