@@ -253,3 +253,43 @@ TEST_CASE("a UTF-8 byte order mark before a Selig file without a name line is no
   CHECK(bom.points.front().x == plain.points.front().x);
   CHECK(bom.name == "bom");
 }
+
+// UIUC files in the Lednicer layout often come without the counts line; read as one Selig run they
+// "cross themselves" (the old message). Both with and without the blank line between the surfaces.
+TEST_CASE("Lednicer files without the counts line read as the same loop as with it", "[airfoil]") {
+  const std::string upper = "0.0 0.0\n0.3 0.07\n0.7 0.05\n1.0 0.0\n";
+  const std::string lower = "0.0 0.0\n0.3 -0.04\n0.7 -0.02\n1.0 0.0\n";
+  AirfoilPoints counted = parse_airfoil("SMALL\n4. 4.\n\n" + upper + "\n" + lower, "c.dat");
+  AirfoilPoints blank_between = parse_airfoil("SMALL\n\n" + upper + "\n" + lower, "b.dat");
+  AirfoilPoints run_on = parse_airfoil(upper + lower, "r.dat");
+  AirfoilPoints crlf_tabs = parse_airfoil("SMALL\r\n0.0\t0.0\r\n0.3\t0.07\r\n0.7\t0.05\r\n1.0\t0.0\r\n\r\n"
+                                          "0.0\t0.0\r\n0.3\t-0.04\r\n0.7\t-0.02\r\n1.0\t0.0\r\n", "t.dat");
+  AirfoilPoints selig = parse_airfoil(kSeligSmall, "s.dat");
+  CHECK(counted.points == selig.points);
+  CHECK(blank_between.points == selig.points);
+  CHECK(run_on.points == selig.points);
+  CHECK(crlf_tabs.points == selig.points);
+  CHECK_FALSE(run_on.blunt_trailing_edge);
+  // A lower surface without its own leading edge point: its first point follows the shared one.
+  AirfoilPoints no_duplicate = parse_airfoil(upper + "0.02 -0.01\n0.3 -0.04\n0.7 -0.02\n1.0 0.0\n", "n.dat");
+  CHECK(no_duplicate.points.size() == selig.points.size() + 1);
+  CHECK(no_duplicate.points[4] == Vec2{0.02, -0.01});
+}
+
+TEST_CASE("a blunt Lednicer file without counts keeps both trailing edge points", "[airfoil]") {
+  AirfoilPoints file = read_airfoil_file(data_path("naca0012_blunt_lednicer_nocounts.dat"));
+  AirfoilPoints formula = naca4("0012", 26, false, true);
+  CHECK(file.blunt_trailing_edge);
+  REQUIRE(file.points.size() == formula.points.size());
+  for (std::size_t i = 0; i < file.points.size(); ++i) {
+    CHECK(file.points[i].x == Approx(formula.points[i].x).margin(1e-6));
+    CHECK(file.points[i].y == Approx(formula.points[i].y).margin(1e-6));
+  }
+  CHECK(polygon_signed_area(file.points) > 0.0);
+}
+
+TEST_CASE("a surface that really crosses is still refused, not taken for Lednicer", "[airfoil]") {
+  // Starts at the leading edge but jumps back twice: no layout makes it a simple loop.
+  CHECK(error_of_text("0 0\n0.5 0.05\n1 0\n0 0\n0.5 -0.05\n1 0\n0 0\n0.5 0.1\n1 0.01\n")
+            .find("mem.dat:") == 0);
+}

@@ -212,6 +212,47 @@ AirfoilPoints finish_loop(std::vector<NumberedPoint> raw, std::string name,
 
 bool is_whole_count(double v) { return v >= 2.0 && v <= 1e7 && std::floor(v) == v; }
 
+// A Lednicer file without its counts line (many UIUC files and most hand-made ones): the upper
+// surface LE -> TE, then the lower surface LE -> TE, usually after a blank line. Read as one
+// Selig run it "crosses itself", so it is recognised by its shape: the first point is the
+// leading edge (the least x, within 1 % of the chord) and exactly once the run jumps from the
+// trailing edge straight back to the leading edge (both ends within 5 % of the chord, so a lower
+// surface whose own leading edge point is left out still counts). A Selig run starts
+// at the trailing edge and never jumps, so it is never taken for one. Returns the index of the
+// first lower-surface point, or 0 when the run is not of this layout.
+std::size_t lednicer_restart(const std::vector<NumberedPoint>& run) {
+  if (run.size() < 5) return 0;
+  double x_min = run[0].p.x, x_max = run[0].p.x;
+  for (const NumberedPoint& q : run) x_min = std::min(x_min, q.p.x), x_max = std::max(x_max, q.p.x);
+  const double chord = x_max - x_min;
+  if (!(chord > 0.0) || run[0].p.x - x_min > 0.01 * chord) return 0;
+  std::size_t restart = 0;
+  for (std::size_t k = 1; k < run.size(); ++k) {
+    const bool from_trailing_edge = run[k - 1].p.x >= x_max - 0.05 * chord;
+    const bool to_leading_edge = run[k].p.x <= x_min + 0.05 * chord;
+    if (from_trailing_edge && to_leading_edge) {
+      if (restart != 0) return 0;  // two jumps: not two surfaces
+      restart = k;
+    }
+  }
+  return restart >= 2 && run.size() - restart >= 2 ? restart : 0;
+}
+
+// Upper LE -> TE then lower LE -> TE, in Selig order: the upper surface reversed, then the lower
+// one without its leading edge point when it repeats the upper one's.
+std::vector<NumberedPoint> surfaces_to_selig(const std::vector<NumberedPoint>& surfaces,
+                                             std::size_t lower_start) {
+  std::vector<NumberedPoint> points;
+  points.reserve(surfaces.size());
+  for (std::size_t k = lower_start; k-- > 0;) points.push_back(surfaces[k]);
+  BBox box;
+  for (const NumberedPoint& q : surfaces) box.add(q.p);
+  std::size_t first_lower = lower_start;
+  if (dist(surfaces[lower_start].p, surfaces[0].p) <= 1e-9 * box.diagonal()) ++first_lower;
+  for (std::size_t k = first_lower; k < surfaces.size(); ++k) points.push_back(surfaces[k]);
+  return points;
+}
+
 }  // namespace
 
 AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_te,
@@ -317,16 +358,12 @@ AirfoilPoints parse_airfoil(std::string_view text, const std::string& source_nam
            "Lednicer counts line announces " + std::to_string(upper_count) + " upper + " +
                std::to_string(lower_count) + " lower points, but " +
                std::to_string(surface.size()) + " follow");
-    for (std::size_t k = upper_count; k-- > 0;) points.push_back(surface[k]);
-    std::size_t lower_start = upper_count;
-    BBox box;
-    for (const NumberedPoint& q : surface) box.add(q.p);
-    if (dist(surface[upper_count].p, surface[0].p) <= 1e-9 * box.diagonal()) ++lower_start;
-    for (std::size_t k = lower_start; k < surface.size(); ++k) points.push_back(surface[k]);
+    points = surfaces_to_selig(surface, upper_count);
   } else {
     points.push_back({first, lines[next].number});
     for (std::size_t k = next + 1; k < lines.size(); ++k)
       points.push_back({parse_point_line(lines[k], source_name, true), lines[k].number});
+    if (const std::size_t lower_start = lednicer_restart(points)) points = surfaces_to_selig(points, lower_start);
   }
   return finish_loop(std::move(points), std::move(name), source_name, total_lines);
 }

@@ -55,6 +55,9 @@ void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 
 //    surface points LE -> TE and the NL lower surface points LE -> TE (blank lines between the
 //    groups). Converted to Selig order; the lower surface's leading edge point is dropped when it
 //    repeats the upper one.
+//  * Lednicer without the counts line: the upper surface LE -> TE, then the lower LE -> TE (a
+//    blank line between them or not). Recognised by its shape: the run starts at the leading edge
+//    (least x) and jumps exactly once from the trailing edge back to the leading edge.
 // The first non-blank line is a name line when its first token is not a number (one starting with
 // a digit, sign or point, so "NACA 0012" and "NAN AIRFOIL" are names). Without one the
 // name is the file's stem ("e211" for ".../e211.dat"). Blank lines are ignored; numbers may be
