@@ -494,6 +494,10 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
     if (ec == std::errc::result_out_of_range && end == value.data() + value.size())
       throw InputError(file_name + ": " + path + ": " + value + " is out of the range of a double (from --set)");
     parsed = json(value);
+  } else if (node->is_string() && (parsed.is_number() || parsed.is_boolean())) {
+    // The file holds a string here, so the text is meant as one: naca=2412 is the section "2412"
+    // (a NACA designation, a name), not the number 2412 the schema would then refuse.
+    parsed = json(value);
   }
   *node = std::move(parsed);
 }
