@@ -192,3 +192,12 @@ TEST_CASE("two rings round one hole and an offset that reaches another loop are 
   doc["zones"] = json::parse(R"([{"type": "ring", "inner": "hole", "offset": 1e6, "layers": 3}])");
   CHECK(error_of(doc).find("zones[0].offset: the offset 1e+06 reaches loop 'square' (loops[0])") != std::string::npos);
 }
+
+TEST_CASE("outer_start on an offset ring is refused instead of ignored", "[domain][zones]") {
+  json doc = square_domain(4);
+  doc["loops"].push_back(json::parse(R"({"name": "hole", "kind": "hole", "curves": [{"type": "circle", "center": [2, 2], "radius": 0.5}]})"));
+  doc["zones"] = json::parse(R"([{"type": "ring", "inner": "hole", "offset": 0.5, "layers": 3, "outer_start": 5000}])");
+  CHECK(error_of(doc).find("zones[0].outer_start: applies to a ring with an 'outer' loop only") != std::string::npos);
+  doc["zones"][0].erase("outer_start");
+  CHECK(error_of(doc).empty());
+}

@@ -302,6 +302,10 @@ class Reader {
     if (s.outer_reading != "interpolate" && s.outer_reading != "control-points")
       fail(path + ".outer_reading", "expected interpolate or control-points");
     s.outer_start = integer_or(z, path, "outer_start", -1, 1 << 30, -1);
+    // An offset ring's outer row is made from the inner loop's own points, one for one, so its
+    // u = 0 column is fixed; an outer_start there would be silently ignored.
+    if (z.contains("offset") && z.contains("outer_start"))
+      fail(path + ".outer_start", "applies to a ring with an 'outer' loop only; an offset ring's columns start at the inner loop's first point");
     return s;
   }
 

@@ -155,7 +155,8 @@ void StructuredZonesStage::check_zone(PipelineState& state) const {
     if (ring.folded.size() > 5) cells += ", ...";
     return fail("the structured zone folds: " + std::to_string(ring.folded.size()) + " cell" +
                 (ring.folded.size() == 1 ? "" : "s") + " (i, j) with a non-positive corner Jacobian: " + cells +
-                " (render it to see why: fewer layers, a nearer outer loop, or outer_start)");
+                (z.outer_loop >= 0 ? " (render it to see why: fewer layers, a nearer outer loop, or outer_start)"
+                                   : " (render it to see why: fewer layers or a smaller offset)"));
   }
   // The outer row must not cross another loop or another ring's outer row.
   std::vector<Vec2> outer_row(ring.grid.nodes.end() - ring.grid.ni, ring.grid.nodes.end());
