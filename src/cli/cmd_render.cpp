@@ -3,6 +3,7 @@
 #include "cli/report.hpp"
 #include "headless/headless.hpp"
 #include "io/atomic_file.hpp"
+#include "io/input_error.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
@@ -109,8 +110,6 @@ CommandRun setup_render(CLI::App& cmd) {
     if (at) seek_position(p, *at, args->at.empty() ? (args->stage.empty() ? "--step" : "--stage") : "--at");
     else p.run_to_end();
     print_warnings(p);
-    if (failure_is_input_fault(p))
-      print_warning("the pipeline stopped: " + p.state().error + " (drawn as it stopped)");
     if (histogram) {
       const HistogramFigure f = pipeline_histogram(p, *histogram, size.width, size.height);
       headless::render_scene_to_file(f.scene, out, size.width, size.height, palette, f.view);
@@ -121,9 +120,14 @@ CommandRun setup_render(CLI::App& cmd) {
       draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
       headless::render_scene_to_file(p.draw(draw_options), out, size.width, size.height, palette, view);
     }
+    throw_if_failed_internally(p);
+    // A pipeline stopped by its input (a fold, say) is drawn as it stopped: the figure is how the
+    // user sees why. It is written, but the run is still an error: one line, exit status 2.
+    if (failure_is_input_fault(p))
+      throw InputError(p.state().error + " (the figure " + out + " shows it at step " +
+                       std::to_string(p.step_count()) + ", where the pipeline stopped)");
     std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),
                 current_stage_title(p).c_str());
-    throw_if_failed_internally(p);
     return 0;
   };
 }

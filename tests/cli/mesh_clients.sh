@@ -66,4 +66,14 @@ set -e
 grep -q "folds" "$tmp/err" || { echo "FAIL message"; cat "$tmp/err"; exit 1; }
 [[ ! -e "$tmp/fold.msh" ]] || { echo "FAIL partial output left"; exit 1; }
 ls "$tmp" | grep -q tmp && { echo "FAIL temporary file left"; exit 1; }
+# Rendering it writes the figure (that is how the fold is seen) but is still an error: one line on
+# stderr naming the figure, exit 2, and nothing on stdout claiming the pipeline finished.
+set +e
+"$hymesh" render "$src/lessons/domains/naca0012-structured.json" --set zones[0].outer_start=21 -o "$tmp/fold.png" >"$tmp/out" 2>"$tmp/err"; rc=$?
+set -e
+[[ $rc -eq 2 ]] || { echo "FAIL render of a folding ring rc=$rc"; cat "$tmp/out" "$tmp/err"; exit 1; }
+[[ -s "$tmp/fold.png" ]] || { echo "FAIL render of a folding ring wrote no figure"; exit 1; }
+[[ $(wc -l < "$tmp/err") -eq 1 ]] && grep -q "folds.*the figure $tmp/fold.png shows it" "$tmp/err" ||
+  { echo "FAIL render message"; cat "$tmp/err"; exit 1; }
+grep -q "pipeline finished" "$tmp/out" && { echo "FAIL render said the pipeline finished"; exit 1; }
 echo "mesh clients ok"

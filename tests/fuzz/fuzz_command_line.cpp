@@ -6,7 +6,8 @@
 //    1, 3 (internal error) or 5 (out of memory), and no crash, leak, hang or undefined behaviour;
 //  - a failure is reported in exactly one line that is not a warning (every line of the messages
 //    starts with "hymesh");
-//  - a failed run leaves no file behind, and no run leaves a temporary (".NAME.tmp-...").
+//  - a failed run leaves no file behind (but render's figure of a pipeline its input stopped,
+//    which the error names), and no run leaves a temporary (".NAME.tmp-...").
 // What the harness keeps out, and why: arguments with '/' (an output outside the working folder:
 // the fuzzer runs as whoever starts it), the `figures` command (it renders the fixed paper figures
 // at their own sizes; no argument reaches anything else) and `.mp4` outputs (they run ffmpeg,
@@ -149,7 +150,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Outputs: none after a failure, never a temporary; then the folder is emptied for the next run.
   for (const std::string& name : entries()) {
     if (is_fixture(name)) continue;
-    if (status != 0 || name.find(".tmp-") != std::string::npos) {
+    // The one output a failure keeps: render's figure of a pipeline its input stopped, named in
+    // the error ("... (the figure NAME shows it at step N, where the pipeline stopped)").
+    const bool stopped_figure = status == 2 && said.find(name + " shows it at step ") != std::string::npos;
+    if ((status != 0 && !stopped_figure) || name.find(".tmp-") != std::string::npos) {
       std::fprintf(stderr, "exit %d left '%s' behind: %s\n", status, name.c_str(), said.c_str());
       std::abort();
     }
