@@ -3,18 +3,35 @@
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/structured_zones.hpp"
+#include <algorithm>
 #include <cstdio>
 
 namespace hymesh {
 
 CommandRun setup_check(CLI::App& cmd) {
   cmd.footer("Validates the domain (closed loops, no crossings, one outer loop, holes inside it, orientation, "
-                  "density positive) and prints a summary. Exit 0 when valid, 2 otherwise.");
+                  "density positive), builds and checks its structured zones as `mesh` would (a ring that folds or "
+                  "crosses a loop is an error here too), and prints a summary. Exit 0 when valid, 2 otherwise.");
   auto args = std::make_shared<DomainArgs>();
   add_domain_args(cmd, *args, "DOMAIN.json", false);
   return [args] {
     auto d = load_domain(*args);
     print_warnings(*d);
+    // The rings are cheap next to the triangles (boundary sampling and k layers of quads), and
+    // reading the file cannot tell whether H(u,v) folds: build them, so that `check` refuses what
+    // `mesh` would refuse.
+    std::string zones_checked;
+    if (!d->zones.empty()) {
+      Pipeline p(d, pipeline_options(PipelineArgs{}, false));
+      p.run_to_stage_end("structured");
+      throw_if_failed(p);
+      double worst = 1.0;
+      for (const RingZone& r : p.state().get<StructuredState>().rings) worst = std::min(worst, r.quality.scaled_jacobian.min);
+      char text[96];
+      std::snprintf(text, sizeof text, ", built and checked as mesh would: no fold, scaled Jacobian >= %.3g", worst);
+      zones_checked = text;
+    }
     std::printf("%s: domain '%s' is valid\n", args->file.c_str(), d->name.c_str());
     for (const Loop& l : d->loops) {
       double a = loop_signed_area(l, 64);
@@ -27,7 +44,7 @@ CommandRun setup_check(CLI::App& cmd) {
                 b.lo.y, b.hi.y);
     std::printf("  density: %zu term%s, h >= %.6g\n", d->density.terms.size(), d->density.terms.size() == 1 ? "" : "s",
                 d->density.lower_bound());
-    std::printf("  structured zones: %zu\n", d->zones.size());
+    std::printf("  structured zones: %zu%s\n", d->zones.size(), zones_checked.c_str());
     return 0;
   };
 }

@@ -4,7 +4,8 @@
 #  - expected.txt: `hymesh check FILE`; the message starts with the file's name.
 #  - expected-mesh.txt: `hymesh mesh FILE -o OUT.msh` (errors only meshing finds: the structured
 #    stage, the element budget; and airfoil files, whose messages name the .dat file); OUT.msh
-#    must not be left behind, and `hymesh check FILE` must accept the file or say the same.
+#    must not be left behind, and `hymesh check FILE` must accept the file or say the same (and
+#    must say the same when the structured stage refused it: check builds the rings).
 # Warning lines ("hymesh: warning: ...") may come before the error. Usage: bad_inputs.sh HYMESH SOURCE_DIR
 set -u
 hymesh=$1; src=$2; bad="$src/tests/data/bad"; fails=0; n=0; m=0
@@ -33,7 +34,10 @@ while IFS=$'\t' read -r file fragment; do
   fi
   mesh_err=$err
   run "$hymesh" check "$bad/$file"
-  if [[ !( $rc -eq 0 || ( $rc -eq 2 && "$err" == "$mesh_err" ) ) ]]; then
+  # What the structured stage refuses (zones[...]), check refuses too, with the same line.
+  if [[ "$mesh_err" == *": zones["* && ( $rc -ne 2 || "$err" != "$mesh_err" ) ]]; then
+    echo "FAIL check $file accepts a ring mesh refuses: rc=$rc: $err (mesh said: $mesh_err)"; fails=$((fails + 1))
+  elif [[ !( $rc -eq 0 || ( $rc -eq 2 && "$err" == "$mesh_err" ) ) ]]; then
     echo "FAIL check $file: rc=$rc: $err (mesh said: $mesh_err)"; fails=$((fails + 1))
   fi
 done < "$bad/expected-mesh.txt"
