@@ -201,3 +201,16 @@ TEST_CASE("outer_start on an offset ring is refused instead of ignored", "[domai
   doc["zones"][0].erase("outer_start");
   CHECK(error_of(doc).empty());
 }
+
+TEST_CASE("first_height and ratio together over-determine a ring and are refused", "[domain][zones]") {
+  json doc = square_domain(4);
+  doc["loops"].push_back(json::parse(R"({"name": "hole", "kind": "hole", "curves": [{"type": "circle", "center": [2, 2], "radius": 0.5}]})"));
+  doc["zones"] = json::parse(R"([{"type": "ring", "inner": "hole", "offset": 0.5, "layers": 4, "distribution": "geometric",
+                                  "first_height": 0.05, "ratio": 1.3}])");
+  CHECK(error_of(doc).find("zones[0].ratio: give first_height or ratio, not both") != std::string::npos);
+  doc["zones"][0].erase("ratio");
+  CHECK(error_of(doc).empty());
+  doc["zones"][0]["first_height"] = 0;  // "0: use the ratio", as the viewer's parameter says
+  doc["zones"][0]["ratio"] = 1.3;
+  CHECK(error_of(doc).empty());
+}

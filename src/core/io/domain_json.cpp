@@ -298,6 +298,12 @@ class Reader {
     if (s.first_height < 0) fail(path + ".first_height", "must not be negative");
     if (!(s.growth_ratio > 0)) fail(path + ".ratio", "must be positive");
     if (!(s.tanh_beta > 0)) fail(path + ".beta", "must be positive");
+    // A ring's thickness is fixed by its outer loop or offset, and with k layers a geometric
+    // distribution has one free parameter: first_height and ratio together over-determine it
+    // (ratio used to be ignored silently then).
+    if (s.first_height > 0 && z.contains("ratio"))  // first_height 0 means "use the ratio"
+      fail(path + ".ratio", "give first_height or ratio, not both: with the ring's thickness and " + std::to_string(s.layers) +
+                                " layers, one decides the other");
     s.outer_reading = string_or(z, path, "outer_reading", "interpolate");
     if (s.outer_reading != "interpolate" && s.outer_reading != "control-points")
       fail(path + ".outer_reading", "expected interpolate or control-points");
