@@ -1,5 +1,5 @@
 // `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
-// (.msh, .vtu or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
+// (.msh, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
@@ -28,7 +28,8 @@ struct MeshArgs {
 int run_mesh(const MeshArgs& args) {
   const std::string& out = args.out;
   std::string ext = std::filesystem::path(out).extension().string();
-  if (ext != ".msh" && ext != ".vtu" && ext != ".svg") throw UsageError("-o must end in .msh, .vtu or .svg, got '" + out + "'");
+  if (ext != ".msh" && ext != ".vtu" && ext != ".su2" && ext != ".svg")
+    throw UsageError("-o must end in .msh, .vtu, .su2 or .svg, got '" + out + "'");
   auto d = load_domain(args.domain);
   check_output_path(out);  // before the run, which may be long; the writers check again
   if (!args.stats.empty() && args.stats != "-") check_output_path(args.stats);
@@ -99,10 +100,10 @@ int run_mesh(const MeshArgs& args) {
 
 CommandRun setup_mesh(CLI::App& cmd) {
   cmd.footer("Runs the pipeline in batch mode and writes the hybrid mesh: Gmsh MSH 4.1 with one physical group "
-                  "per loop and per zone, VTK .vtu with cell data zone and quality, or SVG.");
+                  "per loop and per zone, VTK .vtu with cell data zone and quality, SU2 native with one marker per loop, or SVG.");
   auto args = std::make_shared<MeshArgs>();
   add_domain_args(cmd, args->domain);
-  cmd.add_option("-o", args->out, "the mesh to write")->type_name("OUT.msh|OUT.vtu|OUT.svg")->required();
+  cmd.add_option("-o", args->out, "the mesh to write")->type_name("OUT.msh|OUT.vtu|OUT.su2|OUT.svg")->required();
   cmd.add_option("--stats", args->stats,
                  "write JSON statistics (- for stdout): nodes, quads, triangles, min_scaled_jacobian, "
                  "max_aspect_ratio, max_skewness, min_angle_deg, max_angle_deg, mean_radius_ratio, "

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The meshes hymesh writes are read by real clients: gmsh loads the .msh, meshio (Debian's, for
-# /usr/bin/python3) reads the .msh and the .vtu, and all agree with `hymesh mesh --stats`.
+# /usr/bin/python3) reads the .msh, the .vtu and the .su2, and all agree with `hymesh mesh --stats`.
 # A failing run writes no output file. Usage: mesh_clients.sh HYMESH SOURCE_DIR
 set -eu
 hymesh=$1; src=$2
@@ -8,13 +8,16 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for dom in naca0012-structured naca0012-8-layers; do
   "$hymesh" mesh "$src/lessons/domains/$dom.json" -o "$tmp/$dom.msh" --stats "$tmp/$dom.json" 2>/dev/null
   "$hymesh" mesh "$src/lessons/domains/$dom.json" -o "$tmp/$dom.vtu" 2>/dev/null
+  "$hymesh" mesh "$src/lessons/domains/$dom.json" -o "$tmp/$dom.su2" 2>/dev/null
   gmsh "$tmp/$dom.msh" -0 -o "$tmp/$dom-gmsh.msh" >"$tmp/gmsh.log" 2>&1 || { cat "$tmp/gmsh.log"; exit 1; }
   grep -qi "error" "$tmp/gmsh.log" && { cat "$tmp/gmsh.log"; exit 1; }
+  # gmsh 4.8 writes SU2 but cannot read it: its SU2 export of our .msh is the reference for ours.
+  gmsh "$tmp/$dom.msh" -0 -o "$tmp/$dom-gmsh.su2" >"$tmp/gmsh.log" 2>&1 || { cat "$tmp/gmsh.log"; exit 1; }
   /usr/bin/python3 - "$tmp" "$dom" <<'PY'
 import json, sys, meshio
 tmp, dom = sys.argv[1], sys.argv[2]
 stats = json.load(open(f"{tmp}/{dom}.json"))
-for ext in ("msh", "vtu"):
+for ext in ("msh", "vtu", "su2"):
     m = meshio.read(f"{tmp}/{dom}.{ext}")
     cells = {}
     for block in m.cells:
@@ -32,6 +35,28 @@ g = meshio.read(f"{tmp}/{dom}-gmsh.msh")
 assert sum(len(b.data) for b in g.cells if b.type == "quad") == stats["quads"]
 names = set(m.field_data) if (m := meshio.read(f"{tmp}/{dom}.msh")) else set()
 assert "airfoil" in names, names
+# SU2: one marker per loop; the edges of each marker are those of the same loop in the .msh, and
+# gmsh's own SU2 export of the .msh has the same elements and boundary edges.
+def su2_markers(path):
+    markers, lines, k = {}, open(path).read().split("\n"), 0
+    while k < len(lines):
+        if lines[k].startswith("MARKER_TAG="):
+            tag, count = lines[k].split("=")[1].strip(), int(lines[k + 1].split("=")[1])
+            markers[tag] = sorted(tuple(sorted(map(int, l.split()[1:3]))) for l in lines[k + 2:k + 2 + count])
+            k += 2 + count
+        else:
+            k += 1
+    return markers
+ours = su2_markers(f"{tmp}/{dom}.su2")
+assert sorted(ours) == ["airfoil", "farfield"], sorted(ours)
+msh = meshio.read(f"{tmp}/{dom}.msh")
+for tag, edges in ours.items():
+    group = msh.cell_sets_dict[tag]["line"]
+    line_cells = [c for b in msh.cells if b.type == "line" for c in b.data]  # cell_sets_dict indexes all line blocks
+    assert edges == sorted(tuple(sorted(map(int, line_cells[i]))) for i in group), tag
+gmsh_su2 = open(f"{tmp}/{dom}-gmsh.su2").read()
+assert f"NELEM= {stats['quads'] + stats['triangles']}" in gmsh_su2 and f"NELEM= {stats['quads'] + stats['triangles']}" in open(f"{tmp}/{dom}.su2").read()
+assert sum(len(e) for e in su2_markers(f"{tmp}/{dom}-gmsh.su2").values()) == sum(len(e) for e in ours.values())
 print(dom, "ok:", stats["nodes"], "nodes,", stats["quads"], "quads")
 PY
 done

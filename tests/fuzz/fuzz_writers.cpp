@@ -12,6 +12,7 @@
 #include "mesh/hybrid_mesh.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
@@ -73,6 +74,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (all_valid) std::abort();  // a valid name refused
   }
   if (!well_formed_xml(mesh_to_vtu(m))) std::abort();
+  // SU2 marker tags: any name becomes letters, digits, '_', '-', '.' only, and no two alike.
+  const std::vector<std::string> tags = su2_marker_tags(m.loop_names);
+  for (size_t k = 0; k < tags.size(); ++k) {
+    if (tags[k].empty()) std::abort();
+    for (unsigned char c : tags[k])
+      if (!std::isalnum(c) && c != '_' && c != '-' && c != '.') std::abort();
+    for (size_t j = 0; j < k; ++j)
+      if (tags[j] == tags[k]) std::abort();
+  }
+  if (mesh_to_su2(m).find("MARKER_TAG= " + tags.back() + "\n") == std::string::npos) std::abort();
 
   SceneBuilder b;
   b.title(names[0]);

@@ -45,3 +45,23 @@ TEST_CASE("the MSH writer writes long names whole and refuses names that would i
   m.loop_names = {std::string(100000, 'x')};
   CHECK_THROWS_AS(mesh_to_msh41(m), std::invalid_argument);
 }
+
+TEST_CASE("SU2 markers: one per loop, tags safe for SU2 configuration lists and unique", "[names][su2]") {
+  CHECK(su2_marker_tags({"farfield", "airfoil"}) == std::vector<std::string>{"farfield", "airfoil"});
+  CHECK(su2_marker_tags({"main wing", "main,wing", "flap (1)", ""}) ==
+        std::vector<std::string>{"main_wing", "main_wing_2", "flap__1_", "loop"});
+  CHECK(su2_marker_tags({"\xce\xb1"}) == std::vector<std::string>{"__"});  // bytes of UTF-8 letters too
+  HybridMesh m;
+  m.nodes = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {2, 0}};
+  m.quads = {{0, 1, 2, 3}};
+  m.quad_zone = {0};
+  m.triangles = {{1, 4, 2}};
+  m.triangle_zone = {1};
+  m.zone_names = {"ring0", "unstructured"};
+  m.boundary_edges = {{0, 1, 0, 0}, {1, 4, 0, 0}, {4, 2, 0, 0}, {2, 3, 1, 0}, {3, 0, 1, 0}};
+  m.loop_names = {"outer wall", "lid"};
+  const std::string su2 = mesh_to_su2(m);
+  CHECK(su2.find("NDIME= 2\nNELEM= 2\n9 0 1 2 3 0\n5 1 4 2 1\nNPOIN= 5\n0 0 0\n1 0 1\n") != std::string::npos);
+  CHECK(su2.find("NMARK= 2\nMARKER_TAG= outer_wall\nMARKER_ELEMS= 3\n3 0 1\n3 1 4\n3 4 2\n"
+                 "MARKER_TAG= lid\nMARKER_ELEMS= 2\n3 2 3\n3 3 0\n") != std::string::npos);
+}

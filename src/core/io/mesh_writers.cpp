@@ -1,7 +1,8 @@
 // Gmsh MSH 4.1 and VTK .vtu writers (see mesh_writers.hpp). MSH 4.1 layout: $MeshFormat,
 // $PhysicalNames, $Entities (one curve entity per loop, one surface entity per zone), $Nodes (one
 // block in the first surface entity: element connectivity uses global node tags), $Elements (line
-// blocks per loop, triangle and quad blocks per zone).
+// blocks per loop, triangle and quad blocks per zone). SU2 native: NDIME, NELEM (quads then
+// triangles, the order of .vtu), NPOIN, NMARK with one marker of line elements per loop.
 #include "io/mesh_writers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/names.hpp"
@@ -9,6 +10,8 @@
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 #include "mesh/quality.hpp"
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -131,10 +134,49 @@ std::string mesh_to_vtu(const HybridMesh& m) {
   return out;
 }
 
+std::vector<std::string> su2_marker_tags(const std::vector<std::string>& loop_names) {
+  std::vector<std::string> tags;
+  for (const std::string& name : loop_names) {
+    std::string tag;
+    for (unsigned char c : name)
+      tag += std::isalnum(c) || c == '_' || c == '-' || c == '.' ? char(c) : '_';
+    if (tag.empty()) tag = "loop";
+    const std::string base = tag;
+    for (int k = 2; std::find(tags.begin(), tags.end(), tag) != tags.end(); ++k) tag = base + "_" + std::to_string(k);
+    tags.push_back(tag);
+  }
+  return tags;
+}
+
+std::string mesh_to_su2(const HybridMesh& m) {
+  // SU2 element types (VTK numbering): 3 line, 5 triangle, 9 quadrilateral; indices from 0.
+  std::string out = "% hymesh: 2-D hybrid mesh, one marker per boundary loop\nNDIME= 2\n";
+  append(out, "NELEM= %zu\n", m.quads.size() + m.triangles.size());
+  size_t element = 0;
+  for (const auto& q : m.quads) append(out, "9 %d %d %d %d %zu\n", q[0], q[1], q[2], q[3], element++);
+  for (const auto& t : m.triangles) append(out, "5 %d %d %d %zu\n", t[0], t[1], t[2], element++);
+  append(out, "NPOIN= %zu\n", m.nodes.size());
+  for (size_t i = 0; i < m.nodes.size(); ++i) append(out, "%.17g %.17g %zu\n", m.nodes[i].x, m.nodes[i].y, i);
+  const std::vector<std::string> tags = su2_marker_tags(m.loop_names);
+  std::vector<std::vector<size_t>> edges(tags.size());
+  for (size_t e = 0; e < m.boundary_edges.size(); ++e) edges[size_t(m.boundary_edges[e].loop)].push_back(e);
+  size_t markers = 0;
+  for (const auto& list : edges) markers += !list.empty();
+  append(out, "NMARK= %zu\n", markers);
+  for (size_t l = 0; l < tags.size(); ++l) {
+    if (edges[l].empty()) continue;
+    out += "MARKER_TAG= " + tags[l] + "\n";
+    append(out, "MARKER_ELEMS= %zu\n", edges[l].size());
+    for (size_t e : edges[l]) append(out, "3 %d %d\n", m.boundary_edges[e].a, m.boundary_edges[e].b);
+  }
+  return out;
+}
+
 void write_mesh_file(const HybridMesh& m, const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".msh") return write_file_atomically(path, mesh_to_msh41(m));
   if (ext == ".vtu") return write_file_atomically(path, mesh_to_vtu(m));
+  if (ext == ".su2") return write_file_atomically(path, mesh_to_su2(m));
   if (ext == ".svg") {
     SceneBuilder b;
     for (size_t q = 0; q < m.quads.size(); ++q) {
@@ -146,7 +188,7 @@ void write_mesh_file(const HybridMesh& m, const std::string& path) {
     Scene s = std::move(b).build();
     return write_file_atomically(path, scene_to_svg(s, Camera::fit(mesh_box(m), 1600, 1200), light_palette()));
   }
-  throw std::invalid_argument(path + ": unknown mesh format '" + ext + "' (expected .msh, .vtu or .svg)");
+  throw std::invalid_argument(path + ": unknown mesh format '" + ext + "' (expected .msh, .vtu, .su2 or .svg)");
 }
 
 }  // namespace hymesh
