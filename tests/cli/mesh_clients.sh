@@ -83,6 +83,21 @@ for f in ("names.msh", "names-gmsh.msh"):
 meshio.read(f"{tmp}/names.vtu")
 print("hostile names ok")
 PY
+# Named boundaries: gmsh and meshio see one physical group (and meshio one SU2 marker) per name.
+"$hymesh" mesh "$src/tests/data/channel-named-boundaries.json" -o "$tmp/channel.msh" 2>/dev/null
+"$hymesh" mesh "$src/tests/data/channel-named-boundaries.json" -o "$tmp/channel.su2" 2>/dev/null
+gmsh "$tmp/channel.msh" -0 -o "$tmp/channel-gmsh.msh" >"$tmp/gmsh.log" 2>&1 || { cat "$tmp/gmsh.log"; exit 1; }
+/usr/bin/python3 - "$tmp" <<'PY'
+import sys, meshio
+tmp = sys.argv[1]
+for f in ("channel.msh", "channel-gmsh.msh"):
+    names = set(meshio.read(f"{tmp}/{f}").field_data)
+    assert {"walls", "outlet", "inlet", "cylinders", "unstructured"} == names, (f, names)
+tags = [l.split("=")[1].strip() for l in open(f"{tmp}/channel.su2") if l.startswith("MARKER_TAG=")]
+assert tags == ["walls", "outlet", "inlet", "cylinders"], tags
+meshio.read(f"{tmp}/channel.su2")
+print("named boundaries ok")
+PY
 # A run that fails (a folding ring) leaves no file behind.
 set +e
 "$hymesh" mesh "$src/lessons/domains/naca0012-structured.json" --set zones[0].outer_start=21 -o "$tmp/fold.msh" 2>"$tmp/err"; rc=$?

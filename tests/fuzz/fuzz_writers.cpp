@@ -33,9 +33,9 @@ HybridMesh small_mesh(const std::vector<std::string>& names) {
   m.quad_zone = {0};
   m.triangles = {{1, 2, 5}, {1, 5, 4}};
   m.triangle_zone = {1, 1};
-  m.loop_names = {names[0], names[1]};
+  m.loop_names = m.boundary_names = {names[0], names[1]};
   m.zone_names = {names[2], names[3]};
-  m.boundary_edges = {{0, 1, 0, 0}, {1, 2, 0, 0}, {2, 5, 0, 0}, {5, 4, 1, 0}, {4, 3, 1, 0}, {3, 0, 1, 0}};
+  m.boundary_edges = {{0, 1, 0, 0, 0}, {1, 2, 0, 0, 0}, {2, 5, 0, 0, 0}, {5, 4, 1, 0, 1}, {4, 3, 1, 0, 1}, {3, 0, 1, 0, 1}};
   return m;
 }
 
@@ -75,7 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (!well_formed_xml(mesh_to_vtu(m))) std::abort();
   // SU2 marker tags: any name becomes letters, digits, '_', '-', '.' only, and no two alike.
-  const std::vector<std::string> tags = su2_marker_tags(m.loop_names);
+  const std::vector<std::string> tags = su2_marker_tags(m.boundary_names);
   for (size_t k = 0; k < tags.size(); ++k) {
     if (tags[k].empty()) std::abort();
     for (unsigned char c : tags[k])

@@ -36,13 +36,13 @@ TEST_CASE("the MSH writer writes long names whole and refuses names that would i
   m.triangles = {{0, 1, 2}};
   m.triangle_zone = {0};
   m.zone_names = {"unstructured"};
-  m.boundary_edges = {{0, 1, 0, 0}, {1, 2, 0, 0}, {2, 0, 0, 0}};
-  m.loop_names = {std::string(127, 'x')};
+  m.boundary_edges = {{0, 1, 0, 0, 0}, {1, 2, 0, 0, 0}, {2, 0, 0, 0, 0}};
+  m.loop_names = m.boundary_names = {std::string(127, 'x')};
   const std::string msh = mesh_to_msh41(m);
   CHECK(msh.find("1 1 \"" + std::string(127, 'x') + "\"\n2 2 \"unstructured\"\n$EndPhysicalNames\n") != std::string::npos);
-  m.loop_names = {"a\"\n$EndPhysicalNames"};
+  m.boundary_names = {"a\"\n$EndPhysicalNames"};
   CHECK_THROWS_AS(mesh_to_msh41(m), std::invalid_argument);
-  m.loop_names = {std::string(100000, 'x')};
+  m.boundary_names = {std::string(100000, 'x')};
   CHECK_THROWS_AS(mesh_to_msh41(m), std::invalid_argument);
 }
 
@@ -58,8 +58,9 @@ TEST_CASE("SU2 markers: one per loop, tags safe for SU2 configuration lists and 
   m.triangles = {{1, 4, 2}};
   m.triangle_zone = {1};
   m.zone_names = {"ring0", "unstructured"};
-  m.boundary_edges = {{0, 1, 0, 0}, {1, 4, 0, 0}, {4, 2, 0, 0}, {2, 3, 1, 0}, {3, 0, 1, 0}};
-  m.loop_names = {"outer wall", "lid"};
+  m.boundary_edges = {{0, 1, 0, 0, 0}, {1, 4, 0, 0, 0}, {4, 2, 0, 0, 0}, {2, 3, 0, 1, 1}, {3, 0, 0, 1, 1}};
+  m.loop_names = {"box"};
+  m.boundary_names = {"outer wall", "lid"};
   const std::string su2 = mesh_to_su2(m);
   CHECK(su2.find("NDIME= 2\nNELEM= 2\n9 0 1 2 3 0\n5 1 4 2 1\nNPOIN= 5\n0 0 0\n1 0 1\n") != std::string::npos);
   CHECK(su2.find("NMARK= 2\nMARKER_TAG= outer_wall\nMARKER_ELEMS= 3\n3 0 1\n3 1 4\n3 4 2\n"

@@ -196,6 +196,7 @@ void check_touching(const Domain& d, double tolerance) {
 void reverse_loop(Loop& loop) {
   std::reverse(loop.curves.begin(), loop.curves.end());
   std::reverse(loop.curve_paths.begin(), loop.curve_paths.end());
+  std::reverse(loop.curve_names.begin(), loop.curve_names.end());
   for (Curve& c : loop.curves) c = reversed(c);
 }
 

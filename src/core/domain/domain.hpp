@@ -35,6 +35,14 @@ struct Loop {
   std::vector<Curve> curves;
   std::string json_path;                 // e.g. "loops[1]"
   std::vector<std::string> curve_paths;  // e.g. "loops[1].curves[3]"
+  // Boundary names for solvers (MSH physical groups, SU2 markers): a curve's own `name`, else the
+  // loop's `boundary` (several loops may share one: 24 holes -> one "cylinders" marker), else the
+  // loop's name. curve_names[c] is "" for a curve without a name.
+  std::string boundary;
+  std::vector<std::string> curve_names;
+  const std::string& boundary_of_curve(std::size_t c) const {
+    return c < curve_names.size() && !curve_names[c].empty() ? curve_names[c] : boundary.empty() ? name : boundary;
+  }
 };
 
 // A structured quadrilateral ring between two loops (paper §3.1), as requested in the file.

@@ -143,16 +143,16 @@ class Reader {
   Curve curve(const json& c, const std::string& path) const {
     std::string type = string(c, path, "type");
     if (type == "segment") {
-      only_keys(c, path, {"type", "from", "to"});
+      only_keys(c, path, {"type", "from", "to", "name"});
       return Segment{point(c, path, "from"), point(c, path, "to")};
     }
     if (type == "arc") {
-      only_keys(c, path, {"type", "from", "to", "center", "ccw"});
+      only_keys(c, path, {"type", "from", "to", "center", "ccw", "name"});
       return Arc{point(c, path, "from"), point(c, path, "to"), point(c, path, "center"),
                  boolean_or(c, path, "ccw", true)};
     }
     if (type == "circle") {
-      only_keys(c, path, {"type", "center", "radius", "start_angle", "ccw"});
+      only_keys(c, path, {"type", "center", "radius", "start_angle", "ccw", "name"});
       Vec2 ctr = point(c, path, "center");
       double r = length(c, path, "radius");
       if (!(r > 0)) fail(path + ".radius", "radius must be positive");
@@ -161,7 +161,7 @@ class Reader {
       return Arc{s, s, ctr, boolean_or(c, path, "ccw", true)};
     }
     if (type == "bspline" || type == "interpolate") {
-      only_keys(c, path, {"type", "control", "points", "degree", "knots"});
+      only_keys(c, path, {"type", "control", "points", "degree", "knots", "name"});
       int degree = integer_or(c, path, "degree", 1, 7, 3);
       try {
         if (type == "interpolate") {
@@ -328,11 +328,16 @@ class Reader {
     for (size_t i = 0; i < loops.size(); ++i) {
       std::string path = "loops[" + std::to_string(i) + "]";
       const json& l = loops[i];
-      only_keys(l, path, {"name", "kind", "curves", "airfoil"});
+      only_keys(l, path, {"name", "kind", "curves", "airfoil", "boundary"});
       Loop loop;
       loop.json_path = path;
       loop.name = string_or(l, path, "name", "loop" + std::to_string(i));
       check_name(loop.name, path + ".name");
+      if (l.contains("boundary")) {
+        loop.boundary = string(l, path, "boundary");
+        check_name(loop.boundary, path + ".boundary");
+        if (loop.boundary.empty()) fail(path + ".boundary", "must not be empty");
+      }
       std::string kind = string(l, path, "kind");
       if (kind == "outer") loop.kind = LoopKind::Outer;
       else if (kind == "hole") loop.kind = LoopKind::Hole;
@@ -351,6 +356,13 @@ class Reader {
           std::string cp = path + ".curves[" + std::to_string(c) + "]";
           loop.curves.push_back(curve(cs[c], cp));
           loop.curve_paths.push_back(cp);
+          std::string curve_name;
+          if (cs[c].contains("name")) {
+            curve_name = string(cs[c], cp, "name");
+            check_name(curve_name, cp + ".name");
+            if (curve_name.empty()) fail(cp + ".name", "must not be empty");
+          }
+          loop.curve_names.push_back(curve_name);
         }
       }
       loop_index[loop.name] = int(i);

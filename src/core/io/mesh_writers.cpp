@@ -1,8 +1,9 @@
 // Gmsh MSH 4.1 and VTK .vtu writers (see mesh_writers.hpp). MSH 4.1 layout: $MeshFormat,
-// $PhysicalNames, $Entities (one curve entity per loop, one surface entity per zone), $Nodes (one
-// block in the first surface entity: element connectivity uses global node tags), $Elements (line
-// blocks per loop, triangle and quad blocks per zone). SU2 native: NDIME, NELEM (quads then
-// triangles, the order of .vtu), NPOIN, NMARK with one marker of line elements per loop.
+// $PhysicalNames, $Entities (one curve entity per boundary name, one surface entity per zone),
+// $Nodes (one block in the first surface entity: element connectivity uses global node tags),
+// $Elements (line blocks per boundary name, triangle and quad blocks per zone). SU2 native: NDIME,
+// NELEM (quads then triangles, the order of .vtu), NPOIN, NMARK with one marker of line elements
+// per boundary name.
 #include "io/mesh_writers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/names.hpp"
@@ -43,9 +44,9 @@ BBox mesh_box(const HybridMesh& m) {
 
 std::string mesh_to_msh41(const HybridMesh& m) {
   std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-  const size_t nloops = m.loop_names.size(), nzones = m.zone_names.size();
+  const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
   out += "$PhysicalNames\n" + std::to_string(nloops + nzones) + "\n";
-  for (size_t l = 0; l < nloops; ++l) out += "1 " + std::to_string(l + 1) + " " + msh_quoted_name(m.loop_names[l]) + "\n";
+  for (size_t l = 0; l < nloops; ++l) out += "1 " + std::to_string(l + 1) + " " + msh_quoted_name(m.boundary_names[l]) + "\n";
   for (size_t z = 0; z < nzones; ++z)
     out += "2 " + std::to_string(nloops + z + 1) + " " + msh_quoted_name(m.zone_names[z]) + "\n";
   out += "$EndPhysicalNames\n";
@@ -70,7 +71,7 @@ std::string mesh_to_msh41(const HybridMesh& m) {
 
   // Blocks: lines per loop, then triangles and quads per zone.
   std::vector<std::vector<size_t>> lines(nloops), tris(nzones), quads(nzones);
-  for (size_t e = 0; e < m.boundary_edges.size(); ++e) lines[size_t(m.boundary_edges[e].loop)].push_back(e);
+  for (size_t e = 0; e < m.boundary_edges.size(); ++e) lines[size_t(m.boundary_edges[e].boundary)].push_back(e);
   for (size_t t = 0; t < m.triangles.size(); ++t) tris[size_t(m.triangle_zone[t])].push_back(t);
   for (size_t q = 0; q < m.quads.size(); ++q) quads[size_t(m.quad_zone[q])].push_back(q);
   size_t blocks = 0, total = m.boundary_edges.size() + m.triangles.size() + m.quads.size();
@@ -134,9 +135,9 @@ std::string mesh_to_vtu(const HybridMesh& m) {
   return out;
 }
 
-std::vector<std::string> su2_marker_tags(const std::vector<std::string>& loop_names) {
+std::vector<std::string> su2_marker_tags(const std::vector<std::string>& boundary_names) {
   std::vector<std::string> tags;
-  for (const std::string& name : loop_names) {
+  for (const std::string& name : boundary_names) {
     std::string tag;
     for (unsigned char c : name)
       tag += std::isalnum(c) || c == '_' || c == '-' || c == '.' ? char(c) : '_';
@@ -150,16 +151,16 @@ std::vector<std::string> su2_marker_tags(const std::vector<std::string>& loop_na
 
 std::string mesh_to_su2(const HybridMesh& m) {
   // SU2 element types (VTK numbering): 3 line, 5 triangle, 9 quadrilateral; indices from 0.
-  std::string out = "% hymesh: 2-D hybrid mesh, one marker per boundary loop\nNDIME= 2\n";
+  std::string out = "% hymesh: 2-D hybrid mesh, one marker per boundary name\nNDIME= 2\n";
   append(out, "NELEM= %zu\n", m.quads.size() + m.triangles.size());
   size_t element = 0;
   for (const auto& q : m.quads) append(out, "9 %d %d %d %d %zu\n", q[0], q[1], q[2], q[3], element++);
   for (const auto& t : m.triangles) append(out, "5 %d %d %d %zu\n", t[0], t[1], t[2], element++);
   append(out, "NPOIN= %zu\n", m.nodes.size());
   for (size_t i = 0; i < m.nodes.size(); ++i) append(out, "%.17g %.17g %zu\n", m.nodes[i].x, m.nodes[i].y, i);
-  const std::vector<std::string> tags = su2_marker_tags(m.loop_names);
+  const std::vector<std::string> tags = su2_marker_tags(m.boundary_names);
   std::vector<std::vector<size_t>> edges(tags.size());
-  for (size_t e = 0; e < m.boundary_edges.size(); ++e) edges[size_t(m.boundary_edges[e].loop)].push_back(e);
+  for (size_t e = 0; e < m.boundary_edges.size(); ++e) edges[size_t(m.boundary_edges[e].boundary)].push_back(e);
   size_t markers = 0;
   for (const auto& list : edges) markers += !list.empty();
   append(out, "NMARK= %zu\n", markers);

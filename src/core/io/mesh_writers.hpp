@@ -1,10 +1,11 @@
 // Writers of the hybrid mesh for solvers and viewers:
-//  - Gmsh MSH 4.1 ASCII: one physical curve group per loop (e.g. "airfoil", "farfield") holding
-//    its boundary edges, one physical surface group per zone ("ring0", "unstructured");
+//  - Gmsh MSH 4.1 ASCII: one physical curve group per boundary name (HybridMesh::boundary_names:
+//    a curve's `name`, a loop's `boundary`, else the loop's name, e.g. "airfoil", "farfield")
+//    holding its boundary edges, one physical surface group per zone ("ring0", "unstructured");
 //  - VTK XML unstructured grid (.vtu, ASCII) with cell data "zone" and "quality" (scaled
 //    Jacobian for quads, radius ratio for triangles);
-//  - SU2 native (.su2, ASCII): the elements, the points, and one marker per loop whose tag is the
-//    loop name with every character but letters, digits, '_', '-' and '.' made '_' (SU2's
+//  - SU2 native (.su2, ASCII): the elements, the points, and one marker per boundary name whose
+//    tag is the name with every character but letters, digits, '_', '-' and '.' made '_' (SU2's
 //    configuration files split marker lists at blanks and commas), made unique with "_2", "_3".
 // Both are deterministic (fixed formatting) and written atomically (no partial file on failure).
 #pragma once
@@ -17,8 +18,8 @@ namespace hymesh {
 std::string mesh_to_msh41(const HybridMesh& m);
 std::string mesh_to_vtu(const HybridMesh& m);
 std::string mesh_to_su2(const HybridMesh& m);
-// The SU2 marker tag of each loop name (see above), in loop order.
-std::vector<std::string> su2_marker_tags(const std::vector<std::string>& loop_names);
+// The SU2 marker tag of each boundary name (see above), in order.
+std::vector<std::string> su2_marker_tags(const std::vector<std::string>& boundary_names);
 // By extension: .msh, .vtu, .su2, or .svg (drawn through the Scene, light palette).
 void write_mesh_file(const HybridMesh& m, const std::string& path);
 

@@ -1,7 +1,8 @@
 // The hybrid mesh (paper §3, step 6): one node numbering for quadrilaterals and triangles, so the
 // nodes that the structured rings and the unstructured zone share carry the same numbers, ready
-// for a finite element solver. Boundary edges are tagged with the loop (and curve) they lie on,
-// which become the physical groups of the Gmsh file.
+// for a finite element solver. Boundary edges are tagged with the loop and curve they lie on and
+// with their boundary name (a curve's or loop's), which become the physical groups of the Gmsh
+// file and the markers of the SU2 file.
 #pragma once
 #include "geometry/vec.hpp"
 #include "mesh/quality.hpp"
@@ -12,9 +13,10 @@
 namespace hymesh {
 
 struct BoundaryEdge {
-  int a, b;   // node indices, the domain on the left of a -> b
-  int loop;   // index into HybridMesh::loop_names
-  int curve;  // curve of that loop
+  int a, b;      // node indices, the domain on the left of a -> b
+  int loop;      // index into HybridMesh::loop_names
+  int curve;     // curve of that loop
+  int boundary;  // index into HybridMesh::boundary_names
 };
 
 struct HybridMesh {
@@ -25,6 +27,9 @@ struct HybridMesh {
   std::vector<int> triangle_zone;
   std::vector<BoundaryEdge> boundary_edges;
   std::vector<std::string> loop_names;     // e.g. "farfield", "airfoil"
+  // The solver's boundary groups (Loop::boundary_of_curve), each once, in loop and curve order:
+  // the MSH physical curve groups and the SU2 markers.
+  std::vector<std::string> boundary_names;
   std::vector<std::string> zone_names;     // e.g. "ring0", "unstructured"
 
   std::size_t element_count() const { return quads.size() + triangles.size(); }

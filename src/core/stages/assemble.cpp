@@ -4,7 +4,34 @@
 #include "stages/structured_zones.hpp"
 #include "stages/unstructured.hpp"
 
+#include <algorithm>
+
 namespace hymesh {
+
+namespace {
+
+// Each edge's boundary group: the names of Loop::boundary_of_curve, numbered in loop and curve
+// order (the same name on several curves or loops is one group), then the rings' own outer rows
+// ("airfoil-ring"), which are boundaries only when there is no unstructured zone.
+void name_boundaries(const Domain& d, HybridMesh& m) {
+  auto group = [&](const std::string& name) {
+    const auto at = std::find(m.boundary_names.begin(), m.boundary_names.end(), name);
+    if (at != m.boundary_names.end()) return int(at - m.boundary_names.begin());
+    m.boundary_names.push_back(name);
+    return int(m.boundary_names.size()) - 1;
+  };
+  std::vector<std::vector<int>> of_curve(d.loops.size());
+  for (size_t l = 0; l < d.loops.size(); ++l)
+    for (size_t c = 0; c < d.loops[l].curves.size(); ++c) of_curve[l].push_back(group(d.loops[l].boundary_of_curve(c)));
+  std::vector<int> of_ring_row;
+  for (size_t l = d.loops.size(); l < m.loop_names.size(); ++l) of_ring_row.push_back(group(m.loop_names[l]));
+  for (BoundaryEdge& e : m.boundary_edges)
+    e.boundary = e.loop < int(d.loops.size()) ? of_curve[size_t(e.loop)][size_t(e.curve)]
+                                              : of_ring_row[size_t(e.loop) - d.loops.size()];
+  // Groups without edges (a loop inside a ring's far side, say) are kept: numbering stays stable.
+}
+
+}  // namespace
 
 HybridMesh assemble_mesh(const PipelineState& state) {
   const Domain& d = *state.domain;
@@ -39,8 +66,8 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       m.loop_names.push_back(d.loops[size_t(z.inner_loop)].name + "-ring");
     }
     for (int i = 0; i < g.cells_per_row(); ++i) {
-      BoundaryEdge in{id(i, 0), id(i + 1, 0), z.inner_loop, inner.edge_curve[size_t(i)]};
-      BoundaryEdge out{id(i + 1, g.nk), id(i, g.nk), outer_tag, 0};
+      BoundaryEdge in{id(i, 0), id(i + 1, 0), z.inner_loop, inner.edge_curve[size_t(i)], -1};
+      BoundaryEdge out{id(i + 1, g.nk), id(i, g.nk), outer_tag, 0, -1};
       if (flip) std::swap(in.a, in.b), std::swap(out.a, out.b);
       m.boundary_edges.push_back(in);
       m.boundary_edges.push_back(out);
@@ -86,11 +113,12 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       if (u.loop_tag[l] >= 0) {
         const LoopSamples& samples = loop_samples[size_t(u.loop_tag[l])];
         for (size_t k = 0; k < n; ++k)
-          m.boundary_edges.push_back({node_of[base + k], node_of[base + (k + 1) % n], u.loop_tag[l], samples.edge_curve[k]});
+          m.boundary_edges.push_back({node_of[base + k], node_of[base + (k + 1) % n], u.loop_tag[l], samples.edge_curve[k], -1});
       }
       base += n;
     }
   }
+  name_boundaries(d, m);
   return m;
 }
 
