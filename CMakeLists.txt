@@ -41,9 +41,24 @@ find_package(fmt REQUIRED)  # Debian libfmt-dev: narration and messages
 # CLI11 (Debian libcli11-dev, header-only) reads the command line of the hymesh program.
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
+# ---- the font of canvas and figure text (Debian fonts-dejavu-core), embedded at build time ----
+set(HYMESH_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf CACHE FILEPATH
+    "DejaVu Sans TrueType file compiled into the program for canvas and figure text")
+if(NOT EXISTS "${HYMESH_FONT}")
+  message(FATAL_ERROR "hymesh: the font ${HYMESH_FONT} is missing: install Debian's fonts-dejavu-core "
+                      "(scripts/install-deps.sh) or pass -DHYMESH_FONT=/path/to/DejaVuSans.ttf")
+endif()
+set(HYMESH_FONT_CPP ${CMAKE_BINARY_DIR}/generated/embedded_font.cpp)
+add_custom_command(
+  OUTPUT ${HYMESH_FONT_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HYMESH_FONT_CPP} -DFONT=${HYMESH_FONT}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_font.cmake
+  DEPENDS ${HYMESH_FONT} ${CMAKE_SOURCE_DIR}/cmake/embed_font.cmake
+  COMMENT "Embedding the font")
+
 # ---- core: geometry, domain, sizing, stages, mesh, io, scene (no GL) ----
 file(GLOB_RECURSE HYMESH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES})
+add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES} ${HYMESH_FONT_CPP})
 target_include_directories(hymesh_core PUBLIC src/core src)
 target_link_libraries(hymesh_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})

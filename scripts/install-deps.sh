@@ -8,7 +8,8 @@
 set -euo pipefail
 
 build_pkgs=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev catch2 libstb-dev
-            libosmesa6-dev libglfw3-dev libimgui-dev libgl-dev libgif-dev libcli11-dev libfmt-dev)
+            libosmesa6-dev libglfw3-dev libimgui-dev libgl-dev libgif-dev libcli11-dev libfmt-dev
+            fonts-dejavu-core)
 test_pkgs=(xvfb xauth gmsh python3-meshio clang libclang-rt-14-dev ffmpeg)
 
 want=("${build_pkgs[@]}")

@@ -8,11 +8,7 @@ in vec3 v_bary;
 uniform vec4 u_fill[ROLE_COUNT];
 uniform vec4 u_stroke[ROLE_COUNT];
 uniform float u_line_px[ROLE_COUNT];
-uniform vec4 u_background;
 out vec4 o_color;
-
-const uint kSolidStroke = 8u;      // glyph rectangles: the role's stroke colour, no edges
-const uint kSolidBackground = 16u; // halo behind glyphs: the background colour
 
 vec4 over(vec4 top, vec4 bottom) {
   float a = top.a + bottom.a * (1.0 - top.a);
@@ -24,9 +20,6 @@ float gradient_length(float f) { return length(vec2(dFdx(f), dFdy(f))); }
 
 void main() {
   uint role = v_packed & 255u;
-  uint flags = v_packed >> 8u;
-  if ((flags & kSolidBackground) != 0u) { o_color = u_background; return; }
-  if ((flags & kSolidStroke) != 0u) { o_color = u_stroke[role]; return; }
   vec3 grad = max(vec3(gradient_length(v_bary.x), gradient_length(v_bary.y),
                        gradient_length(v_bary.z)), vec3(1e-20));
   vec3 dist_px = v_bary / grad;

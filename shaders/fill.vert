@@ -1,4 +1,4 @@
-// Filled triangles (mesh elements, text glyphs) in pixel coordinates, y down.
+// Filled triangles (mesh elements) in pixel coordinates, y down.
 // Each vertex gets the barycentric coordinate of its corner from gl_VertexID (triangles are
 // drawn unindexed, three vertices each), so the fragment shader can draw the element edges in
 // the same pass. Flag bits 0..2 hide the edge opposite corner 0..2 (the diagonal of a quad).

@@ -1,19 +1,21 @@
 // The GL 3.3 core Scene renderer (see renderer.hpp). The CPU side maps world to pixels in double,
 // culls what lies outside the viewport (segments are clipped, so a line whose ends are far
 // off-screen keeps exact float pixel coordinates), and fills one buffer per layer; the GPU side
-// is two programs: "fill" (triangles with barycentric edges, glyph rectangles) and "sdf"
-// (instanced capsules, circles, markers, arrows).
+// is three programs: "fill" (triangles with barycentric edges), "sdf" (instanced capsules,
+// circles, markers, arrows) and "text" (glyph quads textured from the glyph atlas).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 
 #include "render/renderer.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -35,7 +37,8 @@ constexpr int kRoleCount = static_cast<int>(Role::Count);
 
 // Flags of fill vertices (packed << 8).
 constexpr std::uint32_t kHideEdge1 = 2, kHideEdge2 = 4;
-constexpr std::uint32_t kSolidStroke = 8, kSolidBackground = 16;
+// Flags of text vertices (packed << 8): a halo quad (else a glyph quad).
+constexpr std::uint32_t kHalo = 1;
 // Kinds of shape instances (packed << 8).
 constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
 using figure::kCullPadPx;
@@ -165,33 +168,38 @@ void push_fill_triangle(std::vector<Renderer::FillVertex>& out, Vec2 a, Vec2 b, 
   out.push_back({static_cast<float>(c.x), static_cast<float>(c.y), packed});
 }
 
-void push_rect(std::vector<Renderer::FillVertex>& out, float x0, float y0, float x1, float y1,
-               std::uint32_t packed) {
-  out.push_back({x0, y0, packed});
-  out.push_back({x1, y0, packed});
-  out.push_back({x1, y1, packed});
-  out.push_back({x0, y0, packed});
-  out.push_back({x1, y1, packed});
-  out.push_back({x0, y1, packed});
-}
-
 void push_shape(std::vector<Renderer::ShapeInstance>& out, Vec2 a, Vec2 b, double radius,
                 std::uint32_t packed) {
   out.push_back({static_cast<float>(a.x), static_cast<float>(a.y), static_cast<float>(b.x),
                  static_cast<float>(b.y), static_cast<float>(radius), packed});
 }
 
-
-// Glyph rectangles of one text whose top-left corner is at the pixel (x, y), over a one-pixel
-// halo of the background colour that keeps labels legible on top of a dense mesh.
-void push_text(std::vector<Renderer::FillVertex>& out, const TextLayout& layout, float x, float y,
-               Role role) {
-  const float halo = 1.0f;
-  for (const TextRect& r : layout.rects)
-    push_rect(out, x + r.x0 - halo, y + r.y0 - halo, x + r.x1 + halo, y + r.y1 + halo,
-              pack(role, kSolidBackground));
-  for (const TextRect& r : layout.rects)
-    push_rect(out, x + r.x0, y + r.y0, x + r.x1, y + r.y1, pack(role, kSolidStroke));
+// The glyph quads of one text whose top-left corner is at the whole pixel (x, y): first the
+// halos of all its glyphs (background colour), then the glyphs, so a text's halo never covers
+// its own glyphs. False when the atlas is full.
+bool push_text(std::vector<Renderer::TextVertex>& out, GlyphAtlas& atlas, const TextLayout& layout,
+               float x, float y, Role role) {
+  const std::size_t first = out.size();
+  for (const TextGlyph& g : layout.glyphs) {
+    const std::optional<GlyphAtlas::Entry> e = atlas.find_or_add(g.glyph, g.size_px);
+    if (!e) return false;
+    const float x0 = x + g.x + static_cast<float>(e->x0), y0 = y + g.y + static_cast<float>(e->y0);
+    const float x1 = x0 + static_cast<float>(e->w), y1 = y0 + static_cast<float>(e->h);
+    const float u0 = static_cast<float>(e->u), v0 = static_cast<float>(e->v);
+    const float u1 = u0 + static_cast<float>(e->w), v1 = v0 + static_cast<float>(e->h);
+    const std::uint32_t packed = pack(role, kHalo);
+    for (const Renderer::TextVertex& v : {Renderer::TextVertex{x0, y0, u0, v0, packed}, {x1, y0, u1, v0, packed},
+                                          {x1, y1, u1, v1, packed}, {x0, y0, u0, v0, packed},
+                                          {x1, y1, u1, v1, packed}, {x0, y1, u0, v1, packed}})
+      out.push_back(v);
+  }
+  const std::size_t halos = out.size();
+  for (std::size_t k = first; k < halos; ++k) {
+    Renderer::TextVertex v = out[k];
+    v.packed = pack(role, 0);
+    out.push_back(v);
+  }
+  return true;
 }
 
 // Reallocates the bound buffer only when it must grow: a fresh 36 MB store every frame for a
@@ -245,22 +253,52 @@ void setup_shape_vao(unsigned& vao, unsigned& vbo) {
   glBindVertexArray(0);
 }
 
+void setup_text_vao(unsigned& vao, unsigned& vbo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  using TV = Renderer::TextVertex;
+  const auto stride = static_cast<GLsizei>(sizeof(TV));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(TV, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(TV, u)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offsetof(TV, packed)));
+  glBindVertexArray(0);
+}
+
 }  // namespace
 
 Renderer::Renderer() {
   fill_program_ = link_program("fill.vert", "fill.frag");
   try {
     sdf_program_ = link_program("sdf.vert", "sdf.frag");
+    text_program_ = link_program("text.vert", "text.frag");
   } catch (...) {
     glDeleteProgram(fill_program_);
+    if (sdf_program_) glDeleteProgram(sdf_program_);
     throw;
   }
-  for (FillLayer* l : {&triangles_, &quads_, &labels_}) setup_fill_vao(l->vao, l->vbo);
+  for (FillLayer* l : {&triangles_, &quads_}) setup_fill_vao(l->vao, l->vbo);
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) setup_shape_vao(l->vao, l->vbo);
+  setup_text_vao(text_.vao, text_.vbo);
+  glGenTextures(1, &atlas_texture_);
+  glBindTexture(GL_TEXTURE_2D, atlas_texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 Renderer::~Renderer() {
-  for (FillLayer* l : {&triangles_, &quads_, &labels_}) {
+  glDeleteTextures(1, &atlas_texture_);
+  glDeleteBuffers(1, &text_.vbo);
+  glDeleteVertexArrays(1, &text_.vao);
+  glDeleteProgram(text_program_);
+  for (FillLayer* l : {&triangles_, &quads_}) {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
   }
@@ -287,7 +325,7 @@ void Renderer::set_uniforms(const Palette& palette, const Camera& camera) {
     marker[static_cast<std::size_t>(i)] = static_cast<GLint>(s.marker);
   }
   const float viewport[2] = {static_cast<float>(camera.width), static_cast<float>(camera.height)};
-  for (GLuint program : {fill_program_, sdf_program_}) {
+  for (GLuint program : {fill_program_, sdf_program_, text_program_}) {
     glUseProgram(program);
     glUniform2fv(glGetUniformLocation(program, "u_viewport"), 1, viewport);
     glUniform4fv(glGetUniformLocation(program, "u_fill"), kRoleCount, fill.data());
@@ -324,10 +362,57 @@ void Renderer::draw_shapes(ShapeLayer& layer) {
   ++stats_.draw_calls;
 }
 
+// Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp; the
+// title is wrapped to the image. Text size and title inset follow the image's size
+// (figure::image_scale), as in the SVG writer.
+bool Renderer::push_texts(const Scene& scene, const Camera& camera, const Palette& palette) {
+  text_.data.clear();
+  const PixelMap map(camera);
+  const float scale = figure::image_scale(camera.width, camera.height);
+  for (const SceneLabel& l : scene.labels) {
+    const Vec2 px = map(l.p);
+    if (map.outside(&px, 1, figure::kLabelCullPadPx)) continue;
+    const TextLayout layout = layout_text(l.text, figure::text_height(palette.style(l.role), scale));
+    if (!push_text(text_.data, atlas_, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
+                   static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role))
+      return false;
+  }
+  if (options_.draw_title && !scene.title.empty()) {
+    const std::string title = figure::wrapped_title(scene.title, palette, camera.width, camera.height);
+    const TextLayout layout = layout_text(title, figure::text_height(palette.style(Role::Label), scale));
+    const float inset = figure::title_inset(scale);
+    if (!push_text(text_.data, atlas_, layout, inset, inset, Role::Label)) return false;
+  }
+  return true;
+}
+
+void Renderer::draw_text() {
+  if (text_.data.empty()) return;
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, atlas_texture_);
+  if (atlas_.changed() || atlas_texture_height_ != atlas_.height()) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, GlyphAtlas::kWidth, atlas_.height(), 0, GL_RG, GL_UNSIGNED_BYTE,
+                 atlas_.pixels().data());
+    atlas_texture_height_ = atlas_.height();
+    atlas_.mark_uploaded();
+  }
+  glUseProgram(text_program_);
+  glUniform1i(glGetUniformLocation(text_program_, "u_atlas"), 0);
+  glUniform2f(glGetUniformLocation(text_program_, "u_atlas_size"), static_cast<float>(GlyphAtlas::kWidth),
+              static_cast<float>(atlas_.height()));
+  glBindVertexArray(text_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, text_.vbo);
+  upload(text_.data, text_.capacity);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(text_.data.size()));
+  glBindTexture(GL_TEXTURE_2D, 0);
+  ++stats_.draw_calls;
+}
+
 void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
   stats_ = {};
   const PixelMap map(camera);
-  for (FillLayer* l : {&triangles_, &quads_, &labels_}) l->data.clear();
+  for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
 
   triangles_.data.reserve(3 * scene.triangles.size());
@@ -380,19 +465,13 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     if (map.outside(&px, 1, kCullPadPx)) continue;
     push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
   }
-  // Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp.
-  for (const SceneLabel& l : scene.labels) {
-    const Vec2 px = map(l.p);
-    if (map.outside(&px, 1, figure::kLabelCullPadPx)) continue;
-    const TextLayout layout = layout_text(l.text, figure::text_height(palette.style(l.role)));
-    push_text(labels_.data, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
-              static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role);
+  // A frame whose glyphs do not fit the atlas beside those of earlier frames starts it afresh.
+  if (!push_texts(scene, camera, palette)) {
+    atlas_.clear();
+    if (!push_texts(scene, camera, palette))
+      throw std::runtime_error("the glyphs of the scene's text do not fit the glyph atlas");
   }
-  if (options_.draw_title && !scene.title.empty()) {
-    const TextLayout layout = layout_text(scene.title, figure::text_height(palette.style(Role::Label)));
-    push_text(labels_.data, layout, figure::kTitleInsetPx, figure::kTitleInsetPx, Role::Label);
-  }
-  stats_.glyph_rects = labels_.data.size() / 12;
+  stats_.glyphs = text_.data.size() / 12;
 
   glViewport(0, 0, camera.width, camera.height);
   glDisable(GL_DEPTH_TEST);
@@ -412,7 +491,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
   draw_shapes(segments_);
   draw_shapes(arrows_);
   draw_shapes(points_);
-  draw_fill(labels_);
+  draw_text();
   glBindVertexArray(0);
   glUseProgram(0);
   const GLenum error = glGetError();

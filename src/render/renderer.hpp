@@ -5,9 +5,11 @@
 // centre) before they become floats, so deep zooms show no jitter. Every layer is one buffer and
 // one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
 // draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
-// shaded by signed distance (analytic anti-aliasing, real pixel widths); labels as stroke-font
-// rectangles on a background halo. No paper equation: presentation only.
+// shaded by signed distance (analytic anti-aliasing, real pixel widths); text (labels, the title)
+// as textured quads from a glyph atlas of anti-aliased DejaVu Sans glyphs, each over a halo of the
+// background colour. No paper equation: presentation only.
 #pragma once
+#include "render/glyph_atlas.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -31,7 +33,7 @@ struct RenderOptions {
 struct DrawStats {
   std::size_t triangles = 0;  // fill triangles, quads counted as two
   std::size_t instances = 0;  // circles + segments + arrows + points
-  std::size_t glyph_rects = 0;
+  std::size_t glyphs = 0;      // glyphs of labels and the title (each a halo and a glyph quad)
   int draw_calls = 0;
 };
 
@@ -58,6 +60,11 @@ class Renderer {
     float radius;           // circle radius in pixels
     std::uint32_t packed;   // role | kind << 8
   };
+  struct TextVertex {
+    float x, y;             // pixels, y down
+    float u, v;             // texels of the glyph atlas
+    std::uint32_t packed;   // role | flags << 8
+  };
 
  private:
   struct FillLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FillVertex> data; };
@@ -65,9 +72,16 @@ class Renderer {
   void set_uniforms(const Palette& palette, const Camera& camera);
   void draw_fill(FillLayer& layer);
   void draw_shapes(ShapeLayer& layer);
+  bool push_texts(const Scene& scene, const Camera& camera, const Palette& palette);
+  void draw_text();
 
-  unsigned fill_program_ = 0, sdf_program_ = 0;
-  FillLayer triangles_, quads_, labels_;
+  unsigned fill_program_ = 0, sdf_program_ = 0, text_program_ = 0;
+  FillLayer triangles_, quads_;
+  struct TextLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<TextVertex> data; };
+  TextLayer text_;
+  GlyphAtlas atlas_;
+  unsigned atlas_texture_ = 0;
+  int atlas_texture_height_ = 0;
   ShapeLayer circles_, segments_, arrows_, points_;
   RenderOptions options_;
   DrawStats stats_;

@@ -4,11 +4,14 @@
 #include "io/svg.hpp"
 #include "io/names.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/text.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <utility>
 
 namespace hymesh {
 namespace {
@@ -90,34 +93,75 @@ void runs(std::string& out, const Items& items, Open open, Emit emit, const char
   if (in_run) out += close;
 }
 
-void text_path(std::string& out, const TextLayout& layout, double x, double y, double grow,
-               const Rgba& colour) {
-  out += "<path";
-  colour_attr(out, "fill", colour);
-  out += " d=\"";
-  for (const TextRect& r : layout.rects) {
-    out += 'M';
-    xy(out, {x + r.x0 - grow, y + r.y0 - grow});
-    out += 'H';
-    num(out, x + r.x1 + grow);
-    out += 'V';
-    num(out, y + r.y1 + grow);
-    out += 'H';
-    num(out, x + r.x0 - grow);
-    out += 'Z';
-  }
-  out += "\"/>\n";
+// Each glyph outline (at one em size) is written once, in the <defs> at the end, as a path in
+// pixels from its origin, and each text places its glyphs with <use> at the layout's positions:
+// first the halo (the outline stroked 2 px wide in the background colour, as the renderer's
+// halo), then the glyphs. The SVG so shows the font's own outlines, whatever fonts the viewer has.
+using GlyphKey = std::pair<int, float>;
+std::string glyph_id(const GlyphKey& k) {
+  std::string id = "g";
+  id += std::to_string(k.first);
+  id += '_';
+  num(id, k.second);
+  return id;
 }
 
-void text_block(std::string& out, const std::string& text, double x, double y,
-                const RoleStyle& style, const Rgba& background) {
-  const TextLayout layout = layout_text(text, figure::text_height(style));
+void glyph_uses(std::string& out, const TextLayout& layout, double x, double y) {
+  for (const TextGlyph& g : layout.glyphs) {
+    out += "<use xlink:href=\"#";
+    out += glyph_id({g.glyph, g.size_px});
+    out += "\" x=\"";
+    num(out, x + g.x);
+    out += "\" y=\"";
+    num(out, y + g.y);
+    out += "\"/>";
+  }
+  out += '\n';
+}
+
+void text_block(std::string& out, std::set<GlyphKey>& glyphs, const std::string& text, float size_px,
+                double x, double y, const RoleStyle& style, const Rgba& background) {
+  const TextLayout layout = layout_text(text, size_px);
+  if (layout.glyphs.empty()) return;
+  for (const TextGlyph& g : layout.glyphs) glyphs.insert({g.glyph, g.size_px});
   out += "<g><title>";
   append_xml_escaped(out, text);
-  out += "</title>\n";
-  text_path(out, layout, x, y, 1.0, background);
-  text_path(out, layout, x, y, 0.0, style.stroke);
-  out += "</g>\n";
+  out += "</title>\n<g";
+  colour_attr(out, "fill", background);
+  colour_attr(out, "stroke", background);
+  out += " stroke-width=\"2\" stroke-linejoin=\"round\">";
+  glyph_uses(out, layout, x, y);
+  out += "</g>\n<g";
+  colour_attr(out, "fill", style.stroke);
+  out += '>';
+  glyph_uses(out, layout, x, y);
+  out += "</g>\n</g>\n";
+}
+
+void glyph_defs(std::string& out, const std::set<GlyphKey>& glyphs) {
+  if (glyphs.empty()) return;
+  out += "<defs>\n";
+  for (const GlyphKey& k : glyphs) {
+    out += "<path id=\"";
+    out += glyph_id(k);
+    out += "\" d=\"";
+    bool open = false;
+    for (const text::OutlineCommand& c : text::glyph_outline(k.first, k.second)) {
+      if (c.op == 'M') {
+        if (open) out += 'Z';
+        open = true;
+      }
+      out += c.op;
+      if (c.op == 'Q') {
+        xy(out, {c.cx, c.cy});
+        out += ' ';
+      }
+      xy(out, {c.x, c.y});
+    }
+    if (open) out += 'Z';
+    out += "\"/>\n";
+  }
+  out += "</defs>\n";
 }
 
 }  // namespace
@@ -126,7 +170,7 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
   const View view{cam};
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(cam.width) +
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(cam.width) +
          "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
          std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
   if (!scene.title.empty()) {
@@ -278,16 +322,26 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     out += "/>\n";
   }, "</g>\n");
 
+  // Text as the renderer draws it: sized by the image, labels centred on whole pixels, the title
+  // wrapped to the image.
+  const float scale = figure::image_scale(cam.width, cam.height);
+  std::set<GlyphKey> glyphs;
   for (const SceneLabel& l : scene.labels) {
     const Vec2 p = cam.to_pixel(l.p);
     if (view.outside(&p, 1, figure::kLabelCullPadPx)) continue;
     const RoleStyle& s = palette.style(l.role);
-    const TextLayout layout = layout_text(l.text, figure::text_height(s));
-    text_block(out, l.text, std::round(p.x - 0.5 * layout.width),
+    const float size = figure::text_height(s, scale);
+    const TextLayout layout = layout_text(l.text, size);
+    text_block(out, glyphs, l.text, size, std::round(p.x - 0.5 * layout.width),
                std::round(p.y - 0.5 * layout.height), s, palette.background);
   }
-  if (!scene.title.empty())
-    text_block(out, scene.title, figure::kTitleInsetPx, figure::kTitleInsetPx, palette.style(Role::Label), palette.background);
+  if (!scene.title.empty()) {
+    const float inset = figure::title_inset(scale);
+    text_block(out, glyphs, figure::wrapped_title(scene.title, palette, cam.width, cam.height),
+               figure::text_height(palette.style(Role::Label), scale), inset, inset, palette.style(Role::Label),
+               palette.background);
+  }
+  glyph_defs(out, glyphs);
   out += "</svg>\n";
   return out;
 }

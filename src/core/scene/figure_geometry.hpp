@@ -6,6 +6,10 @@
 #pragma once
 #include "scene/scene.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 namespace hymesh::figure {
 
 // Items entirely further than this outside the viewport are culled (covers line widths and
@@ -17,6 +21,23 @@ constexpr double kLabelCullPadPx = kCullPadPx + 200.0;
 constexpr float kDefaultTextPx = 14.0f;
 constexpr float kTitleInsetPx = 10.0f;
 inline float text_height(const RoleStyle& s) { return s.point_px > 0 ? s.point_px : kDefaultTextPx; }
+
+// Text, the title's inset and the histogram's margins grow and shrink with the image: by its
+// smaller side over kReferenceImagePx, clamped so small images keep readable text (12 px for the
+// 14 px labels) and huge ones do not get posters. Rounded to 1/16 so sizes stay few.
+constexpr float kReferenceImagePx = 800.0f;
+constexpr float kMinImageScale = 0.85f, kMaxImageScale = 3.0f;
+inline float image_scale(int width, int height) {
+  const float s = static_cast<float>(std::min(width, height)) / kReferenceImagePx;
+  return std::round(std::clamp(s, kMinImageScale, kMaxImageScale) * 16.0f) / 16.0f;
+}
+inline float text_height(const RoleStyle& s, float image_scale) { return text_height(s) * image_scale; }
+inline float title_inset(float image_scale) { return std::round(kTitleInsetPx * image_scale); }
+// The title as drawn: wrapped to the image's width inside the inset on both sides.
+inline std::string wrapped_title(const std::string& title, const Palette& palette, int width, int height) {
+  const float s = image_scale(width, height);
+  return wrap_text(title, text_height(palette.style(Role::Label), s), width - 2.0 * title_inset(s));
+}
 
 // An arrow: a shaft of the role's line width ending kArrowShaftEnd head lengths before the tip,
 // under a solid triangular head of length kArrowHeadPerLine * line + kArrowHeadBasePx (at most the

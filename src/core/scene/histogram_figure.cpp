@@ -1,11 +1,14 @@
 // The quality histogram figure (see histogram_figure.hpp). Layout, in pixels from the top-left
 // corner (converted to the world, y up, by px()):
-//   title (the Scene's, drawn at 10, 10) / caption with the counts / legend of the --quality
-//   classes (measures with thresholds only) / the y axis title / the plot: bars on a baseline,
-//   y ticks on the left, x ticks (every bar edge; labelled where the labels fit) / the x axis title.
-// Text is the palette's label size (14 px in both palettes); labels are centred on their point,
-// so a left-aligned text is placed by its measured width. No paper equation.
+//   title (the Scene's, drawn at the title inset and wrapped to the image) / caption with the
+//   counts / legend of the --quality classes (measures with thresholds only) / the y axis title /
+//   the plot: bars on a baseline, y ticks on the left, x ticks (every bar edge; labelled where
+//   the labels fit) / the x axis title.
+// Text is the palette's label size (14 px in both palettes) times figure::image_scale, and the
+// margins scale with it; labels are centred on their point, so a left-aligned text is placed by
+// its measured width. No paper equation.
 #include "scene/histogram_figure.hpp"
+#include "scene/figure_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,34 +18,11 @@ namespace hymesh {
 
 namespace {
 
-constexpr float kTextPx = 14;  // Role::Label's text height in both palettes
+constexpr float kTextPx = 14;  // Role::Label's text height in both palettes, at image scale 1
 
 struct Extent {
   double w, h;
 };
-Extent measure(const std::string& text) {
-  const TextLayout l = layout_text(text, kTextPx);
-  return {l.width, l.height};
-}
-
-// Breaks text at spaces into lines no wider than max_w pixels (a longer word keeps its line).
-std::string wrap(const std::string& text, double max_w) {
-  std::string out, line;
-  size_t start = 0;
-  while (start <= text.size()) {
-    size_t end = text.find(' ', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string word = text.substr(start, end - start);
-    if (!line.empty() && measure(line + " " + word).w > max_w) {
-      out += line + "\n";
-      line = word;
-    } else {
-      line += (line.empty() ? "" : " ") + word;
-    }
-    start = end + 1;
-  }
-  return out + line;
-}
 
 std::string format(const char* fmt, double v) {
   char buf[64];
@@ -115,11 +95,21 @@ std::vector<QualityClassCount> quality_class_counts(const QualityMeasureInfo& m,
 HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h, const std::string& title,
                                  const std::string& where, int width, int height) {
   const double W = std::max(16, width), H = std::max(16, height);
+  // Text, margins, swatches and ticks grow with the image as the renderer's text does.
+  const float scale = figure::image_scale(static_cast<int>(W), static_cast<int>(H));
+  const float text_px = kTextPx * scale;
+  auto u = [scale](double v) { return std::round(v * scale); };
+  auto measure = [text_px](const std::string& text) {
+    const TextLayout l = layout_text(text, text_px);
+    return Extent{l.width, l.height};
+  };
+  auto wrap = [text_px](const std::string& text, double max_w) { return wrap_text(text, text_px, max_w); };
   auto px = [H](double x, double y_from_top) { return Vec2{x, H - y_from_top}; };
   SceneBuilder b;
-  // The renderer and the SVG writer draw the title at (10, 10); it is wrapped to the image here.
-  const std::string wrapped_title = wrap(title, W - 20);
-  b.title(wrapped_title);
+  // The renderer and the SVG writer draw the title at the inset, wrapped to the image as here.
+  const double inset = figure::title_inset(scale), margin = u(10);
+  const std::string wrapped_title = wrap(title, W - 2 * inset);
+  b.title(title);
   // Text whose top-left corner is at (x, y) from the top-left of the image; returns its extent.
   auto text_left = [&](double x, double y, const std::string& text, Role role = Role::Label) {
     const Extent e = measure(text);
@@ -135,44 +125,49 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
   // Header: the caption under the title, then the legend of the quality classes.
   const bool classes = !std::isnan(m.poor);
   const int decimals = edge_decimals(h);
-  double y = 10 + measure(wrapped_title).h + 10;
-  y += text_left(10, y, wrap(histogram_caption(m, h, where), W - 20)).h + 10;
+  double y = inset + measure(wrapped_title).h + margin;
+  y += text_left(margin, y, wrap(histogram_caption(m, h, where), W - 2 * margin)).h + margin;
   if (classes) {
     // One entry a class: its swatch, its range and its count; then the dashed threshold. An entry
     // that would run off the image goes to the next line.
-    double x = 10;
+    const double swatch = u(14), row = std::max(swatch, measure("0").h) + u(6);
+    double x = margin;
     auto room = [&](double w) {
-      if (x > 10 && x + w > W - 10) x = 10, y += 26;
+      if (x > margin && x + w > W - margin) x = margin, y += row;
     };
     for (const QualityClassCount& c : quality_class_counts(m, h)) {
       std::string text = c.range + ": " + std::to_string(c.count);
       if (h.total) text += " (" + format("%.1f", 100.0 * double(c.count) / double(h.total)) + "%)";
-      room(20 + measure(text).w);
-      b.quad(px(x, y + 14), px(x + 14, y + 14), px(x + 14, y), px(x, y), c.role);
-      x += 20;
-      x += text_left(x, y, text).w + 24;
+      room(swatch + u(6) + measure(text).w);
+      b.quad(px(x, y + swatch), px(x + swatch, y + swatch), px(x + swatch, y), px(x, y), c.role);
+      x += swatch + u(6);
+      x += text_left(x, y, text).w + u(24);
     }
-    room(40 + measure("the --quality thresholds").w);
-    for (double d = 0; d < 28; d += 13) b.segment(px(x + d, y + 7), px(x + d + 8, y + 7), Role::Threshold);
-    text_left(x + 40, y, "the --quality thresholds");
-    y += 26;
+    room(u(40) + measure("the --quality thresholds").w);
+    for (double d = 0; d < u(28); d += u(13))
+      b.segment(px(x + d, y + 0.5 * swatch), px(x + d + u(8), y + 0.5 * swatch), Role::Threshold);
+    text_left(x + u(40), y, "the --quality thresholds");
+    y += row;
   }
 
-  // Vertical scale: a whole 1-2-5 step, with room above the tallest bar for its count.
+  // Vertical scale: a whole 1-2-5 step, with room above the tallest bar for its count, and the
+  // ticks at least two text lines apart.
   std::size_t tallest = 0;
   for (std::size_t c : h.counts) tallest = std::max(tallest, c);
-  const double y_title = y + 8;       // the y axis title ("triangles")
-  const double top = std::round(y_title + 32);  // the top of the plot
-  const double bottom = std::round(H - 64);  // the baseline
+  const double line = measure("0").h;
+  const double y_title = y + u(8);       // the y axis title ("triangles")
+  const double top = std::round(y_title + line + u(16));  // the top of the plot
+  const double bottom = std::round(H - (2 * line + u(34)));  // the baseline
   const double plot_h = std::max(10.0, bottom - top);
-  const double headroom = plot_h / std::max(1.0, plot_h - 28);
-  const double step = nice_step(double(std::max<std::size_t>(tallest, 1)) * headroom / 5);
+  const double headroom = plot_h / std::max(1.0, plot_h - (line + u(12)));
+  const double ticks = std::clamp(std::floor(plot_h / (2 * line)), 1.0, 5.0);
+  const double step = nice_step(double(std::max<std::size_t>(tallest, 1)) * headroom / ticks);
   const double y_max = std::max(step, std::ceil(double(tallest) * headroom / step) * step);
   double tick_w = 0;
   for (double v = 0; v <= y_max + 0.5 * step; v += step) tick_w = std::max(tick_w, measure(format("%.0f", v)).w);
-  const double left = std::round(16 + tick_w + 8 + 6);
+  const double left = std::round(u(16) + tick_w + u(14));
   const std::string last_tick = edge_text(m, h.hi, decimals);
-  const double right = W - 16 - 0.5 * measure(last_tick).w;
+  const double right = W - u(16) - 0.5 * measure(last_tick).w;
   // Bars a whole number of pixels wide, so their edges are crisp.
   const double bar_w = std::max(1.0, std::floor((right - left) / std::max(1, h.bins())));
   const double plot_w = bar_w * std::max(1, h.bins());
@@ -190,39 +185,41 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
     b.quad(px(x0, bottom), px(x1, bottom), px(x1, y1), px(x0, y1), bar_role(m, h, k));
     const std::string count = std::to_string(c);
     const Extent e = measure(count);
-    if (e.w <= bar_w - 4) b.label(px(0.5 * (x0 + x1), y1 - 6 - 0.5 * e.h), count);
+    if (e.w <= bar_w - 4) b.label(px(0.5 * (x0 + x1), y1 - u(4) - 0.5 * e.h), count);
   }
 
   // Thresholds: dashed lines over the whole plot height.
   if (classes)
     for (double t : {m.poor, m.good}) {
       const double x = X(t);
-      for (double d = bottom; d > top; d -= 13) b.segment(px(x, d), px(x, std::max(top, d - 8)), Role::Threshold);
+      for (double d = bottom; d > top; d -= u(13)) b.segment(px(x, d), px(x, std::max(top, d - u(8))), Role::Threshold);
     }
 
   // Axes and ticks.
+  const double tick = u(6);
   b.segment(px(left, bottom), px(left + plot_w, bottom), Role::Axis);
   b.segment(px(left, bottom), px(left, top), Role::Axis);
   for (double v = 0; v <= y_max + 0.5 * step; v += step) {
     const double yy = Y(v);
-    b.segment(px(left - 6, yy), px(left, yy), Role::Axis);
+    b.segment(px(left - tick, yy), px(left, yy), Role::Axis);
     const std::string t = format("%.0f", v);
     const Extent e = measure(t);
-    b.label(px(left - 10 - 0.5 * e.w, yy), t);
+    b.label(px(left - tick - u(4) - 0.5 * e.w, yy), t);
   }
   double label_w = 0;
   for (int k = 0; k <= h.bins(); ++k) label_w = std::max(label_w, measure(edge_text(m, h.edge(k), decimals)).w);
+  const double gap = u(12);
   int every = 1;
-  while (every < h.bins() && every * bar_w < label_w + 12) ++every;
+  while (every < h.bins() && every * bar_w < label_w + gap) ++every;
   for (int k = 0; k <= h.bins(); ++k) {
     const double x = left + k * bar_w;
     // The last edge is labelled too unless it is too near the last label on the grid.
-    const bool labelled = k % every == 0 || (k == h.bins() && (k % every) * bar_w >= label_w + 12);
-    b.segment(px(x, bottom), px(x, bottom + (labelled ? 6 : 3)), Role::Axis);
-    if (labelled) text_centred(x, bottom + 10, edge_text(m, h.edge(k), decimals));
+    const bool labelled = k % every == 0 || (k == h.bins() && (k % every) * bar_w >= label_w + gap);
+    b.segment(px(x, bottom), px(x, bottom + (labelled ? tick : std::round(0.5 * tick))), Role::Axis);
+    if (labelled) text_centred(x, bottom + tick + u(4), edge_text(m, h.edge(k), decimals));
   }
-  text_left(16, y_title, m.elements);
-  text_centred(left + 0.5 * plot_w, bottom + 36, m.axis);
+  text_left(u(16), y_title, m.elements);
+  text_centred(left + 0.5 * plot_w, bottom + tick + line + u(12), m.axis);
 
   // The box Camera::fit maps onto the image at one pixel a unit: fit keeps 5 % of each side as a
   // margin, so the box is 90 % of the image, centred.

@@ -1,25 +1,13 @@
 // Scene helpers: role names, bounds, the stable text form used by snapshot tests, polylines,
-// the two Okabe-Ito palettes (Okabe & Ito, "Color Universal Design", 2008) and the stroke-font
-// text layout shared by the GL renderer and the SVG writer. No paper equation: this is the
-// presentation layer of the step-by-step figures.
+// the two Okabe-Ito palettes (Okabe & Ito, "Color Universal Design", 2008); the text layout is
+// in scene/text.cpp. No paper equation: this is the presentation layer of the step-by-step figures.
 #include "scene/scene.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wconversion"
-#endif
-#include <stb/stb_easy_font.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace hymesh {
 
@@ -262,88 +250,6 @@ Palette palette_by_name(const std::string& name) {
   if (name == "light") return light_palette();
   if (name == "dark") return dark_palette();
   throw std::invalid_argument("unknown palette '" + name + "' (expected light or dark)");
-}
-
-namespace {
-
-// The rectangles stb_easy_font draws for one line of printable ASCII whose top-left is at (x, y)
-// in font units, appended to out; returns the line's advance in font units.
-float print_ascii(std::string text, float x, float y, std::vector<TextRect>& out) {
-  if (text.empty()) return 0;
-  // Each quad takes 64 bytes; no glyph of the font has more than 20 segments.
-  std::vector<char> buffer((text.size() + 1) * 64 * 24);
-  const int quads = stb_easy_font_print(x, y, text.data(), nullptr, buffer.data(),
-                                        static_cast<int>(buffer.size()));
-  for (int q = 0; q < quads; ++q) {
-    const char* base = buffer.data() + static_cast<size_t>(q) * 64;
-    float x0, y0, x1, y1;
-    std::memcpy(&x0, base + 0, 4);  // vertex 0: top-left
-    std::memcpy(&y0, base + 4, 4);
-    std::memcpy(&x1, base + 32, 4);  // vertex 2: bottom-right
-    std::memcpy(&y1, base + 36, 4);
-    out.push_back({x0, y0, x1, y1});
-  }
-  return static_cast<float>(stb_easy_font_width(text.data()));
-}
-
-constexpr char kDegree = '\x01';  // stands for U+00B0 while laying out
-
-}  // namespace
-
-TextLayout layout_text(const std::string& text, float height_px) {
-  // stb_easy_font glyphs are about 7 units tall; an integer scale keeps strokes pixel-aligned.
-  const float scale = std::max(1.0f, std::round(height_px / 7.0f));
-  // The font is ASCII only. The degree sign (UTF-8 C2 B0) is drawn here as a small ring of four
-  // rectangles; any other byte outside printable ASCII shows as '?'.
-  std::string ascii;
-  ascii.reserve(text.size());
-  bool degrees = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\xC2' && i + 1 < text.size() && text[i + 1] == '\xB0') {
-      ascii += kDegree;
-      degrees = true;
-      ++i;
-    } else {
-      ascii += c != '\n' && (c < 32 || c > 126) ? '?' : c;
-    }
-  }
-  std::vector<TextRect> units;
-  if (!degrees) {
-    print_ascii(ascii, 0, 0, units);  // stb_easy_font breaks lines itself (12 units apart)
-  } else {
-    float y = 0;
-    size_t start = 0;
-    while (start <= ascii.size()) {
-      size_t end = ascii.find('\n', start);
-      if (end == std::string::npos) end = ascii.size();
-      float x = 0;
-      size_t piece = start;
-      for (size_t i = start; i <= end; ++i) {
-        if (i < end && ascii[i] != kDegree) continue;
-        x += print_ascii(ascii.substr(piece, i - piece), x, y, units);
-        if (i < end) {  // a 3 x 3 ring at the top of the line, then one unit of space
-          units.push_back({x, y, x + 3, y + 1});
-          units.push_back({x, y + 2, x + 3, y + 3});
-          units.push_back({x, y + 1, x + 1, y + 2});
-          units.push_back({x + 2, y + 1, x + 3, y + 2});
-          x += 4;
-        }
-        piece = i + 1;
-      }
-      y += 12;
-      start = end + 1;
-    }
-  }
-  TextLayout layout;
-  layout.rects.reserve(units.size());
-  for (const TextRect& u : units) {
-    TextRect r{u.x0 * scale, u.y0 * scale, u.x1 * scale, u.y1 * scale};
-    layout.width = std::max(layout.width, r.x1);
-    layout.height = std::max(layout.height, r.y1);
-    layout.rects.push_back(r);
-  }
-  return layout;
 }
 
 }  // namespace hymesh

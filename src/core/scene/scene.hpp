@@ -125,14 +125,36 @@ Palette dark_palette();
 // "light" or "dark"; throws std::invalid_argument otherwise.
 Palette palette_by_name(const std::string& name);
 
-// Text of labels and titles is laid out with the stb_easy_font stroke font, so the PNG and the
-// SVG show the same glyphs. A glyph is a set of axis-aligned pixel rectangles; the layout is in
-// pixels relative to the text's top-left corner, y down, for a text of about height_px pixels.
-struct TextRect { float x0, y0, x1, y1; };
+// Text of labels, titles and legends is set in DejaVu Sans, embedded in the program at build time
+// (scene/text.hpp reads its glyphs), from UTF-8: Greek, arrows, math operators, dashes, the degree
+// sign and sub/superscript digits are real glyphs; a character the font lacks shows as U+FFFD and
+// '\n' breaks the line. The GL renderer and the SVG writer draw the same layout, so a PNG and an
+// SVG of a Scene place every glyph at the same pixel.
+//
+// A small TeX subset sets subscripts and superscripts (70 % of the size, shifted; braces are not
+// drawn), by a rule that leaves file names and identifiers alone:
+//   - `_{...}` and `^{...}` always: the braced group (balanced braces; scripts may nest) is the
+//     script: "B_{i,p}", "τ_{i+p+1}", "x^{n}", "P_{N-1}";
+//   - `_c` and `^c` with c one letter or digit only when a letter (Latin or Greek) comes right
+//     before the `_`/`^` and no letter or digit right after c: "x_0", "h^2", "τ_i" are scripts;
+//     "naca0012_8" (a digit before), "my_file" (letters after) and "x_10" (write x_{10}) are
+//     drawn as they are;
+//   - any other `_`, `^`, `{`, `}` is drawn as a character.
+// The layout is in pixels relative to the text's top-left corner, y down, for a text whose em
+// size is height_px pixels; every glyph's origin is a whole pixel, so glyphs are crisp.
+struct TextGlyph {
+  int glyph = 0;        // glyph index in the embedded font (scene/text.hpp rasterizes or outlines it)
+  float x = 0, y = 0;   // its origin: the left end of its baseline
+  float size_px = 0;    // its em size (smaller in a script)
+};
 struct TextLayout {
-  std::vector<TextRect> rects;
-  float width = 0, height = 0;  // extent of the whole text in pixels
+  std::vector<TextGlyph> glyphs;  // glyphs with ink only (no spaces)
+  float width = 0, height = 0;    // extent of the whole text in pixels (whole lines)
 };
 TextLayout layout_text(const std::string& text, float height_px);
+
+// Breaks text at spaces into lines that layout_text(text, height_px) keeps within max_width
+// pixels (a longer word keeps a line of its own); existing line breaks stay.
+std::string wrap_text(const std::string& text, float height_px, double max_width);
 
 }  // namespace hymesh
