@@ -181,13 +181,3 @@ TEST_CASE("the histogram figure of a measure without thresholds, and of no eleme
   CHECK(folded.find("those under 0.0 are in the first bar") != std::string::npos);
 }
 
-TEST_CASE("the degree sign is drawn, not replaced by '?'", "[histogram][scene]") {
-  const TextLayout plain = layout_text("20", 14), degree = layout_text("20\u00b0", 14), unknown = layout_text("20??", 14);
-  CHECK(degree.rects.size() == plain.rects.size() + 4);
-  CHECK(degree.width > plain.width);
-  CHECK(degree.width < unknown.width);
-  // The same glyphs as before for ASCII text, multi-line text included.
-  const TextLayout two = layout_text("a\u00b0\nbc", 14), ascii = layout_text("a\nbc", 14);
-  CHECK(two.rects.size() == ascii.rects.size() + 4);
-  CHECK(two.height == ascii.height);
-}

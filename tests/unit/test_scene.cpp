@@ -1,5 +1,5 @@
 // Unit tests of the Scene value, its text form, the palettes, the camera (including the deep-zoom
-// precision that the float renderer relies on), the stroke-font layout and the SVG writer.
+// precision that the float renderer relies on), and the SVG writer (text layout: test_text.cpp).
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -144,18 +144,6 @@ TEST_CASE("deep zoom keeps sub-pixel precision", "[camera]") {
   const Vec2 b = cam.to_pixel({1, 0});
   CHECK(a.x - b.x == Approx(0.01).epsilon(1e-4));
   CHECK(static_cast<float>(1 + 1e-9) == 1.0f);
-}
-
-TEST_CASE("text layout scales the stroke font and replaces non-ASCII", "[scene]") {
-  const TextLayout one = layout_text("1", 14);
-  const TextLayout two = layout_text("11", 14);
-  REQUIRE_FALSE(one.rects.empty());
-  CHECK(two.rects.size() == 2 * one.rects.size());
-  CHECK(two.width > one.width);
-  CHECK(one.height >= 12);  // 7-unit glyphs at scale 2
-  CHECK(layout_text("1", 7).height < one.height);
-  CHECK(layout_text("\xc3\xa9", 14).rects.size() == 2 * layout_text("?", 14).rects.size());
-  CHECK(layout_text(" ", 14).rects.empty());
 }
 
 TEST_CASE("SVG output uses the camera and the palette, deterministically", "[svg]") {

@@ -175,7 +175,8 @@ class Setter {
     stbtt_GetGlyphHMetrics(&f_.info, g, &advance, &bearing);
     pen_ += static_cast<float>(advance) * s;
     max_x_ = std::max(max_x_, pen_);
-    max_bottom_ = std::max(max_bottom_, baseline - static_cast<float>(f_.descent) * s);
+    // A subscript may reach below the line; the text's height then covers it.
+    if (shift > 0) max_bottom_ = std::max(max_bottom_, baseline - static_cast<float>(f_.descent) * s);
     prev_ = g;
     prev_size_ = size;
   }
