@@ -34,8 +34,9 @@ step0=$(grep -o 'step [0-9]*' "$tmp/d0.svg" | head -1); step1=$(grep -o 'step [0
 [[ -n "$step0" && "$step0" != "$step1" ]] || fail "delaunay:0 and delaunay:1 should name different steps ($step0, $step1)"
 grep -q '<title>Delaunay insertion: ' "$tmp/d0.svg" || fail "render --at delaunay:0 is not titled by the Delaunay stage"
 grep -q '<title>Delaunay insertion: ' "$tmp/f.svg" && fail "render --at front is titled by the Delaunay stage"
-# The same drawing as after the set-up step, once the titles (the step numbers) are set aside.
-untitled() { sed '/^<g><title>/,/<\/g>/d; /^<title>/d' "$1"; }
+# The same drawing as after the set-up step, once the titles (the step numbers) are set aside:
+# the text blocks (<g><title>... up to their closing </g> line) and the glyph outlines they use.
+untitled() { sed '/^<g><title>/,/^<\/g>$/d; /^<title>/d; /^<defs>/,/^<\/defs>/d' "$1"; }
 untitled "$tmp/d0.svg" >"$tmp/d0.txt"; untitled "$tmp/d1.svg" >"$tmp/d1.txt"
 [[ -s "$tmp/d0.txt" ]] || fail "render --at delaunay:0 wrote no drawing"
 cmp -s "$tmp/d0.txt" "$tmp/d1.txt" || fail "render --at delaunay:0 differs from delaunay:1 beyond the step number"

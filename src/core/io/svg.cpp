@@ -116,7 +116,7 @@ void glyph_uses(std::string& out, const TextLayout& layout, double x, double y) 
     num(out, y + g.y);
     out += "\"/>";
   }
-  out += '\n';
+  out += "</g>\n";
 }
 
 void text_block(std::string& out, std::set<GlyphKey>& glyphs, const std::string& text, float size_px,
@@ -131,11 +131,11 @@ void text_block(std::string& out, std::set<GlyphKey>& glyphs, const std::string&
   colour_attr(out, "stroke", background);
   out += " stroke-width=\"2\" stroke-linejoin=\"round\">";
   glyph_uses(out, layout, x, y);
-  out += "</g>\n<g";
+  out += "<g";
   colour_attr(out, "fill", style.stroke);
   out += '>';
   glyph_uses(out, layout, x, y);
-  out += "</g>\n</g>\n";
+  out += "</g>\n";
 }
 
 void glyph_defs(std::string& out, const std::set<GlyphKey>& glyphs) {
