@@ -106,6 +106,7 @@ std::string glyph_id(const GlyphKey& k) {
   return id;
 }
 
+// The <use> of each glyph of layout with its top-left corner at (x, y); closes the open group.
 void glyph_uses(std::string& out, const TextLayout& layout, double x, double y) {
   for (const TextGlyph& g : layout.glyphs) {
     out += "<use xlink:href=\"#";
