@@ -1,6 +1,7 @@
 // The advancing-front stage (see front_stage.hpp; paper §3.2).
 #include "stages/front_stage.hpp"
 #include "stages/sample_boundary.hpp"
+#include "stages/narrow_gaps.hpp"
 #include "stages/structured_zones.hpp"
 
 namespace hymesh {
@@ -77,9 +78,31 @@ bool FrontStage::applies(const PipelineState& state) const {
   return true;
 }
 
+namespace {
+
+// A warning per pair of zone loops closer than the density allows without slivers.
+void warn_of_narrow_gaps(PipelineState& state, const ZoneBoundary& u) {
+  const Domain& d = *state.domain;
+  const std::vector<RingZone>& rings = state.get<StructuredState>().rings;
+  auto loop_name = [&](int zone_loop) {
+    const int tag = u.loop_tag[size_t(zone_loop)];
+    if (tag >= 0) return "loop '" + d.loops[size_t(tag)].name + "' (" + d.loops[size_t(tag)].json_path + ")";
+    const ZoneSpec& z = d.zones[size_t(rings[size_t(-1 - tag)].zone)];
+    return "the ring around '" + d.loops[size_t(z.inner_loop)].name + "' (" + z.json_path + ")";
+  };
+  for (const NarrowGap& g : find_narrow_gaps(u.zone.loops, d.density))
+    state.warnings.push_back(narrate("{}: {} and {} are {:.3g} apart near ({:.6g}, {:.6g}), where h = {:.3g}: narrower than "
+                                     "h / (2 sqrt 3), so triangles below 30° are unavoidable there (a smaller h near "
+                                     "the gap avoids them)",
+                                     d.source_file, loop_name(g.loop_a), loop_name(g.loop_b), g.width, g.at.x, g.at.y, g.h));
+}
+
+}  // namespace
+
 void FrontStage::set_up(PipelineState& state) const {
   FrontState& f = own(state);
   f.boundary = build_zone(state);
+  warn_of_narrow_gaps(state, f.boundary);
   f.front.emplace(f.boundary.zone, state.domain->density);
   f.cursor.done = f.front->done();
   state.record(event::SetUp{name()});
