@@ -8,6 +8,7 @@
 #include <GL/glext.h>
 
 #include "render/renderer.hpp"
+#include "scene/curve_flattening.hpp"
 #include "scene/figure_geometry.hpp"
 
 #include <algorithm>
@@ -364,6 +365,15 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
                                        std::max(center.y, map.h - center.y));
     if (no_fill && r > farthest + kCullPadPx && r > viewport_diag) continue;  // ring is off-screen
     push_shape(circles_.data, center, center, r, pack(c.role, kCircle));
+  }
+  std::vector<Vec2> curve_px;
+  for (const SceneCurve& c : scene.curves) {
+    curve_px = flatten_for_camera(c.curve, camera, kCurveTolerancePx, kCullPadPx);
+    for (std::size_t i = 1; i < curve_px.size(); ++i) {
+      Vec2 a = curve_px[i - 1], b = curve_px[i];
+      if (!clip_segment(a, b, map, kCullPadPx)) continue;
+      push_shape(segments_.data, a, b, 0, pack(c.role, kCapsule));
+    }
   }
   for (const SceneSegment& s : scene.segments) {
     Vec2 a = map(s.a), b = map(s.b);

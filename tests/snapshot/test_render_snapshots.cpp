@@ -213,6 +213,16 @@ TEST_CASE("a 1e-4 zoom near (1, 0) looks like the same shape at unit scale", "[s
   CHECK(diff.max_delta <= 8);
 }
 
+TEST_CASE("a hole's arc zoomed 1000x is drawn smooth, with no facets", "[snapshot]") {
+  SceneBuilder b;
+  b.title("circle of radius 1 zoomed 1000x at (3, 2)");
+  b.curve(Arc{{3, 2}, {3, 2}, {2, 2}, false}, Role::Boundary);
+  b.point({3, 2}, Role::Corner);
+  const Scene scene = std::move(b).build();
+  // A box 0.004 wide around the arc's start: the 32-piece polyline of old was 0.0048 off here.
+  check_snapshot("arc_zoom_1000", scene, 480, 360, light_palette(), box_around({2.999, 2.0}, 0.002));
+}
+
 TEST_CASE("rendering is deterministic and one draw call per layer", "[snapshot]") {
   const Scene scene = mixed_mesh_labels();
   const auto first = snapshot::render_figure(scene, 320, 200, light_palette(), std::nullopt);

@@ -14,6 +14,7 @@ Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
   keep(scene.triangles, out.triangles);
   keep(scene.quads, out.quads);
   keep(scene.circles, out.circles);
+  keep(scene.curves, out.curves);
   keep(scene.segments, out.segments);
   keep(scene.arrows, out.arrows);
   keep(scene.points, out.points);

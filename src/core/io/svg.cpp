@@ -3,6 +3,7 @@
 // three decimals, printed with std::to_chars (locale-independent, deterministic).
 #include "io/svg.hpp"
 #include "io/names.hpp"
+#include "scene/curve_flattening.hpp"
 #include "scene/figure_geometry.hpp"
 
 #include <algorithm>
@@ -187,6 +188,30 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     width_attr(out, s.line_px);
     out += " stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
   };
+  // One path per curve, flattened for this camera as the GL renderer does; pieces wholly outside
+  // the padded viewport are left out (the path moves on).
+  runs(out, scene.curves, open_line_group, [&](const SceneCurve& c) {
+    const std::vector<Vec2> px = flatten_for_camera(c.curve, cam, kCurveTolerancePx, figure::kCullPadPx);
+    std::string d;
+    bool pen_down = false;
+    for (std::size_t i = 1; i < px.size(); ++i) {
+      if (view.outside(&px[i - 1], 2)) {
+        pen_down = false;
+        continue;
+      }
+      if (!pen_down) {
+        d += 'M';
+        xy(d, px[i - 1]);
+        pen_down = true;
+      }
+      d += 'L';
+      xy(d, px[i]);
+    }
+    if (d.empty()) return;
+    out += "<path d=\"";
+    out += d;
+    out += "\"/>\n";
+  }, "</g>\n");
   runs(out, scene.segments, open_line_group, [&](const SceneSegment& s) {
     const Vec2 px[2] = {cam.to_pixel(s.a), cam.to_pixel(s.b)};
     if (view.outside(px, 2)) return;

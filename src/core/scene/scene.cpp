@@ -50,6 +50,8 @@ const char* role_name(Role r) {
     case Role::Axis: return "axis";
     case Role::Threshold: return "threshold";
     case Role::Bar: return "bar";
+    case Role::Knot: return "knot";
+    case Role::OuterCurve: return "outer_curve";
     case Role::Count: break;
   }
   return "unknown";
@@ -65,6 +67,8 @@ BBox Scene::bounds() const {
     box.add(c.center - Vec2{c.radius, c.radius});
     box.add(c.center + Vec2{c.radius, c.radius});
   }
+  for (const auto& c : curves)
+    for (Vec2 p : flatten(c.curve, 32)) box.add(p);
   for (const auto& s : segments) { box.add(s.a); box.add(s.b); }
   for (const auto& a : arrows) { box.add(a.from); box.add(a.to); }
   for (const auto& p : points) box.add(p.p);
@@ -73,7 +77,7 @@ BBox Scene::bounds() const {
 }
 
 bool Scene::empty() const {
-  return triangles.empty() && quads.empty() && circles.empty() && segments.empty() &&
+  return triangles.empty() && quads.empty() && circles.empty() && curves.empty() && segments.empty() &&
          arrows.empty() && points.empty() && labels.empty();
 }
 
@@ -118,6 +122,32 @@ void begin_item(std::string& out, const char* kind, Role r) {
   out += role_name(r);
 }
 
+// "segment AX AY BX BY", "arc AX AY BX BY CX CY ccw|cw" or
+// "bspline degree P open|periodic ctrl N X Y ... knots M K ...".
+void append_curve(std::string& out, const Curve& c) {
+  out += ' ';
+  out += curve_type_name(c);
+  if (const auto* s = std::get_if<Segment>(&c)) {
+    append_points(out, &s->a, 1);
+    append_points(out, &s->b, 1);
+  } else if (const auto* a = std::get_if<Arc>(&c)) {
+    append_points(out, &a->a, 1);
+    append_points(out, &a->b, 1);
+    append_points(out, &a->center, 1);
+    out += a->ccw ? " ccw" : " cw";
+  } else {
+    const auto& b = std::get<BSpline>(c);
+    out += " degree " + std::to_string(b.degree) + (b.periodic ? " periodic" : " open");
+    out += " ctrl " + std::to_string(b.ctrl.size());
+    append_points(out, b.ctrl.data(), b.ctrl.size());
+    out += " knots " + std::to_string(b.knots.size());
+    for (double k : b.knots) {
+      out += ' ';
+      append_number(out, k);
+    }
+  }
+}
+
 }  // namespace
 
 std::string to_text(const Scene& s) {
@@ -140,6 +170,11 @@ std::string to_text(const Scene& s) {
     append_points(out, &c.center, 1);
     out += ' ';
     append_number(out, c.radius);
+    out += '\n';
+  }
+  for (const auto& c : s.curves) {
+    begin_item(out, "curve", c.role);
+    append_curve(out, c.curve);
     out += '\n';
   }
   for (const auto& g : s.segments) {
@@ -195,8 +230,8 @@ constexpr Rgba kInkLight = rgb(25, 25, 25), kInkDark = rgb(235, 235, 235);
 const PaletteRow kPaletteTable[] = {
     {Role::Boundary, {kNone, kInkLight, 2.5f, 0, Marker::Disc},
      {kNone, kInkDark, 2.5f, 0, Marker::Disc}},
-    {Role::ControlPolygon, {kNone, with_alpha(kReddishPurple, 0.9f), 1.0f, 0, Marker::Disc},
-     {kNone, kReddishPurple, 1.0f, 0, Marker::Disc}},
+    {Role::ControlPolygon, {kBluishGreen, kBluishGreen, 1.0f, 6, Marker::Square},
+     {kBluishGreen, kBluishGreen, 1.0f, 6, Marker::Square}},
     {Role::Sample, {kBlue, kNone, 0, 6, Marker::Disc},
      {kSkyBlue, kNone, 0, 6, Marker::Disc}},
     {Role::Corner, {kInkLight, kNone, 0, 8, Marker::Square},
@@ -243,6 +278,10 @@ const PaletteRow kPaletteTable[] = {
      {kNone, rgb(170, 170, 170), 1.5f, 0, Marker::Disc}},
     {Role::Bar, {with_alpha(kSkyBlue, 0.55f), kInkLight, 0.8f, 0, Marker::Disc},
      {with_alpha(kSkyBlue, 0.45f), kInkDark, 0.8f, 0, Marker::Disc}},
+    {Role::Knot, {kNone, kOrange, 2.0f, 10, Marker::Ring},
+     {kNone, kOrange, 2.0f, 10, Marker::Ring}},
+    {Role::OuterCurve, {kNone, with_alpha(kReddishPurple, 0.9f), 1.5f, 0, Marker::Disc},
+     {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

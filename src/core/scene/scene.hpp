@@ -3,6 +3,7 @@
 // colours, line widths and point sizes, so the PNG renderer and the SVG writer draw the same
 // figure. to_text() gives a stable serialisation for snapshot tests that do not depend on Mesa.
 #pragma once
+#include "geometry/curve.hpp"
 #include "geometry/vec.hpp"
 #include <array>
 #include <cstdint>
@@ -12,8 +13,8 @@
 namespace hymesh {
 
 enum class Role : std::uint8_t {
-  Boundary,        // domain curves (flattened)
-  ControlPolygon,  // B-spline control polygon
+  Boundary,        // domain curves (SceneCurve, flattened per camera)
+  ControlPolygon,  // B-spline control polygon (segments) and its control points (points)
   Sample,          // points placed on the boundary
   Corner,          // curve end points (kept by sampling)
   NewPoint,        // the point placed by the last step
@@ -37,6 +38,8 @@ enum class Role : std::uint8_t {
   Axis,            // axes and ticks of a chart (the quality histogram)
   Threshold,       // a threshold marked on a chart (dashed)
   Bar,             // a histogram bar with no quality class
+  Knot,            // a B-spline's knot, marked on the curve at the knot's parameter
+  OuterCurve,      // the outer curve s'(u) of a structured ring (paper eqs. 6-12)
   Count
 };
 const char* role_name(Role r);
@@ -48,12 +51,16 @@ struct SceneQuad { std::array<Vec2, 4> v; Role role; };
 struct SceneCircle { Vec2 center; double radius; Role role; };
 struct SceneArrow { Vec2 from, to; Role role; };
 struct SceneLabel { Vec2 p; std::string text; Role role; };
+// An exact curve (segment, arc, B-spline), flattened by the renderer and the SVG writer for
+// their camera (scene/curve_flattening.hpp), so it is never faceted at any zoom.
+struct SceneCurve { Curve curve; Role role; };
 
 struct Scene {
   std::string title;                 // e.g. "sample boundary: step 12/240"
   std::vector<SceneTriangle> triangles;  // drawn first (fills, with their edges)
   std::vector<SceneQuad> quads;
   std::vector<SceneCircle> circles;
+  std::vector<SceneCurve> curves;    // drawn with the segments, before them
   std::vector<SceneSegment> segments;
   std::vector<SceneArrow> arrows;
   std::vector<ScenePoint> points;
@@ -63,7 +70,8 @@ struct Scene {
   // follow_view). Empty when the step has none. Not part of to_text: it is framing, not drawing.
   BBox focus;
 
-  // Box of everything in the scene (circles included); empty for an empty scene.
+  // Box of everything in the scene (circles included, curves by a 32-piece flattening);
+  // empty for an empty scene.
   BBox bounds() const;
   bool empty() const;
 };
@@ -77,6 +85,7 @@ class SceneBuilder {
   void point(Vec2 p, Role r) { scene_.points.push_back({p, r}); }
   void segment(Vec2 a, Vec2 b, Role r) { scene_.segments.push_back({a, b, r}); }
   void polyline(const std::vector<Vec2>& pts, Role r, bool closed = false);
+  void curve(const Curve& c, Role r) { scene_.curves.push_back({c, r}); }
   void triangle(Vec2 a, Vec2 b, Vec2 c, Role r) { scene_.triangles.push_back({{a, b, c}, r}); }
   void quad(Vec2 a, Vec2 b, Vec2 c, Vec2 d, Role r) { scene_.quads.push_back({{a, b, c, d}, r}); }
   void circle(Vec2 c, double radius, Role r) { scene_.circles.push_back({c, radius, r}); }

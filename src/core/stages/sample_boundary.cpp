@@ -174,7 +174,7 @@ double SampleBoundaryStage::progress(const PipelineState& state) const {
 
 void draw_boundary(const PipelineState& state, SceneBuilder& out) {
   for (const Loop& l : state.domain->loops)
-    for (const Curve& c : l.curves) out.polyline(flatten(c, 32), Role::Boundary);
+    for (const Curve& c : l.curves) out.curve(c, Role::Boundary);
 }
 
 void draw_sample_points(const PipelineState& state, SceneBuilder& out) {

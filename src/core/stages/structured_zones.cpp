@@ -238,9 +238,7 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
   if (st.zone < st.rings.size()) {
     const RingZone& ring = st.rings[st.zone];
     // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
-    std::vector<Vec2> s_curve;
-    for (int k = 0; k <= 400; ++k) s_curve.push_back(ring.map.s(k / 400.0));
-    out.polyline(s_curve, Role::ControlPolygon);
+    out.curve(ring.map.outer_curve(), Role::OuterCurve);
     // Nodes of the row being mapped (earlier rows show as finished quads).
     const size_t ni = size_t(ring.grid.ni);
     size_t row_start = ring.mapped == 0 ? 0 : (ring.mapped - 1) / ni * ni;

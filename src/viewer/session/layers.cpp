@@ -7,7 +7,7 @@ namespace hymesh::viewer {
 
 const std::vector<LayerGroup>& layer_groups() {
   static const std::vector<LayerGroup> groups = {
-      {"boundary", "Boundary curves", {Role::Boundary, Role::ControlPolygon, Role::Corner}},
+      {"boundary", "Boundary curves", {Role::Boundary, Role::ControlPolygon, Role::Knot, Role::OuterCurve, Role::Corner}},
       {"samples", "Boundary samples", {Role::Sample, Role::NewPoint}},
       {"quads", "Quadrilaterals", {Role::Quad}},
       {"front", "Advancing front", {Role::FrontEdge, Role::ActiveEdge}},
