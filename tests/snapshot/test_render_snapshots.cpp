@@ -129,12 +129,13 @@ Scene shapes_dark() {
   SceneBuilder b;
   b.title("roles on the dark palette");
   const Role markers[] = {Role::Sample, Role::Corner, Role::NewPoint, Role::Candidate,
-                          Role::Accepted, Role::Rejected, Role::Highlight};
-  for (int i = 0; i < 7; ++i) {  // labels alternate below and above so they do not overlap
+                          Role::Accepted, Role::Rejected, Role::Highlight, Role::ControlPolygon,
+                          Role::Knot};
+  for (int i = 0; i < 9; ++i) {  // labels alternate below and above so they do not overlap
     b.point({1.0 * i, 0}, markers[i]);
     b.label({1.0 * i, i % 2 == 0 ? -0.35 : 0.35}, role_name(markers[i]));
   }
-  const Role lines[] = {Role::Boundary, Role::ControlPolygon,
+  const Role lines[] = {Role::Boundary, Role::ControlPolygon, Role::OuterCurve,
                         Role::FrontEdge, Role::ActiveEdge};
   double y = 1.0;
   for (Role r : lines) {

@@ -230,8 +230,8 @@ constexpr Rgba kInkLight = rgb(25, 25, 25), kInkDark = rgb(235, 235, 235);
 const PaletteRow kPaletteTable[] = {
     {Role::Boundary, {kNone, kInkLight, 2.5f, 0, Marker::Disc},
      {kNone, kInkDark, 2.5f, 0, Marker::Disc}},
-    {Role::ControlPolygon, {kBluishGreen, kBluishGreen, 1.0f, 6, Marker::Square},
-     {kBluishGreen, kBluishGreen, 1.0f, 6, Marker::Square}},
+    {Role::ControlPolygon, {kBluishGreen, kBluishGreen, 1.0f, 5, Marker::Square},
+     {kBluishGreen, kBluishGreen, 1.0f, 5, Marker::Square}},
     {Role::Sample, {kBlue, kNone, 0, 6, Marker::Disc},
      {kSkyBlue, kNone, 0, 6, Marker::Disc}},
     {Role::Corner, {kInkLight, kNone, 0, 8, Marker::Square},
@@ -278,8 +278,8 @@ const PaletteRow kPaletteTable[] = {
      {kNone, rgb(170, 170, 170), 1.5f, 0, Marker::Disc}},
     {Role::Bar, {with_alpha(kSkyBlue, 0.55f), kInkLight, 0.8f, 0, Marker::Disc},
      {with_alpha(kSkyBlue, 0.45f), kInkDark, 0.8f, 0, Marker::Disc}},
-    {Role::Knot, {kNone, kOrange, 2.0f, 10, Marker::Ring},
-     {kNone, kOrange, 2.0f, 10, Marker::Ring}},
+    {Role::Knot, {kNone, kOrange, 1.5f, 7, Marker::Ring},
+     {kNone, kOrange, 1.5f, 7, Marker::Ring}},
     {Role::OuterCurve, {kNone, with_alpha(kReddishPurple, 0.9f), 1.5f, 0, Marker::Disc},
      {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
 };

@@ -2,6 +2,7 @@
 // tabulated with 5-point Gauss-Legendre on a fine partition of [0, 1] (refined at B-spline knots,
 // where the speed |c'| may change quickly), then inverted by bisection-safeguarded Newton steps.
 #include "stages/sample_boundary.hpp"
+#include "scene/curve_flattening.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -182,8 +183,23 @@ void draw_sample_points(const PipelineState& state, SceneBuilder& out) {
     for (size_t i = 0; i < s.points.size(); ++i) out.point(s.points[i], s.is_corner[i] ? Role::Corner : Role::Sample);
 }
 
+void draw_bspline_construction(const Curve& c, SceneBuilder& out) {
+  const auto* s = std::get_if<BSpline>(&c);
+  if (!s) return;
+  // A periodic spline stores its first p control points again at the end.
+  const size_t unique = s->periodic ? s->ctrl.size() - size_t(s->degree) : s->ctrl.size();
+  const std::vector<Vec2> polygon(s->ctrl.begin(), s->ctrl.begin() + std::ptrdiff_t(unique));
+  out.polyline(polygon, Role::ControlPolygon, s->periodic);
+  for (Vec2 q : polygon) out.point(q, Role::ControlPolygon);
+  std::vector<double> knots = bspline_domain_knots(*s);
+  if (s->periodic && knots.size() > 1) knots.pop_back();  // t = 1 is t = 0 again
+  for (double t : knots) out.point(evaluate(c, t), Role::Knot);
+}
+
 void SampleBoundaryStage::draw(const PipelineState& state, SceneBuilder& out) const {
   draw_boundary(state, out);
+  for (const Loop& l : state.domain->loops)
+    for (const Curve& c : l.curves) draw_bspline_construction(c, out);
   draw_sample_points(state, out);
   if (const auto* e = find_event<event::PointPlaced>(state.events); e && !own(state).cursor.done) {
     out.point(e->at, Role::NewPoint);

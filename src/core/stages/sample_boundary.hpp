@@ -89,5 +89,9 @@ class SampleBoundaryStage final : public StageWithState<SampleState> {
 // The domain's curves, and the points sampled so far (corners apart), for every stage's drawing.
 void draw_boundary(const PipelineState& state, SceneBuilder& out);
 void draw_sample_points(const PipelineState& state, SceneBuilder& out);
+// A B-spline's construction (nothing for other curves): its control polygon and control points
+// (Role::ControlPolygon; closed for a periodic spline) and a Role::Knot mark on the curve at each
+// distinct knot of its parameter domain, for the sampling stage and the ring's s'(u).
+void draw_bspline_construction(const Curve& c, SceneBuilder& out);
 
 }  // namespace hymesh

@@ -239,6 +239,7 @@ void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) c
     const RingZone& ring = st.rings[st.zone];
     // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
     out.curve(ring.map.outer_curve(), Role::OuterCurve);
+    draw_bspline_construction(ring.map.outer_curve(), out);
     // Nodes of the row being mapped (earlier rows show as finished quads).
     const size_t ni = size_t(ring.grid.ni);
     size_t row_start = ring.mapped == 0 ? 0 : (ring.mapped - 1) / ni * ni;
