@@ -129,12 +129,13 @@ Scene shapes_dark() {
   SceneBuilder b;
   b.title("roles on the dark palette");
   const Role markers[] = {Role::Sample, Role::Corner, Role::NewPoint, Role::Candidate,
-                          Role::Accepted, Role::Rejected, Role::Highlight};
-  for (int i = 0; i < 7; ++i) {  // labels alternate below and above so they do not overlap
+                          Role::Accepted, Role::Rejected, Role::Highlight, Role::ControlPolygon,
+                          Role::Knot};
+  for (int i = 0; i < 9; ++i) {  // labels alternate below and above so they do not overlap
     b.point({1.0 * i, 0}, markers[i]);
     b.label({1.0 * i, i % 2 == 0 ? -0.35 : 0.35}, role_name(markers[i]));
   }
-  const Role lines[] = {Role::Boundary, Role::ControlPolygon,
+  const Role lines[] = {Role::Boundary, Role::ControlPolygon, Role::OuterCurve,
                         Role::FrontEdge, Role::ActiveEdge};
   double y = 1.0;
   for (Role r : lines) {
@@ -211,6 +212,16 @@ TEST_CASE("a 1e-4 zoom near (1, 0) looks like the same shape at unit scale", "[s
   INFO(diff.differing << " pixels differ, max delta " << diff.max_delta);
   CHECK(headless::images_match(diff));
   CHECK(diff.max_delta <= 8);
+}
+
+TEST_CASE("a hole's arc zoomed 1000x is drawn smooth, with no facets", "[snapshot]") {
+  SceneBuilder b;
+  b.title("circle of radius 1 zoomed 1000x at (3, 2)");
+  b.curve(Arc{{3, 2}, {3, 2}, {2, 2}, false}, Role::Boundary);
+  b.point({3, 2}, Role::Corner);
+  const Scene scene = std::move(b).build();
+  // A box 0.004 wide around the arc's start: the 32-piece polyline of old was 0.0048 off here.
+  check_snapshot("arc_zoom_1000", scene, 480, 360, light_palette(), box_around({2.999, 2.0}, 0.002));
 }
 
 TEST_CASE("rendering is deterministic and one draw call per layer", "[snapshot]") {
