@@ -1,6 +1,7 @@
-// The viewer's session (see session.hpp): loading files and lessons on copies so that a failure
-// keeps the last good state, the parameter overrides, stepping with the narration ring, the play
-// clock, and the inspector cache. No paper equation: presentation only.
+// The viewer's session (see session.hpp): loading files on copies so that a failure keeps the
+// last good state, the parameter overrides, stepping with the narration ring, the play clock, and
+// the inspector cache. The lesson part (beats, their variants and views) is session_lesson.cpp.
+// No paper equation: presentation only.
 #include "viewer/session/session.hpp"
 #include "sizing/element_estimate.hpp"
 #include "sizing/memory_estimate.hpp"
@@ -13,7 +14,6 @@
 #include <chrono>
 #include <cstdio>
 #include <new>
-#include <set>
 #include <stdexcept>
 
 namespace hymesh::viewer {
@@ -39,14 +39,14 @@ double steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+}  // namespace
+
 // What the viewer shows for a failure: the exception's own line, or "out of memory" for
 // std::bad_alloc (whose what() names only the type).
-std::string error_text(const std::exception& e) {
+std::string Session::error_text(const std::exception& e) {
   if (dynamic_cast<const std::bad_alloc*>(&e)) return "out of memory (use a larger h)";
   return e.what();
 }
-
-}  // namespace
 
 Session::Session(bool scripted, std::function<double()> clock)
     : scripted_(scripted), clock_(clock ? std::move(clock) : std::function<double()>(steady_seconds)) {
@@ -231,93 +231,6 @@ std::vector<Parameter> Session::parameters() const {
   std::vector<Parameter> all = parameters_;
   for (Parameter& p : option_parameters(options_)) all.push_back(std::move(p));
   return all;
-}
-
-// ---------------------------------------------------------------- lessons
-
-void Session::open_lesson(const std::string& path) {
-  try {
-    Lesson lesson = read_lesson_file(path);
-    // Every beat's domain (a beat's overrides give it its own) within the budgets before
-    // resolve_beat_steps runs each of them to its end.
-    std::set<const Domain*> checked;
-    for (const LessonBeat& beat : lesson.beats)
-      if (checked.insert(beat.domain.get()).second)
-        enforce_run_budget(*beat.domain, kDefaultMaxElements, kSteppingBytesPerElement);
-    std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
-    lesson_.reset();
-    beat_overrides_.clear();
-    overrides_.clear();
-    options_ = PipelineOptions{};
-    load(lesson.domain_file, false, lesson.overrides);
-    if (!pipeline_ || path_ != lesson.domain_file) return;  // load() shows why
-    lesson_ = std::move(lesson);
-    beat_steps_ = std::move(steps);
-    status_ = "lesson " + path;
-    go_to_beat(0);
-  } catch (const std::exception& e) {
-    error_ = error_text(e);
-  }
-}
-
-void Session::resolve_beats() {
-  // The beats name stage-relative positions: find their global steps for the current parameters,
-  // one full run per set of beat overrides (each beat in the domain it shows).
-  PipelineOptions batch = options_;
-  batch.narrate = false;
-  try {
-    std::vector<bool> done(lesson_->beats.size(), false);
-    for (size_t first = 0; first < lesson_->beats.size(); ++first) {
-      if (done[first]) continue;
-      const std::vector<std::string>& variant = lesson_->beats[first].overrides;
-      std::unique_ptr<Pipeline> full = make_pipeline(variant, overrides_, batch, 0);
-      full->run_to_end();
-      for (size_t i = first; i < lesson_->beats.size(); ++i) {
-        if (lesson_->beats[i].overrides != variant) continue;
-        beat_steps_[i] = resolve_position(lesson_->beats[i].at, full->stages(), full->step_count(), full->failed(),
-                                          lesson_->file + ": beats[" + std::to_string(i) + "].at");
-        done[i] = true;
-      }
-    }
-  } catch (const std::exception& e) {
-    error_ = error_text(e);
-  }
-}
-
-void Session::go_to_beat(int index) {
-  if (!lesson_ || !pipeline_) return;
-  beat_ = std::clamp(index, 0, int(lesson_->beats.size()) - 1);
-  const LessonBeat& beat = lesson_->beats[size_t(beat_)];
-  if (beat.overrides != beat_overrides_) {  // the beat shows another variant of the domain
-    try {
-      auto p = make_pipeline(beat.overrides, overrides_, options_, 0);
-      beat_overrides_ = beat.overrides;
-      pipeline_ = std::move(p);
-      ++pipeline_serial_;
-      parameters_ = domain_parameters(*pipeline_->state().domain);
-      narration_.clear();
-      select_histogram_bin(-1, -1);
-    } catch (const std::exception& e) {  // the last good state stays, at its own step
-      error_ = error_text(e);
-      error_is_parameter_ = false;
-      changed();
-      return;
-    }
-  }
-  seek(beat_steps_[size_t(beat_)]);
-  playing_ = false;
-  changed();
-  if (on_beat) on_beat();
-}
-
-std::optional<BBox> Session::beat_view() const {
-  if (!pipeline_ || !lesson_) return std::nullopt;
-  return hymesh::beat_view(lesson_->beats[size_t(beat_)], beat_scene());
-}
-
-Scene Session::beat_scene() const {
-  if (!pipeline_ || !lesson_) return Scene{};
-  return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)]);
 }
 
 // ---------------------------------------------------------------- stepping

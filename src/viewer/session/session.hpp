@@ -181,6 +181,7 @@ class Session {
   std::string summary() const;
 
  private:
+  static std::string error_text(const std::exception& e);
   std::unique_ptr<Pipeline> make_pipeline(const std::map<std::string, std::string>& overrides,
                                           const PipelineOptions& options, std::uint64_t step) const;
   std::unique_ptr<Pipeline> make_pipeline(const std::vector<std::string>& beat_overrides,
