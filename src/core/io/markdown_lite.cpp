@@ -1,6 +1,8 @@
 // The Markdown-lite reader of the lessons' text (see markdown_lite.hpp). Literal text is escaped
-// by the one XML/HTML escaper of io/names.hpp.
+// by the one XML/HTML escaper of io/names.hpp, its subscripts and superscripts (io/math_text.hpp)
+// become <sub> and <sup>; code spans are written as they are.
 #include "io/markdown_lite.hpp"
+#include "io/math_text.hpp"
 #include "io/names.hpp"
 #include <algorithm>
 #include <string_view>
@@ -49,12 +51,19 @@ size_t closing_stars(const std::string& s, size_t open, size_t n) {
   return std::string::npos;
 }
 
+void append_math_html(std::string& out, std::string_view text) {
+  for (const MathRun& r : split_math_runs(text)) {
+    const char* tag = r.kind == MathRunKind::Sub ? "sub" : r.kind == MathRunKind::Sup ? "sup" : nullptr;
+    if (tag) out += std::string("<") + tag + ">";
+    append_xml_escaped(out, r.text);
+    if (tag) out += std::string("</") + tag + ">";
+  }
+}
+
 std::string inline_html(const std::string& s, int depth = 0) {
   std::string out;
   size_t literal = 0;  // the start of the literal text not yet written
-  auto flush = [&](size_t end) {
-    append_xml_escaped(out, std::string_view(s).substr(literal, end - literal));
-  };
+  auto flush = [&](size_t end) { append_math_html(out, std::string_view(s).substr(literal, end - literal)); };
   for (size_t i = 0; i < s.size(); ++i) {
     char c = s[i];
     if (c == '`') {
