@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include "viewer/script.hpp"
+#include "viewer/ui_fonts.hpp"
 #include "viewer/viewer_app.hpp"
 
 #include <imgui.h>
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <optional>
@@ -27,14 +29,17 @@ using hymesh::viewer::ScriptOp;
 using hymesh::viewer::ViewerApp;
 
 constexpr const char* kUsage =
-    "usage: hymesh-view [DOMAIN.json | --lesson LESSON.json] [--size WxH] [--script SCRIPT]\n"
-    "                   [--screenshot OUT.png] [--check-layout]\n"
+    "usage: hymesh-view [DOMAIN.json | --lesson LESSON.json] [--size WxH] [--ui-scale F]\n"
+    "                   [--script SCRIPT] [--screenshot OUT.png] [--check-layout]\n"
     "Steps through the mesh generation of a domain in a window. With --script, runs the script's\n"
     "commands (step N, back N, seek N, play FRAMES, speed S|max, stage NAME, layer NAME on|off,\n"
     "zoom F, pan DX DY, click X Y, key NAME, frames N, open PATH, reload, palette dark|light,\n"
     "export OUT.png|.svg|.msh|.vtu, set NAME VALUE, reset-parameters, histogram min-angle|jacobian\n"
-    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev), saves the window to --screenshot\n"
-    "and exits.\n"
+    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev, ui-scale F, report), saves the window\n"
+    "to --screenshot and exits.\n"
+    "--size: the window in screen pixels (times the screen's content scale, never beyond its work area).\n"
+    "--ui-scale F (0.5 to 4, default 1): panels, fonts and the canvas' lines, markers and labels F times\n"
+    "larger, on top of the screen's content scale (the View panel's UI scale slider).\n"
     "--check-layout (implies the script mode): prints 'hymesh-view: clipped: WINDOW: WHAT' for every\n"
     "panel whose content does not fit, after each script command, and exits 3 if there was one.";
 
@@ -42,6 +47,7 @@ struct Options {
   std::string file;
   std::optional<std::string> lesson;
   int width = 1400, height = 900;
+  float ui_scale = 1;
   std::optional<std::string> script, screenshot;
   bool check_layout = false;
 };
@@ -72,6 +78,13 @@ Options parse_args(int argc, char** argv) {
         throw UsageError{"--size expects WxH with W >= 320, H >= 240, got '" + s + "'"};
       o.width = w;
       o.height = h;
+    } else if (a == "--ui-scale") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double f = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != 0 || !(f >= hymesh::viewer::kMinUiScale && f <= hymesh::viewer::kMaxUiScale))
+        throw UsageError{"--ui-scale expects a number from 0.5 to 4, got '" + v + "'"};
+      o.ui_scale = float(f);
     } else if (a == "--check-layout") {
       o.check_layout = true;
     } else if (a == "--lesson") {
@@ -93,45 +106,53 @@ Options parse_args(int argc, char** argv) {
   return o;
 }
 
-// Fonts and sizes for the monitor's content scale: on X11 a high-DPI screen reports scale 2 with
-// equal window and framebuffer sizes, while macOS/Wayland double the framebuffer instead (ImGui
-// then scales by DisplayFramebufferScale itself), so only the part the framebuffer does not
-// already cover is applied.
-float setup_imgui(GLFWwindow* window) {
+// The monitor's content scale that the window's fonts and sizes need: on X11 a high-DPI screen
+// reports scale 2 with equal window and framebuffer sizes, while macOS/Wayland double the
+// framebuffer instead (ImGui then scales by DisplayFramebufferScale itself), so only the part the
+// framebuffer does not already cover is applied.
+float content_scale(GLFWwindow* window) {
   float cx = 1, cy = 1;
   glfwGetWindowContentScale(window, &cx, &cy);
   int ww = 1, wh = 1, fw = 1, fh = 1;
   glfwGetWindowSize(window, &ww, &wh);
   glfwGetFramebufferSize(window, &fw, &fh);
   const float fb_scale = ww > 0 ? float(fw) / float(ww) : 1.0f;
-  const float ui_scale = std::clamp(cx / std::max(fb_scale, 1.0f), 1.0f, 4.0f);
+  return std::clamp(cx / std::max(fb_scale, 1.0f), 1.0f, 4.0f);
+}
 
+void setup_imgui(GLFWwindow* window, float scale) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // no imgui.ini litter; the layout is fixed
-  ImGui::StyleColorsDark();
-  ImGuiStyle& style = ImGui::GetStyle();
-  style.WindowRounding = 0;
-  style.FrameRounding = 4;
-  style.GrabRounding = 4;
-  style.WindowBorderSize = 0;
-  style.FramePadding = ImVec2(7, 4);
-  style.ItemSpacing = ImVec2(7, 6);
-  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.105f, 0.11f, 0.125f, 1);
-  style.Colors[ImGuiCol_ChildBg] = ImVec4(0.085f, 0.09f, 0.1f, 1);
-  style.Colors[ImGuiCol_Header] = ImVec4(0.2f, 0.3f, 0.42f, 0.8f);
-  style.ScaleAllSizes(ui_scale);
-  const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  if (std::filesystem::exists(font)) {
-    io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale);
-    io.Fonts->AddFontFromFileTTF(font, 30.0f * ui_scale);  // presentation mode's caption (Fonts[1])
-  } else {
-    io.FontGlobalScale = ui_scale;
-  }
+  hymesh::viewer::build_ui_fonts(scale, "", false);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  return ui_scale;
+}
+
+// The window size to ask GLFW for: with GLFW_SCALE_TO_MONITOR it multiplies the size by the
+// monitor's content scale (X11: Xft.dpi / 96), so --size 3840x2160 at Xft.dpi 192 would open a
+// 7680x4320 window on a 3840x2160 screen. Each side is capped so that the scaled window fits the
+// primary monitor's work area; a capped size is reported on stderr.
+void fit_to_work_area(int& width, int& height) {
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  if (!monitor) return;
+  int x = 0, y = 0, w = 0, h = 0;
+  glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
+  if (w <= 0 || h <= 0) return;
+  float sx = 1, sy = 1;
+  glfwGetMonitorContentScale(monitor, &sx, &sy);
+  sx = std::max(sx, 1.0f), sy = std::max(sy, 1.0f);
+  const int max_w = int(float(w) / sx), max_h = int(float(h) / sy);
+  if (width <= max_w && height <= max_h) return;
+  const int asked_w = width, asked_h = height;
+  width = std::min(width, max_w);
+  height = std::min(height, max_h);
+  std::fprintf(stderr,
+               "hymesh-view: --size %dx%d at content scale %.3g would open a %dx%d window, larger than the screen's work "
+               "area %dx%d; opening %dx%d\n",
+               asked_w, asked_h, double(sx), int(float(asked_w) * sx), int(float(asked_h) * sy), w, h, int(float(width) * sx),
+               int(float(height) * sy));
 }
 
 ViewerApp* g_app = nullptr;
@@ -172,6 +193,8 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::Beat: s.go_to_beat(int(c.a) - 1); return 1;
     case ScriptOp::NextBeat: s.next_beat(); return 1;
     case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
+    case ScriptOp::UiScale: app.ui().user_scale = app.ui().scale_field = float(c.a); return 2;
+    case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
   }
   return 1;
 }
@@ -204,6 +227,7 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  fit_to_work_area(opt.width, opt.height);
   GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "hymesh-view", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "hymesh-view: cannot create an OpenGL 3.3 core window\n");
@@ -214,9 +238,10 @@ int main(int argc, char** argv) {
   glfwSwapInterval(scripted ? 0 : 1);
   int status = 0;
   {
-    const float ui_scale = setup_imgui(window);
+    const float screen_scale = content_scale(window);
+    setup_imgui(window, std::clamp(screen_scale * opt.ui_scale, hymesh::viewer::kMinUiScale, hymesh::viewer::kMaxUiScale));
     try {
-      ViewerApp app(window, scripted, ui_scale);
+      ViewerApp app(window, scripted, screen_scale, opt.ui_scale);
       g_app = &app;
       glfwSetDropCallback(window, on_drop);
       if (opt.lesson) app.session().open_lesson(*opt.lesson);

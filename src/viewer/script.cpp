@@ -134,6 +134,14 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     } else if (op == "next" || op == "prev") {
       want_args(0, 0, op.c_str());
       c.op = op == "next" ? ScriptOp::NextBeat : ScriptOp::PreviousBeat;
+    } else if (op == "report") {
+      want_args(0, 0, "report");
+      c.op = ScriptOp::Report;
+    } else if (op == "ui-scale") {
+      want_args(1, 1, "ui-scale F");
+      c.op = ScriptOp::UiScale;
+      if (!parse_number(w[1], c.a) || c.a < kMinScriptUiScale || c.a > kMaxScriptUiScale)
+        throw fail("ui-scale: expected a number from 0.5 to 4, got '" + w[1] + "'");
     } else if (op == "reload") {
       want_args(0, 0, "reload");
       c.op = ScriptOp::Reload;

@@ -20,6 +20,8 @@
 //   histogram min-angle|jacobian BIN|off   highlight the elements of a Quality histogram bar
 //   click-bar min-angle|jacobian BIN   a real click on that bar of the Quality panel
 //   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
+//   ui-scale F                      the UI scale, as --ui-scale and the View panel's slider
+//   report                          print one line of the window's state (ViewerApp::report)
 // No paper equation.
 #pragma once
 #include "viewer/session/bindings.hpp"
@@ -35,7 +37,7 @@ struct ScriptError : std::runtime_error {
 };
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
-                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat };
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report };
 
 struct ScriptCommand {
   int line = 0;
@@ -53,6 +55,8 @@ KeyChord parse_key_chord(const std::string& name);
 // The most frames one `frames N` may play (N above it is an error naming the line; about
 // 4.6 hours at 60 frames a second).
 inline constexpr double kMaxScriptFrames = 1000000;
+// ui-scale's range (viewer_app.hpp kMinUiScale, kMaxUiScale; this header stays ImGui-free).
+inline constexpr double kMinScriptUiScale = 0.5, kMaxScriptUiScale = 4.0;
 
 // Throws ScriptError("FILE:LINE: reason") for an unknown command or bad argument.
 std::vector<ScriptCommand> parse_script(const std::string& text, const std::string& file_name);

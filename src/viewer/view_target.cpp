@@ -109,8 +109,27 @@ void ViewTarget::set_layer(int group, bool on) {
 
 void ViewTarget::set_palette(bool dark) {
   dark_ = dark;
-  palette_ = dark ? dark_palette() : light_palette();
+  palette_ = scaled_palette(dark ? dark_palette() : light_palette(), canvas_scale_);
   view_dirty_ = true;
+}
+
+void ViewTarget::set_canvas_scale(float scale) {
+  if (scale == canvas_scale_) return;
+  canvas_scale_ = scale;
+  set_palette(dark_);
+}
+
+Palette scaled_palette(Palette p, float scale) {
+  for (RoleStyle& s : p.styles) {
+    s.line_px *= scale;
+    s.point_px *= scale;
+  }
+  return p;
+}
+
+void ViewTarget::set_follow(bool on) {
+  follow_ = on;
+  scene_dirty_ = true;  // frames the current operation now
 }
 
 void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& view) {
@@ -126,7 +145,7 @@ void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& v
     camera_ = Camera::fit(*view, camera_.width, camera_.height, 0.0);
     need_fit_ = false;
     fitted_ = true;
-    fitted_box_ = *beat.view;
+    fitted_box_ = *view;  // the beat's own box or its follow box
   } else {
     need_fit_ = true;
   }
@@ -155,6 +174,13 @@ void ViewTarget::rebuild_scene() {
       if (auto e = mi.element_at(*pinned)) highlight(*e);
   }
   if (pinned) shown_.points.push_back({*pinned, Role::Highlight});
+  if (follow_ && camera_.width > 1)
+    if (const std::optional<BBox> box = follow_view(scene_.focus, scene_.bounds())) {
+      camera_ = Camera::fit(*box, camera_.width, camera_.height, 0.0);
+      need_fit_ = false;
+      fitted_ = true;
+      fitted_box_ = box;
+    }
   seen_revision_ = session_.revision();
   scene_dirty_ = false;
   view_dirty_ = true;

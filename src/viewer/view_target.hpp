@@ -22,6 +22,10 @@
 
 namespace hymesh::viewer {
 
+// The palette with every role's line width and point size (for labels the text height) times
+// scale.
+Palette scaled_palette(Palette p, float scale);
+
 class ViewTarget {
  public:
   explicit ViewTarget(Session& session);
@@ -42,11 +46,20 @@ class ViewTarget {
   void set_layer(int group, bool on);
   void set_palette(bool dark);
   bool dark() const { return dark_; }
-  const Palette& palette() const { return palette_; }
+  const Palette& palette() const { return palette_; }  // as drawn: scaled by canvas_scale()
+  // Line widths, point markers and label text of the canvas times `scale` (the UI scale in
+  // framebuffer pixels per window unit, so the canvas grows with the panels).
+  void set_canvas_scale(float scale);
+  float canvas_scale() const { return canvas_scale_; }
   // A lesson beat's layers and camera; end_lesson() drops the roles it hid.
   // The beat's layers and labels, and its camera box (Session::beat_view; nullopt: fit the scene).
   void apply_beat(const LessonBeat& beat, const std::optional<BBox>& view);
   void end_lesson() { beat_hidden_.clear(); }
+  // Follow the current operation: at every step the camera frames the Scene's focus with its
+  // neighbourhood (scene/camera.hpp follow_view, as lessons and `animate --follow` do); a step
+  // without a focus keeps the camera. Off by default; zooming or panning by hand keeps it on.
+  void set_follow(bool on);
+  bool follow() const { return follow_; }
   // The scene needs rebuilding for a change the session does not see (e.g. a pin cleared).
   void mark_dirty() { scene_dirty_ = true; }
 
@@ -74,9 +87,11 @@ class ViewTarget {
   LayerSet layers_;
   std::set<Role> beat_hidden_;  // roles the beat hides beyond the layer groups
   bool dark_ = true;
+  float canvas_scale_ = 1;
   Palette palette_;
   Camera camera_;
   bool need_fit_ = true;
+  bool follow_ = false;
   bool fitted_ = false;               // the camera is as fit() or a beat's view left it
   std::optional<BBox> fitted_box_;    // the beat's view it was fitted to (else the scene)
   Scene scene_;  // the session's drawing of the current step

@@ -9,6 +9,7 @@
 #include "viewer/viewer_app.hpp"
 
 #include "viewer/panels/panels.hpp"
+#include "viewer/ui_fonts.hpp"
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -22,9 +23,12 @@
 
 namespace hymesh::viewer {
 
-ViewerApp::ViewerApp(GLFWwindow* window, bool scripted, float ui_scale)
+ViewerApp::ViewerApp(GLFWwindow* window, bool scripted, float screen_scale, float user_scale)
     : window_(window), scripted_(scripted), session_(scripted, glfwGetTime), view_(std::make_unique<ViewTarget>(session_)) {
-  ui_.scale = ui_scale;
+  ui_.screen_scale = screen_scale;
+  ui_.user_scale = ui_.scale_field = user_scale;
+  ui_.scale = std::clamp(screen_scale * user_scale, kMinUiScale, kMaxUiScale);
+  built_scale_ = ui_fonts().scale;
   session_.on_load = [this](const std::string& path, bool ok, bool new_file) {
     std::snprintf(ui_.open_field, sizeof ui_.open_field, "%s", path.c_str());
     if (!session_.in_lesson()) view_->end_lesson();
@@ -75,6 +79,7 @@ void ViewerApp::press_key(const KeyChord& key) {
     case KeyCommand::Help: ui_.show_help = !ui_.show_help; break;
     case KeyCommand::Presentation: ui_.presentation = !ui_.presentation; break;
     case KeyCommand::Fullscreen: toggle_fullscreen(); break;
+    case KeyCommand::Follow: view_->set_follow(!view_->follow()); break;
   }
 }
 
@@ -164,6 +169,23 @@ void ViewerApp::handle_view_mouse() {
   }
 }
 
+std::string ViewerApp::report() const {
+  int ww = 0, wh = 0, fw = 0, fh = 0, mw = 0, mh = 0;
+  glfwGetWindowSize(window_, &ww, &wh);
+  glfwGetFramebufferSize(window_, &fw, &fh);
+  if (GLFWmonitor* m = glfwGetPrimaryMonitor())
+    if (const GLFWvidmode* mode = glfwGetVideoMode(m)) mw = mode->width, mh = mode->height;
+  const BBox v = view_->camera().visible_world();
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "window %dx%d, framebuffer %dx%d, monitor %dx%d, fullscreen %s, ui-scale %.3g, canvas-scale %.3g, follow %s, "
+                "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu",
+                ww, wh, fw, fh, mw, mh, glfwGetWindowMonitor(window_) ? "on" : "off", double(ui_.scale),
+                double(view_->canvas_scale()), view_->follow() ? "on" : "off", v.lo.x, v.lo.y, v.hi.x, v.hi.y,
+                static_cast<unsigned long long>(ui_.seek_field), static_cast<unsigned long long>(session_.step()));
+  return buf;
+}
+
 // ---------------------------------------------------------------- frame
 
 void ViewerApp::layout() {
@@ -174,6 +196,7 @@ void ViewerApp::layout() {
   ui_.win_h = float(std::max(wh, 1));
   fb_sx_ = float(fb_w_) / ui_.win_w;
   fb_sy_ = float(fb_h_) / ui_.win_h;
+  view_->set_canvas_scale(ui_.scale * fb_sx_);
   // The side windows give up width first on a narrow window (a 1024-pixel projector), down to
   // what their rows need.
   const float left = std::min({330.0f * ui_.scale, std::max(250.0f * ui_.scale, ui_.win_w * 0.22f), ui_.win_w * 0.3f});
@@ -226,7 +249,24 @@ void ViewerApp::check_layout() {
   layout_problems_.insert(layout_problems_.end(), ui_.cut.begin(), ui_.cut.end());
 }
 
+// The fonts hold the open lesson's characters too, beyond the fixed ranges (ui_fonts.hpp).
+void ViewerApp::apply_scale() {
+  ui_.scale = std::clamp(ui_.screen_scale * ui_.user_scale, kMinUiScale, kMaxUiScale);
+  const std::string lesson = session_.in_lesson() ? session_.lesson()->file : std::string();
+  if (ui_.scale == built_scale_ && lesson == built_lesson_) return;
+  std::string text;
+  if (const Lesson* l = session_.lesson()) {
+    text = l->title;
+    for (const LessonBeat& b : l->beats) text += b.title + b.text;
+  }
+  build_ui_fonts(ui_.scale, text, frames_ > 0);
+  built_scale_ = ui_.scale;
+  built_lesson_ = lesson;
+}
+
 void ViewerApp::frame() {
+  apply_scale();
+  ++frames_;
   layout();
   session_.poll_file();
   ImGui_ImplOpenGL3_NewFrame();

@@ -23,6 +23,10 @@ struct GLFWwindow;
 
 namespace hymesh::viewer {
 
+// The range of the UI scale (--ui-scale, the View panel's slider, times the screen's content
+// scale).
+inline constexpr float kMinUiScale = float(kMinScriptUiScale), kMaxUiScale = float(kMaxScriptUiScale);
+
 struct Rect {
   float x = 0, y = 0, w = 0, h = 0;
 };
@@ -36,7 +40,10 @@ struct LayoutProblem {
 // What the panels share besides the session and the view: the layout, the hover readout and the
 // text fields being edited.
 struct UiState {
-  float scale = 1;
+  float scale = 1;         // of the panels in window units: screen_scale times user_scale, clamped
+  float screen_scale = 1;  // the monitor's content scale (HiDPI)
+  float user_scale = 1;    // --ui-scale and the View panel's slider
+  float scale_field = 1;   // the slider while it is dragged
   // Layout, window coordinates (ImGui).
   float win_w = 0, win_h = 0;
   Rect view;
@@ -62,7 +69,7 @@ class ViewerApp {
   // Needs the window's GL 3.3 core context current and ImGui initialised for it. scripted: the
   // play clock advances a fixed 1/60 s per frame, the mouse comes only from the script, and the
   // file is not polled (so a script's screenshot is reproducible).
-  ViewerApp(GLFWwindow* window, bool scripted, float ui_scale);
+  ViewerApp(GLFWwindow* window, bool scripted, float screen_scale, float user_scale);
   ViewerApp(const ViewerApp&) = delete;
   ViewerApp& operator=(const ViewerApp&) = delete;
 
@@ -83,6 +90,10 @@ class ViewerApp {
   bool click_histogram_bar(int which, int bin);
   void clear_selection();  // unpin, clear the highlighted bar, dismiss the error (Esc)
   bool animating() const { return session_.playing() || dragging_; }
+  // One line of the window's state for scripts: "window 1920x1080, framebuffer 1920x1080,
+  // monitor 3840x2160, fullscreen off, ui-scale 2, canvas-scale 2, follow on, view [x0 y0 x1 y1],
+  // go-to-step 300, step 300" (the view: the world box shown; go-to-step: the timeline's field).
+  std::string report() const;
 
   // What the last frame drew that does not fit, read from ImGui's windows after the panels: any
   // window's content wider than the window (cut at the right edge), content taller than a window
@@ -97,6 +108,7 @@ class ViewerApp {
   void handle_view_mouse();
   void check_layout();
   void toggle_fullscreen();
+  void apply_scale();  // fonts and style rebuilt when the scale or the lesson changed
 
   GLFWwindow* window_;
   bool scripted_;
@@ -109,6 +121,9 @@ class ViewerApp {
   bool dragging_ = false;
   std::vector<LayoutProblem> layout_problems_;
   std::string window_title_;
+  float built_scale_ = 0;        // of the fonts
+  std::string built_lesson_;     // whose characters the fonts hold
+  std::uint64_t frames_ = 0;
   int windowed_[4] = {0, 0, 1400, 900};  // position and size before full screen
 
   struct MouseEvent { float x, y; bool down; };

@@ -31,7 +31,7 @@ TEST_CASE("every key binding is found by its name and presses itself", "[binding
 }
 
 TEST_CASE("every key command has a binding, and F1 and ? both open the help", "[bindings]") {
-  for (int c = 0; c <= int(KeyCommand::Fullscreen); ++c) {
+  for (int c = 0; c <= int(kLastKeyCommand); ++c) {
     INFO("command " << c);
     int bound = 0;
     for (const KeyBinding& b : key_bindings()) bound += int(b.command) == c;
@@ -39,6 +39,10 @@ TEST_CASE("every key command has a binding, and F1 and ? both open the help", "[
   }
   CHECK(binding_of(*find_key_chord("F1"))->command == KeyCommand::Help);
   CHECK(binding_of(*find_key_chord("Question"))->command == KeyCommand::Help);
+  CHECK(binding_of(*find_key_chord("O"))->command == KeyCommand::Follow);
+  bool follow_listed = false;
+  for (const auto& [keys, what] : binding_help()) follow_listed |= keys.rfind("O", 0) == 0 && what.find("follow the current operation") == 0;
+  CHECK(follow_listed);
   // '/' without Shift is not '?'.
   KeyChord slash = *find_key_chord("Question");
   slash.shift = false;

@@ -1,4 +1,5 @@
-// The Lesson panel: the lesson's title, the beat's title and text (Markdown-lite, shown plain),
+// The Lesson panel: the lesson's title, the beat's title and text (Markdown-lite paragraphs with
+// their subscripts and superscripts, panels/math_text_view.cpp; emphasis and code marks dropped),
 // Previous / Next, and Back to the beat once the pipeline has moved away from it. No paper
 // equation.
 #include "viewer/panels/panels.hpp"
@@ -15,17 +16,17 @@ void draw_lesson_panel(ViewerApp& app) {
   const Lesson& lesson = *s.lesson();
   const int beat = s.beat();
   const LessonBeat& b = lesson.beats[size_t(beat)];
-  ImGui::PushTextWrapPos(0);
-  ImGui::TextDisabled("%s", lesson.title.c_str());
-  ImGui::TextColored(ImVec4(0.35f, 0.71f, 0.91f, 1), "%d/%zu  %s", beat + 1, lesson.beats.size(), b.title.c_str());
-  // Markdown-lite paragraphs; the emphasis and code marks are dropped (one font).
+  const ImVec4 disabled = ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], accent(0.35f, 0.71f, 0.91f, 1);
+  math_text(lesson.title, false, &disabled);
+  math_text(std::to_string(beat + 1) + "/" + std::to_string(lesson.beats.size()) + "  " + b.title, false, &accent);
+  // Markdown-lite paragraphs; the emphasis marks are dropped (one font), code spans shown as
+  // written without their backquotes.
   for (const std::string& para : markdown_lite_paragraphs(b.text)) {
     std::string plain;
     for (char c : para)
-      if (c != '*' && c != '`') plain += c;
-    ImGui::TextUnformatted(plain.c_str());
+      if (c != '*') plain += c;
+    math_text(plain, true);
   }
-  ImGui::PopTextWrapPos();
   ImGui::BeginDisabled(beat == 0);
   if (ImGui::Button("< Previous (PgUp)")) s.previous_beat();
   ImGui::EndDisabled();

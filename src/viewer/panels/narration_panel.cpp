@@ -1,5 +1,6 @@
 // The Narration panel: the narration of the last steps, newest first, each wrapped at the panel's
-// right edge after its step number; a click on a line goes back to that step. No paper equation.
+// right edge after its step number, with its subscripts and superscripts (math_text_view.cpp); a
+// click on a line goes back to that step. No paper equation.
 #include "viewer/panels/panels.hpp"
 #include "viewer/viewer_app.hpp"
 
@@ -24,12 +25,12 @@ void draw_narration_panel(ViewerApp& app) {
     char head[32];
     std::snprintf(head, sizeof head, "%8llu", static_cast<unsigned long long>(n.step));
     const char* body = n.text.empty() ? "(no narration)" : n.text.c_str();
-    const float h = ImGui::CalcTextSize(body, nullptr, false, wrap_w).y;
+    const MathTextLayout layout = layout_math_text(body, wrap_w);
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    if (ImGui::Selectable(("##n" + std::to_string(n.step)).c_str(), n.step == step, 0, ImVec2(0, h))) target = n.step;
+    if (ImGui::Selectable(("##n" + std::to_string(n.step)).c_str(), n.step == step, 0, ImVec2(0, layout.height))) target = n.step;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddText(at, text, head);
-    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(at.x + head_w, at.y), text, body, nullptr, wrap_w);
+    draw_math_layout(dl, ImVec2(at.x + head_w, at.y), layout, text);
   }
   ImGui::EndChild();
   if (target) s.seek(*target);  // after the loop: seeking trims the ring

@@ -5,6 +5,12 @@
 // the hover readout float over the view, the help over everything; presentation mode shows only
 // the view and its caption. Presentation only; no paper equation.
 #pragma once
+#include "io/math_text.hpp"
+
+#include <imgui.h>
+
+#include <string>
+#include <vector>
 
 namespace hymesh::viewer {
 
@@ -35,6 +41,26 @@ void draw_parameters_panel(ViewerApp& app);
 void same_line_if_fits(float width);
 float button_width(const char* label);  // of ImGui::Button(label)
 float text_width(const char* text);
+
+// Math text (math_text_view.cpp): text with the subscripts and superscripts of io/math_text.hpp
+// drawn smaller and lowered/raised, wrapped word by word at wrap_width. Positions are relative
+// to the text's top-left corner. font null: the current font and size.
+struct MathTextLayout {
+  struct Piece {
+    float x, y;
+    ImFont* font;
+    float size;
+    std::string text;
+  };
+  std::vector<Piece> pieces;
+  float width = 0, height = 0, line_height = 0;
+};
+MathTextLayout layout_math_text(const std::string& text, float wrap_width, bool code_spans = false, ImFont* font = nullptr,
+                                float size = 0);
+void draw_math_layout(ImDrawList* dl, ImVec2 origin, const MathTextLayout& layout, ImU32 color);
+// At the cursor, wrapped at the content region's right edge, as ImGui::TextWrapped would (the
+// space it takes reserved with a Dummy); color null: the style's text colour.
+void math_text(const std::string& text, bool code_spans = false, const ImVec4* color = nullptr);
 
 // Floating over the view.
 void draw_error_panel(ViewerApp& app);

@@ -27,6 +27,7 @@ const std::vector<KeyBinding>& key_bindings() {
       {"Question", {GLFW_KEY_SLASH}, true, false, KeyCommand::Help, "this help", "?"},
       {"Tab", {GLFW_KEY_TAB}, false, false, KeyCommand::Presentation, "presentation mode: the panels hidden, the step's caption large"},
       {"F11", {GLFW_KEY_F11}, false, false, KeyCommand::Fullscreen, "full screen / window"},
+      {"O", {GLFW_KEY_O}, false, false, KeyCommand::Follow, "follow the current operation: the view frames it at every step (on / off)"},
   };
   return table;
 }
