@@ -8,7 +8,8 @@
 # no larger than the screen (it was 7680x4320), at UI scale 2, and says so on stderr; (4) F11
 # makes the window the monitor's size and F11 again restores it; (5) O (follow the current
 # operation) frames a small box around the Delaunay insertion and moves with the steps; (6) the
-# "Go to step" field shows the current step after seek, step and a lesson beat.
+# "Go to step" field shows the current step after seek, step and a lesson beat; (7) a beat framed
+# by following its operation stays on that box when the view changes size.
 # Usage: viewer_scale.sh HYMESH SOURCE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2
@@ -177,6 +178,31 @@ log=$(run --lesson "$src/lessons/06-advancing-front.json" --size 1280x720 --scri
 r=$(reports "$log")
 field_step=$(grep -o 'go-to-step [0-9]*' <<<"$r" | cut -d' ' -f2); step=$(grep -o ', step [0-9]*' <<<"$r" | cut -d' ' -f3)
 [[ $rc -eq 0 && -n "$field_step" && "$field_step" == "$step" && "$step" != 0 ]] || fail "Go to step at a beat: $r"
+
+# (7) A beat framed by following its operation (lesson 7 beat 2 gives no camera) stays framed on
+# that box when the view changes size (Tab and back): the same centre, the same view after.
+cat > "$out/refit.txt" <<'S'
+beat 2
+report
+key Tab
+frames 2
+report
+key Tab
+frames 2
+report
+S
+log=$(run --lesson "$src/lessons/07-delaunay-insertion.json" --size 1280x720 --script "$out/refit.txt" 2>&1); rc=$?
+r=$(reports "$log")
+[[ $rc -eq 0 && $(wc -l <<<"$r") -eq 3 ]] || fail "refit: exit $rc: $log"
+$py - "$(field view "$(sed -n 1p <<<"$r")")" "$(field view "$(sed -n 2p <<<"$r")")" "$(field view "$(sed -n 3p <<<"$r")")" <<'PY' \
+  || fail "refit: the beat's follow box is not kept when the view changes size: $r"
+import re, sys
+a, b, c = ([float(x) for x in re.findall(r'[-0-9.e+]+', v)] for v in sys.argv[1:4])
+centre = lambda v: ((v[0] + v[2]) / 2, (v[1] + v[3]) / 2)
+size = max(a[2] - a[0], a[3] - a[1])
+ok = all(abs(p - q) < 1e-4 * size for p, q in zip(centre(a), centre(b))) and all(abs(p - q) < 1e-4 * size for p, q in zip(a, c))
+sys.exit(0 if ok else 1)
+PY
 
 echo "viewer_scale: $fails failed"
 [[ $fails -eq 0 ]]
