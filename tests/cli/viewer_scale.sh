@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # hymesh-view's one scale control, HiDPI, full screen, follow and the "Go to step" field, under
 # Xvfb through the script's `report` line (ViewerApp::report): (1) --ui-scale 2 at 1920x1080
-# fits (--check-layout), the screenshot is 1920x1080, the panels and the canvas are at scale 2,
+# fits (--check-layout; the help overlay scrolls), the screenshot is 1920x1080, the panels and
+# the canvas are at scale 2,
 # and the `ui-scale` command changes both at run time; (2) the canvas' lines and markers are
 # thicker at --ui-scale 2 (more drawn pixels in presentation mode's view of the same camera);
 # (3) with Xft.dpi 192 (content scale 2) --size 3840x2160 on a 3840x2160 screen opens a window
@@ -59,6 +60,9 @@ report
 next
 next
 report
+key F1
+frames 1
+key F1
 ui-scale 1
 report
 S

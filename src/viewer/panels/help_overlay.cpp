@@ -1,5 +1,6 @@
 // The help overlay (F1 or ?): every key and mouse binding in two columns, read from the one table
-// the key handling dispatches on (session/bindings.hpp). No paper equation.
+// the key handling dispatches on (session/bindings.hpp), scrolling when the window is too short.
+// No paper equation.
 #include "viewer/panels/panels.hpp"
 #include "viewer/session/bindings.hpp"
 #include "viewer/viewer_app.hpp"
@@ -23,6 +24,8 @@ void draw_help_overlay(ViewerApp& app) {
   float h = 2 * style.WindowPadding.y + 3 * line;
   for (const auto& [keys, what] : rows)
     h += std::max(ImGui::GetTextLineHeight(), ImGui::CalcTextSize(what.c_str(), nullptr, false, what_w).y) + style.ItemSpacing.y;
+  // On a short window (1920x1080 at UI scale 2 is 540 rows of scale-1 text) the rows scroll.
+  const bool scrolls = h > ui.win_h - 2 * line;
   h = std::min(h, ui.win_h - 2 * line);
   ImGui::SetNextWindowPos(ImVec2(0.5f * ui.win_w, 0.5f * ui.win_h), 0, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(w, h));
@@ -33,7 +36,8 @@ void draw_help_overlay(ViewerApp& app) {
   same_line_if_fits(text_width("F1, ? or Esc: close"));
   ImGui::TextDisabled("F1, ? or Esc: close");
   ImGui::Separator();
-  if (ImGui::BeginTable("bindings", 2)) {
+  if (ImGui::BeginTable("bindings", 2, scrolls ? ImGuiTableFlags_ScrollY : 0,
+                        scrolls ? ImVec2(0, ImGui::GetContentRegionAvail().y) : ImVec2(0, 0))) {
     ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, key_w);
     ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthStretch);
     for (const auto& [keys, what] : rows) {
