@@ -57,6 +57,14 @@ TEST_CASE("split_math_runs: code spans are one normal run without their backquot
   CHECK(math_plain_text("B_{i,p}(t)") == "Bi,p(t)");
 }
 
+TEST_CASE("split_math_runs takes linear time on unclosed braces and long runs of marks", "[math_text]") {
+  std::string unclosed, marks;
+  for (int k = 0; k < 200000; ++k) unclosed += "a_{", marks += "x_1 ";
+  CHECK(split_math_runs(unclosed) == std::vector<MathRun>{N(unclosed)});
+  CHECK(split_math_runs(marks).size() == 400001);  // "x", "1", " x", ..., "1", " "
+  CHECK(runs("a_{" + std::string(250, 'b') + "}") == std::vector<MathRun>{N("a_{" + std::string(250, 'b') + "}")});
+}
+
 TEST_CASE("Markdown-lite: subscripts and superscripts in HTML, code spans and file names untouched", "[lesson][math_text]") {
   CHECK(markdown_lite_to_html("B_{i,p}(t) and P_0") == "<p>B<sub>i,p</sub>(t) and P<sub>0</sub></p>\n");
   CHECK(markdown_lite_to_html("x^2 < y^{a&b}") == "<p>x<sup>2</sup> &lt; y<sup>a&amp;b</sup></p>\n");

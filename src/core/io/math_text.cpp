@@ -10,6 +10,9 @@ namespace hymesh {
 namespace {
 
 constexpr std::size_t kMaxBareScript = 3;
+// A braced script closes within this many bytes or is text (so a text of unclosed "a_{" costs
+// linear time, not quadratic).
+constexpr std::size_t kMaxBracedScript = 200;
 
 bool ascii_alnum(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 bool ascii_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
@@ -82,7 +85,7 @@ bool match_script(std::string_view s, std::size_t i, std::string& script, std::s
     if (!(is_letter(base.cp) || (base.cp < 0x80 && (ascii_alnum(char(base.cp)) || base.cp == ')' || base.cp == ']'))))
       return false;
     int depth = 0;
-    for (std::size_t k = i + 1; k < s.size(); ++k) {
+    for (std::size_t k = i + 1; k < s.size() && k <= i + 2 + kMaxBracedScript; ++k) {
       if (s[k] == '{') ++depth;
       else if (s[k] == '}' && --depth == 0) {
         if (k == i + 2) return false;  // "_{}"

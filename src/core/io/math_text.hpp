@@ -3,8 +3,8 @@
 // (io/markdown_lite.cpp: <sub>, <sup>) and the viewer's panels (drawn smaller and lowered). No
 // GL. The rule (split_math_runs), chosen so that file names and identifiers stay as written:
 //   - braced: "_{...}" and "^{...}" (braces may nest; the content is shown without the outer
-//     braces) right after a letter, a digit, ')' or ']' (a Greek or other non-ASCII letter counts
-//     as a letter): "B_{i,p}", "τ_{i+p+1}", "Σ_{j<i}", "h^{-1}";
+//     braces, closing within 200 bytes) right after a letter, a digit, ')' or ']' (a Greek or
+//     Latin-1 letter counts as a letter): "B_{i,p}", "τ_{i+p+1}", "Σ_{j<i}", "h^{-1}";
 //   - bare: "_" or "^" and one to three ASCII letters or digits, right after a single letter
 //     that starts a word (start of text, a space or one of "([{|,;:=+*<>/−" before it), and the
 //     script must end the word (after it the end, or anything but a letter, a digit, '_', '-'
