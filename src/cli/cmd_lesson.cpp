@@ -56,6 +56,7 @@ const char* kIndexStyle =
     "figure{margin:0}figure img{width:100%;border:1px solid #ddd}\n"
     "figcaption{font-size:85%;color:#666}\n"
     "code{font-family:monospace;background:#f3f3f3;padding:0 .2em}\n"
+    "sub,sup{line-height:0}\n"
     "@media (max-width:800px){section.beat{grid-template-columns:1fr}}\n";
 
 struct LessonArgs {

@@ -10,17 +10,6 @@
 
 namespace hymesh {
 
-namespace {
-
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = dot2(ab, ab);
-  const double t = len2 > 0 ? std::clamp(dot2(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return dist(p, a + t * ab);
-}
-
-}  // namespace
-
 std::vector<NarrowGap> find_narrow_gaps(const std::vector<std::vector<Vec2>>& loops, const DensityFunction& h) {
   std::vector<NarrowGap> gaps;
   if (loops.size() < 2) return gaps;
