@@ -112,7 +112,7 @@ TEST_CASE("overrides given with --set replace a scalar by its JSON path", "[doma
   CHECK_THROWS_WITH(apply_override(doc, "density=1", "d.json"), Catch::Contains("replaces scalars only"));
 }
 
-TEST_CASE("--set keeps a string a string when the value looks like a number", "[domain]") {
+TEST_CASE("an override keeps a string a string when the value looks like a number", "[domain]") {
   json doc = json::parse(R"({"loops": [{}, {"airfoil": {"naca": "0012", "chord": 1}}]})");
   apply_override(doc, "loops[1].airfoil.naca=2412", "d.json");
   CHECK(doc["loops"][1]["airfoil"]["naca"] == "2412");
