@@ -9,6 +9,7 @@
 
 #include "render/renderer.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/figure_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,7 @@ constexpr std::uint32_t kSolidStroke = 8, kSolidBackground = 16;
 // Kinds of shape instances (packed << 8).
 constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
 using figure::kCullPadPx;
+using figure::PixelBox;
 
 std::uint32_t pack(Role r, std::uint32_t high) {
   return static_cast<std::uint32_t>(r) | (high << 8);
@@ -324,12 +326,13 @@ void Renderer::draw_shapes(ShapeLayer& layer) {
   ++stats_.draw_calls;
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
-  stats_ = {};
-  const PixelMap map(camera);
+void Renderer::clear_layers() {
   for (FillLayer* l : {&triangles_, &quads_, &labels_}) l->data.clear();
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
+}
 
+void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette) {
+  const PixelMap map(camera);
   triangles_.data.reserve(3 * scene.triangles.size());
   for (const SceneTriangle& t : scene.triangles) {
     const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
@@ -350,7 +353,6 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     push_fill_triangle(quads_.data, a, b, c, pack(q.role, kHideEdge1));
     push_fill_triangle(quads_.data, a, c, d, pack(q.role, kHideEdge2));
   }
-  stats_.triangles = triangles_.data.size() / 3 + quads_.data.size() / 3;
 
   const double viewport_diag = std::hypot(map.w, map.h);
   for (const SceneCircle& c : scene.circles) {
@@ -388,11 +390,55 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     push_text(labels_.data, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
               static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role);
   }
+}
+
+void Renderer::submit() {
+  stats_.triangles += triangles_.data.size() / 3 + quads_.data.size() / 3;
+  stats_.glyph_rects += labels_.data.size() / 12;
+  draw_fill(triangles_);
+  draw_fill(quads_);
+  draw_shapes(circles_);
+  draw_shapes(segments_);
+  draw_shapes(arrows_);
+  draw_shapes(points_);
+  draw_fill(labels_);
+}
+
+void Renderer::draw_inset(const SceneInset& inset, const Camera& camera, const Palette& palette) {
+  const PixelBox area{0, 0, double(camera.width), double(camera.height)};
+  const float text_px = figure::text_height(palette.style(Role::Label));
+  const figure::InsetFrame frame = figure::inset_frame(inset, area, camera.width, camera.height, text_px);
+  clear_layers();
+  collect(inset.content, frame.camera, palette);
+  // The frame inside the panel by half its line width, so the clipping keeps all of it.
+  const double half = 0.5 * palette.style(Role::Axis).line_px;
+  const PixelBox& p = frame.panel;
+  const Vec2 corners[4] = {{p.x0 + half, p.y0 + half}, {p.x1 - half, p.y0 + half}, {p.x1 - half, p.y1 - half},
+                           {p.x0 + half, p.y1 - half}};
+  for (int k = 0; k < 4; ++k) push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(Role::Axis, kCapsule));
+  for (const figure::PlacedText& t : frame.texts)
+    push_text(labels_.data, layout_text(t.text, text_px), static_cast<float>(t.x), static_cast<float>(t.y), Role::Label);
+  // The panel: cleared to the background and everything drawn in it clipped to it (GL's scissor
+  // box counts rows from the bottom).
+  const GLint x0 = static_cast<GLint>(std::floor(p.x0)), x1 = static_cast<GLint>(std::ceil(p.x1));
+  const GLint y0 = static_cast<GLint>(std::floor(p.y0)), y1 = static_cast<GLint>(std::ceil(p.y1));
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, camera.height - y1, x1 - x0, y1 - y0);
+  const Rgba& bg = palette.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+  submit();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
+  stats_ = {};
+  clear_layers();
+  collect(scene, camera, palette);
   if (options_.draw_title && !scene.title.empty()) {
     const TextLayout layout = layout_text(scene.title, figure::text_height(palette.style(Role::Label)));
     push_text(labels_.data, layout, figure::kTitleInsetPx, figure::kTitleInsetPx, Role::Label);
   }
-  stats_.glyph_rects = labels_.data.size() / 12;
 
   glViewport(0, 0, camera.width, camera.height);
   glDisable(GL_DEPTH_TEST);
@@ -406,13 +452,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     glClear(GL_COLOR_BUFFER_BIT);
   }
   set_uniforms(palette, camera);
-  draw_fill(triangles_);
-  draw_fill(quads_);
-  draw_shapes(circles_);
-  draw_shapes(segments_);
-  draw_shapes(arrows_);
-  draw_shapes(points_);
-  draw_fill(labels_);
+  submit();
+  for (const SceneInset& inset : scene.insets) draw_inset(inset, camera, palette);
   glBindVertexArray(0);
   glUseProgram(0);
   const GLenum error = glGetError();

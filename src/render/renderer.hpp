@@ -6,7 +6,9 @@
 // one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
 // draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
 // shaded by signed distance (analytic anti-aliasing, real pixel widths); labels as stroke-font
-// rectangles on a background halo. No paper equation: presentation only.
+// rectangles on a background halo. A Scene's insets are drawn last, each in its corner panel
+// (scene/figure_layout.hpp) cleared to the background and clipped by the scissor box, through
+// its own camera. No paper equation: presentation only.
 #pragma once
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -32,7 +34,7 @@ struct DrawStats {
   std::size_t triangles = 0;  // fill triangles, quads counted as two
   std::size_t instances = 0;  // circles + segments + arrows + points
   std::size_t glyph_rects = 0;
-  int draw_calls = 0;
+  int draw_calls = 0;       // the insets' panels included
 };
 
 class Renderer {
@@ -63,6 +65,12 @@ class Renderer {
   struct FillLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FillVertex> data; };
   struct ShapeLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<ShapeInstance> data; };
   void set_uniforms(const Palette& palette, const Camera& camera);
+  void clear_layers();
+  // Appends the scene's items, culled to the viewport, to the layers' data.
+  void collect(const Scene& scene, const Camera& camera, const Palette& palette);
+  void submit();  // draws the layers in order
+  // An inset in its corner panel (scene/figure_layout.hpp), over what is drawn.
+  void draw_inset(const SceneInset& inset, const Camera& camera, const Palette& palette);
   void draw_fill(FillLayer& layer);
   void draw_shapes(ShapeLayer& layer);
 

@@ -2,6 +2,7 @@
 // precision that the float renderer relies on), the stroke-font layout and the SVG writer.
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
+#include "scene/figure_layout.hpp"
 #include "scene/scene.hpp"
 
 #include <catch2/catch.hpp>
@@ -183,4 +184,74 @@ TEST_CASE("SVG output uses the camera and the palette, deterministically", "[svg
         std::string::npos);
   CHECK(svg.find("<title>7</title>") != std::string::npos);
   CHECK(svg.rfind("</svg>\n") == svg.size() - 7);
+}
+
+TEST_CASE("wrap_text keeps every line within the width and loses no word", "[scene][layout]") {
+  const std::string text = "the unit square: H(u,v) = r'(u)(1-v) + s'(u)v";
+  for (double width : {60.0, 120.0, 200.0, 5000.0}) {
+    INFO(width);
+    const auto lines = figure::wrap_text(text, 14, width);
+    REQUIRE_FALSE(lines.empty());
+    std::string joined;
+    for (const std::string& l : lines) {
+      CHECK(layout_text(l, 14).width <= width);
+      if (!joined.empty()) joined += ' ';
+      joined += l;
+    }
+    if (width >= 120) CHECK(joined == text);  // no word is wider than 120 px
+  }
+  CHECK(figure::wrap_text(text, 14, 5000).size() == 1);
+  // A word wider than the line is cut between characters; '\n' always breaks; nothing from nothing.
+  const auto cut = figure::wrap_text("abcdefghijklmnopqrstuvwxyz", 14, 50);
+  CHECK(cut.size() > 1);
+  std::string all;
+  for (const std::string& l : cut) {
+    CHECK(layout_text(l, 14).width <= 50);
+    all += l;
+  }
+  CHECK(all == "abcdefghijklmnopqrstuvwxyz");
+  CHECK(figure::wrap_text("one\ntwo", 14, 5000) == std::vector<std::string>{"one", "two"});
+  CHECK(figure::wrap_text("", 14, 100).empty());
+}
+
+TEST_CASE("an inset sits in its corner panel with its own camera, its texts inside the figure", "[scene][layout]") {
+  SceneInset inset{"the unit square: H(u,v) = r'(u)(1-v) + s'(u)v", "u", "v", InsetCorner::BottomRight, {}};
+  SceneBuilder content;
+  content.polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, Role::Boundary, true);
+  inset.content = std::move(content).build();
+  for (auto [w, h] : {std::pair{480, 360}, {640, 480}, {1200, 900}, {1600, 600}}) {
+    INFO(w << "x" << h);
+    const figure::PixelBox figure_box{0, 0, double(w), double(h)};
+    for (InsetCorner corner : {InsetCorner::BottomRight, InsetCorner::TopLeft}) {
+      inset.corner = corner;
+      const figure::InsetFrame f = figure::inset_frame(inset, figure_box, w, h, 14);
+      CHECK(figure_box.contains(f.panel));
+      CHECK(f.panel.contains(f.plot));
+      CHECK(f.plot.width() == std::round(0.3 * std::min(w, h)));
+      CHECK(f.plot.height() == f.plot.width());
+      REQUIRE(f.texts.size() >= 3);
+      for (const figure::PlacedText& t : f.texts) {
+        INFO(t.text);
+        CHECK(f.panel.contains(t.box()));
+        CHECK_FALSE(t.box().overlaps(f.plot));
+      }
+      // The content's box is fitted into the plot box, centred, whatever the main camera does.
+      CHECK(f.camera.width == w);
+      CHECK(f.camera.height == h);
+      const Vec2 lo = f.camera.to_pixel({0, 0}), hi = f.camera.to_pixel({1, 1});
+      CHECK(std::abs(0.5 * (lo.x + hi.x) - 0.5 * (f.plot.x0 + f.plot.x1)) < 1e-9);
+      CHECK(std::abs(0.5 * (lo.y + hi.y) - 0.5 * (f.plot.y0 + f.plot.y1)) < 1e-9);
+      CHECK(lo.x > f.plot.x0);
+      CHECK(hi.x < f.plot.x1);
+      CHECK(hi.y > f.plot.y0);  // y down: v = 1 at the top
+      CHECK(lo.y < f.plot.y1);
+      if (corner == InsetCorner::BottomRight) {
+        CHECK(f.panel.x1 == w - figure::kInsetMarginPx);
+        CHECK(f.panel.y1 == h - figure::kInsetMarginPx);
+      } else {
+        CHECK(f.panel.x0 == figure::kInsetMarginPx);
+        CHECK(f.panel.y0 == figure::kInsetMarginPx);
+      }
+    }
+  }
 }

@@ -2,6 +2,7 @@
 // points, the assembled quad mesh is valid and conforming, a first height is honoured, a folding
 // set-up is reported (not meshed), and the mesh area matches its boundary.
 #include "io/domain_json.hpp"
+#include "io/scene_filter.hpp"
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
@@ -109,4 +110,42 @@ TEST_CASE("structured stepping, seeking and batch agree bit for bit", "[structur
   seeker.seek(n / 3);
   seeker.seek(n);
   CHECK(fingerprint(seeker.state()) == fingerprint(batch.state()));
+}
+
+TEST_CASE("the H mapping draws the (u, v) unit square as an inset, not in the picture's world", "[structured][scene]") {
+  auto d = std::make_shared<Domain>(parse_domain(annulus_ring(4), "annulus.json", "."));
+  Pipeline p(d);
+  p.run_to_stage("structured");
+  const std::uint64_t start = p.step_count();
+  p.seek(start + 1);  // the set-up: nothing mapped yet, no square
+  CHECK(p.draw().insets.empty());
+  p.seek(start + 150);
+  const Scene scene = p.draw();
+  REQUIRE(scene.insets.size() == 1);
+  const SceneInset& inset = scene.insets[0];
+  CHECK(inset.caption == "the unit square: H(u,v) = r'(u)(1-v) + s'(u)v");
+  CHECK(inset.x_axis == "u");
+  CHECK(inset.y_axis == "v");
+  CHECK(inset.corner == InsetCorner::BottomRight);
+  CHECK_FALSE(inset.content.quads.empty());
+  CHECK(inset.content.points.size() == 1);  // the node being mapped
+  const BBox square = inset.content.bounds();
+  CHECK(square.lo == Vec2{0, 0});
+  CHECK(square.hi == Vec2{1, 1});
+  // The main picture is the domain and the ring only: its bounds (what the fit and follow
+  // cameras frame) stay inside the domain; the square used to be drawn to the right of the ring.
+  const BBox domain = d->bounds();
+  const BBox main = scene.bounds();
+  CHECK(main.hi.x <= domain.hi.x + 1e-9);
+  CHECK(main.lo.x >= domain.lo.x - 1e-9);
+  CHECK(main.hi.y <= domain.hi.y + 1e-9);
+  CHECK(main.lo.y >= domain.lo.y - 1e-9);
+  for (const SceneLabel& l : scene.labels) CHECK(l.text.find("unit square") == std::string::npos);
+  // The snapshot text carries the inset; the layer filter keeps it whole (labels off included).
+  const std::string text = to_text(scene);
+  CHECK(text.find("\ninset bottom_right \"the unit square: H(u,v) = r'(u)(1-v) + s'(u)v\" \"u\" \"v\" {\n  quad quad ") !=
+        std::string::npos);
+  const Scene filtered = filter_scene(scene, {Role::Label, Role::Quad, Role::Boundary});
+  REQUIRE(filtered.insets.size() == 1);
+  CHECK(to_text(filtered).find(text.substr(text.find("\ninset "))) != std::string::npos);
 }

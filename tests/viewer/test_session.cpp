@@ -393,6 +393,18 @@ TEST_CASE("the layer toggles hide their groups' roles, and no toggle for the str
   CHECK(viewer::find_layer("grid") < 0);
 }
 
+TEST_CASE("the viewer's layer filter keeps the H mapping's unit-square inset, labels off", "[session]") {
+  Session s;
+  s.open(kSrc + "/lessons/domains/naca0012-8-layers.json");
+  s.run_to_stage("structured");
+  s.step_forward(300);
+  const viewer::LayerSet layers;  // the default: labels hidden
+  const Scene shown = filter_scene(s.draw(layers.labels_on()), layers.hidden_roles());
+  REQUIRE(shown.insets.size() == 1);
+  CHECK(shown.insets[0].caption.find("unit square") != std::string::npos);
+  CHECK(to_text(shown.insets[0].content) == to_text(s.draw(false).insets[0].content));
+}
+
 TEST_CASE("the inspector's step events are the last step's typed events, with the reasons of rejections", "[session]") {
   Session s;
   s.open(kSquare);

@@ -8,7 +8,7 @@
 
 namespace hymesh {
 
-// The scene without the items whose role is hidden (title kept).
+// The scene without the items whose role is hidden (title, focus and insets kept whole).
 Scene filter_scene(const Scene& scene, const std::set<Role>& hidden);
 
 // Role from its role_name ("front_edge", ...); nullopt for an unknown name.

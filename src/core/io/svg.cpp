@@ -4,6 +4,7 @@
 #include "io/svg.hpp"
 #include "io/names.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/figure_layout.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -120,24 +121,9 @@ void text_block(std::string& out, const std::string& text, double x, double y,
   out += "</g>\n";
 }
 
-}  // namespace
-
-std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+// The items of scene through cam (no title, no insets).
+void emit_items(std::string& out, const Scene& scene, const Camera& cam, const Palette& palette) {
   const View view{cam};
-  std::string out;
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(cam.width) +
-         "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
-         std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
-  if (!scene.title.empty()) {
-    out += "<title>";
-    append_xml_escaped(out, scene.title);
-    out += "</title>\n";
-  }
-  out += "<rect width=\"100%\" height=\"100%\"";
-  colour_attr(out, "fill", palette.background);
-  out += "/>\n";
-
   auto open_element_group = [&](Role r) {
     const RoleStyle& s = palette.style(r);
     out += "<g class=\"";
@@ -286,8 +272,67 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     text_block(out, l.text, std::round(p.x - 0.5 * layout.width),
                std::round(p.y - 0.5 * layout.height), s, palette.background);
   }
+}
+
+// An inset in its corner panel (scene/figure_layout.hpp): the panel filled with the background
+// and framed, its content clipped to it, then its caption and axis names.
+void emit_inset(std::string& out, const SceneInset& inset, std::size_t index, const Camera& cam,
+                const Palette& palette) {
+  const figure::PixelBox area{0, 0, double(cam.width), double(cam.height)};
+  const RoleStyle& text_style = palette.style(Role::Label);
+  const figure::InsetFrame frame =
+      figure::inset_frame(inset, area, cam.width, cam.height, figure::text_height(text_style));
+  const figure::PixelBox& p = frame.panel;
+  const std::string id = "inset-" + std::to_string(index);
+  auto rect = [&](double inset_px) {
+    out += "<rect x=\"";
+    num(out, p.x0 + inset_px);
+    out += "\" y=\"";
+    num(out, p.y0 + inset_px);
+    out += "\" width=\"";
+    num(out, p.width() - 2 * inset_px);
+    out += "\" height=\"";
+    num(out, p.height() - 2 * inset_px);
+    out += '"';
+  };
+  out += "<g class=\"inset\">\n<clipPath id=\"" + id + "\">";
+  rect(0);
+  out += "/></clipPath>\n";
+  rect(0);
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n<g clip-path=\"url(#" + id + ")\">\n";
+  emit_items(out, inset.content, frame.camera, palette);
+  // The frame inside the panel by half its line width, as the GL renderer draws it.
+  const RoleStyle& axis = palette.style(Role::Axis);
+  rect(0.5 * axis.line_px);
+  out += " fill=\"none\"";
+  colour_attr(out, "stroke", axis.stroke);
+  width_attr(out, axis.line_px);
+  out += " stroke-linejoin=\"round\"/>\n</g>\n";
+  for (const figure::PlacedText& t : frame.texts) text_block(out, t.text, t.x, t.y, text_style, palette.background);
+  out += "</g>\n";
+}
+
+}  // namespace
+
+std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+  std::string out;
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(cam.width) +
+         "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
+         std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
+  if (!scene.title.empty()) {
+    out += "<title>";
+    append_xml_escaped(out, scene.title);
+    out += "</title>\n";
+  }
+  out += "<rect width=\"100%\" height=\"100%\"";
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n";
+  emit_items(out, scene, cam, palette);
   if (!scene.title.empty())
     text_block(out, scene.title, figure::kTitleInsetPx, figure::kTitleInsetPx, palette.style(Role::Label), palette.background);
+  for (std::size_t k = 0; k < scene.insets.size(); ++k) emit_inset(out, scene.insets[k], k, cam, palette);
   out += "</svg>\n";
   return out;
 }

@@ -120,22 +120,34 @@ void begin_item(std::string& out, const char* kind, Role r) {
 
 }  // namespace
 
-std::string to_text(const Scene& s) {
-  std::string out;
-  out += "title ";
-  append_quoted(out, s.title);
-  out += '\n';
+const char* inset_corner_name(InsetCorner c) {
+  switch (c) {
+    case InsetCorner::BottomRight: return "bottom_right";
+    case InsetCorner::BottomLeft: return "bottom_left";
+    case InsetCorner::TopRight: return "top_right";
+    case InsetCorner::TopLeft: return "top_left";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The items of s, one a line, each line starting with indent.
+void append_items(std::string& out, const Scene& s, const char* indent) {
   for (const auto& t : s.triangles) {
+    out += indent;
     begin_item(out, "triangle", t.role);
     append_points(out, t.v.data(), 3);
     out += '\n';
   }
   for (const auto& q : s.quads) {
+    out += indent;
     begin_item(out, "quad", q.role);
     append_points(out, q.v.data(), 4);
     out += '\n';
   }
   for (const auto& c : s.circles) {
+    out += indent;
     begin_item(out, "circle", c.role);
     append_points(out, &c.center, 1);
     out += ' ';
@@ -143,28 +155,55 @@ std::string to_text(const Scene& s) {
     out += '\n';
   }
   for (const auto& g : s.segments) {
+    out += indent;
     begin_item(out, "segment", g.role);
     append_points(out, &g.a, 1);
     append_points(out, &g.b, 1);
     out += '\n';
   }
   for (const auto& a : s.arrows) {
+    out += indent;
     begin_item(out, "arrow", a.role);
     append_points(out, &a.from, 1);
     append_points(out, &a.to, 1);
     out += '\n';
   }
   for (const auto& p : s.points) {
+    out += indent;
     begin_item(out, "point", p.role);
     append_points(out, &p.p, 1);
     out += '\n';
   }
   for (const auto& l : s.labels) {
+    out += indent;
     begin_item(out, "label", l.role);
     append_points(out, &l.p, 1);
     out += ' ';
     append_quoted(out, l.text);
     out += '\n';
+  }
+}
+
+}  // namespace
+
+std::string to_text(const Scene& s) {
+  std::string out;
+  out += "title ";
+  append_quoted(out, s.title);
+  out += '\n';
+  append_items(out, s, "");
+  for (const SceneInset& inset : s.insets) {
+    out += "inset ";
+    out += inset_corner_name(inset.corner);
+    out += ' ';
+    append_quoted(out, inset.caption);
+    out += ' ';
+    append_quoted(out, inset.x_axis);
+    out += ' ';
+    append_quoted(out, inset.y_axis);
+    out += " {\n";
+    append_items(out, inset.content, "  ");
+    out += "}\n";
   }
   return out;
 }

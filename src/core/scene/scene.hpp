@@ -49,6 +49,8 @@ struct SceneCircle { Vec2 center; double radius; Role role; };
 struct SceneArrow { Vec2 from, to; Role role; };
 struct SceneLabel { Vec2 p; std::string text; Role role; };
 
+struct SceneInset;
+
 struct Scene {
   std::string title;                 // e.g. "sample boundary: step 12/240"
   std::vector<SceneTriangle> triangles;  // drawn first (fills, with their edges)
@@ -62,13 +64,33 @@ struct Scene {
   // candidates, the cavity, the segment recovered): what a "follow" camera frames (camera.hpp
   // follow_view). Empty when the step has none. Not part of to_text: it is framing, not drawing.
   BBox focus;
+  // Small figures drawn in a corner panel of their own over the picture (the (u, v) unit square of
+  // the H mapping), each with its own fit camera: not in bounds() or focus, not moved by the main
+  // camera's zoom, and not filtered by the layer toggles (io/scene_filter.hpp keeps them whole).
+  std::vector<SceneInset> insets;
 
-  // Box of everything in the scene (circles included); empty for an empty scene.
+  // Box of everything in the scene (circles included) but its insets; empty for an empty scene.
   BBox bounds() const;
-  bool empty() const;
+  bool empty() const;  // no item (insets not counted)
 };
 
-// Stable text form: one item per line, coordinates with 9 significant digits, in layer order.
+// The corner of the figure an inset sits in (figure_layout.hpp places it).
+enum class InsetCorner : std::uint8_t { BottomRight, BottomLeft, TopRight, TopLeft };
+const char* inset_corner_name(InsetCorner c);
+
+// An inset: its content in its own world coordinates (fitted into the panel), a caption drawn
+// above it and the names of its horizontal and vertical axes drawn below and left of it. The
+// caption and the axis names are always drawn, whatever the label layer says.
+struct SceneInset {
+  std::string caption;
+  std::string x_axis, y_axis;
+  InsetCorner corner = InsetCorner::BottomRight;
+  Scene content;  // its title and insets are ignored
+};
+
+// Stable text form: one item per line, coordinates with 9 significant digits, in layer order;
+// then each inset as an "inset CORNER CAPTION X_AXIS Y_AXIS {" line, its items indented by two
+// spaces, and "}".
 std::string to_text(const Scene& s);
 
 class SceneBuilder {
@@ -88,6 +110,7 @@ class SceneBuilder {
   // not its circumcircles: one of a large triangle would frame the whole domain.
   void focus(Vec2 p) { scene_.focus.add(p); }
   void focus(Vec2 a, Vec2 b) { scene_.focus.add(a), scene_.focus.add(b); }
+  void inset(SceneInset i) { scene_.insets.push_back(std::move(i)); }
   const Scene& peek() const { return scene_; }
   Scene build() && { return std::move(scene_); }
 

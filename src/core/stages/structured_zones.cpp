@@ -200,34 +200,39 @@ void draw_rings(const PipelineState& state, SceneBuilder& out) {
   }
 }
 
-// The unit square [0,1]^2 of (u, v), drawn to the right of the ring: the cells mapped so far and
-// the node being mapped, so the figure shows H taking the square onto the ring.
+// The unit square [0,1]^2 of (u, v) as an inset (a corner panel with its own camera, Scene
+// insets): the cells mapped so far, the column u = u_i being mapped and the node being mapped, so
+// the figure shows H taking the square onto the ring. Nothing before the first node is mapped:
+// the figure of the set-up is about the two curves r'(u) and s'(u).
 static void draw_unit_square(const RingZone& ring, SceneBuilder& out) {
-  BBox b;
-  for (Vec2 p : ring.map.inner()) b.add(p);
-  for (int k = 0; k < 64; ++k) b.add(ring.map.s(k / 64.0));
-  const double side = std::max(b.size().y, 0.45 * b.size().x);
-  const Vec2 origin{b.hi.x + 0.25 * side, b.center().y - 0.5 * side};
+  if (ring.mapped == 0) return;
   const StructuredGrid& g = ring.grid;
   const size_t ni = size_t(g.ni);
   auto uv = [&](int i, int j) {
     double u = i == g.ni ? 1.0 : ring.map.inner_params()[size_t(i)];
-    return origin + side * Vec2{u, ring.v[size_t(i % g.ni)][size_t(j)]};
+    return Vec2{u, ring.v[size_t(i % g.ni)][size_t(j)]};
   };
+  SceneBuilder square;
   for (int j = 0; j < g.nk; ++j)
     for (int i = 0; i < g.ni; ++i) {
       size_t needed = i + 1 == g.ni ? size_t(j + 2) * ni : size_t(j + 1) * ni + size_t(i + 2);
       if (ring.mapped < needed) continue;
-      out.quad(uv(i, j), uv(i + 1, j), uv(i + 1, j + 1), uv(i, j + 1), Role::Quad);
+      square.quad(uv(i, j), uv(i + 1, j), uv(i + 1, j + 1), uv(i, j + 1), Role::Quad);
     }
-  out.polyline({origin, origin + Vec2{side, 0}, origin + Vec2{side, side}, origin + Vec2{0, side}}, Role::Boundary, true);
-  out.label(origin + Vec2{0.5 * side, -0.06 * side}, "u");
-  out.label(origin + Vec2{-0.06 * side, 0.5 * side}, "v");
-  out.label(origin + Vec2{0.5 * side, 1.08 * side}, "the unit square: H(u,v) = r'(u)(1-v) + s'(u)v");
-  if (ring.mapped > 0 && ring.mapped < g.nodes.size()) {
+  square.polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, Role::Boundary, true);
+  if (ring.mapped < g.nodes.size()) {
     int i = int((ring.mapped - 1) % ni), j = int((ring.mapped - 1) / ni);
-    out.point(uv(i, j), Role::NewPoint);
+    const double u = uv(i, j).x;
+    square.segment({u, 0}, {u, 1}, Role::ActiveEdge);
+    square.point(uv(i, j), Role::NewPoint);
   }
+  SceneInset inset;
+  inset.caption = "the unit square: H(u,v) = r'(u)(1-v) + s'(u)v";
+  inset.x_axis = "u";
+  inset.y_axis = "v";
+  inset.corner = InsetCorner::BottomRight;
+  inset.content = std::move(square).build();
+  out.inset(std::move(inset));
 }
 
 void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) const {
