@@ -9,6 +9,7 @@
 #include "headless/headless.hpp"
 #include "io/atomic_file.hpp"
 #include "io/svg.hpp"
+#include "scene/figure_layout.hpp"
 
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -147,7 +148,9 @@ std::vector<std::uint8_t> read_png(const std::string& path, int& width, int& hei
 }
 
 Camera figure_camera(const Scene& scene, int width, int height, std::optional<BBox> view) {
-  return Camera::fit(view ? *view : scene.bounds(), width, height, 0.05);
+  // Fitted into the picture area: the whole image, or what the caption band leaves above it.
+  return figure::fit_into(view ? *view : scene.bounds(), figure::picture_area(scene, width, height), width, height,
+                          0.05);
 }
 
 namespace {

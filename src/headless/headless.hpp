@@ -52,7 +52,8 @@ std::vector<std::uint8_t> read_png(const std::string& path, int& width, int& hei
 // std::invalid_argument for an unknown extension, std::runtime_error for I/O or GL failures.
 void render_scene_to_file(const Scene& scene, const std::string& path, int width, int height,
                           const Palette& palette, std::optional<BBox> view = std::nullopt);
-// The camera render_scene_to_file uses: view (or the scene bounds) fitted with a 5% margin.
+// The camera render_scene_to_file uses: view (or the scene bounds) fitted with a 5% margin into
+// the picture area (above the caption band when the Scene has a caption).
 Camera figure_camera(const Scene& scene, int width, int height, std::optional<BBox> view);
 
 }  // namespace hymesh::headless

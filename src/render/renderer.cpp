@@ -10,6 +10,7 @@
 #include "render/renderer.hpp"
 #include "scene/figure_geometry.hpp"
 #include "scene/figure_layout.hpp"
+#include "scene/label_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -331,7 +332,8 @@ void Renderer::clear_layers() {
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
 }
 
-void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette) {
+void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette,
+                       const std::vector<PixelBox>& obstacles) {
   const PixelMap map(camera);
   triangles_.data.reserve(3 * scene.triangles.size());
   for (const SceneTriangle& t : scene.triangles) {
@@ -382,14 +384,17 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
     if (map.outside(&px, 1, kCullPadPx)) continue;
     push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
   }
-  // Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp.
-  for (const SceneLabel& l : scene.labels) {
-    const Vec2 px = map(l.p);
-    if (map.outside(&px, 1, figure::kLabelCullPadPx)) continue;
-    const TextLayout layout = layout_text(l.text, figure::text_height(palette.style(l.role)));
-    push_text(labels_.data, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
-              static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role);
+  // Labels where the placement pass puts them (scene/label_layout.hpp): at their anchors, or
+  // moved with a leader, or dropped; snapped to whole pixels so the glyphs stay crisp.
+  const figure::LabelLayout placed = figure::layout_labels(scene.labels, camera, palette, obstacles);
+  for (const figure::PlacedLabel& l : placed.placed) {
+    const Role role = scene.labels[l.index].role;
+    if (l.moved) push_shape(segments_.data, l.anchor, l.leader_end, 0, pack(role, kCapsule));
+    push_text(labels_.data, layout_text(scene.labels[l.index].text, figure::text_height(palette.style(role))),
+              static_cast<float>(l.x), static_cast<float>(l.y), role);
   }
+  stats_.labels_moved += placed.moved;
+  stats_.labels_dropped += placed.dropped;
 }
 
 void Renderer::submit() {
@@ -404,12 +409,22 @@ void Renderer::submit() {
   draw_fill(labels_);
 }
 
-void Renderer::draw_inset(const SceneInset& inset, const Camera& camera, const Palette& palette) {
-  const PixelBox area{0, 0, double(camera.width), double(camera.height)};
+void Renderer::clear_box(const PixelBox& box, const Camera& camera, const Palette& palette) {
+  // GL's scissor box counts rows from the bottom.
+  const GLint x0 = static_cast<GLint>(std::floor(box.x0)), x1 = static_cast<GLint>(std::ceil(box.x1));
+  const GLint y0 = static_cast<GLint>(std::floor(box.y0)), y1 = static_cast<GLint>(std::ceil(box.y1));
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, camera.height - y1, x1 - x0, y1 - y0);
+  const Rgba& bg = palette.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Renderer::draw_inset(const SceneInset& inset, const figure::InsetFrame& frame, const Camera& camera,
+                          const Palette& palette) {
   const float text_px = figure::text_height(palette.style(Role::Label));
-  const figure::InsetFrame frame = figure::inset_frame(inset, area, camera.width, camera.height, text_px);
   clear_layers();
-  collect(inset.content, frame.camera, palette);
+  collect(inset.content, frame.camera, palette, {});
   // The frame inside the panel by half its line width, so the clipping keeps all of it.
   const double half = 0.5 * palette.style(Role::Axis).line_px;
   const PixelBox& p = frame.panel;
@@ -418,27 +433,27 @@ void Renderer::draw_inset(const SceneInset& inset, const Camera& camera, const P
   for (int k = 0; k < 4; ++k) push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(Role::Axis, kCapsule));
   for (const figure::PlacedText& t : frame.texts)
     push_text(labels_.data, layout_text(t.text, text_px), static_cast<float>(t.x), static_cast<float>(t.y), Role::Label);
-  // The panel: cleared to the background and everything drawn in it clipped to it (GL's scissor
-  // box counts rows from the bottom).
-  const GLint x0 = static_cast<GLint>(std::floor(p.x0)), x1 = static_cast<GLint>(std::ceil(p.x1));
-  const GLint y0 = static_cast<GLint>(std::floor(p.y0)), y1 = static_cast<GLint>(std::ceil(p.y1));
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x0, camera.height - y1, x1 - x0, y1 - y0);
-  const Rgba& bg = palette.background;
-  glClearColor(bg.r, bg.g, bg.b, bg.a);
-  glClear(GL_COLOR_BUFFER_BIT);
+  // The panel cleared to the background, and everything drawn in it clipped to it.
+  clear_box(p, camera, palette);
   submit();
   glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
   stats_ = {};
-  clear_layers();
-  collect(scene, camera, palette);
-  if (options_.draw_title && !scene.title.empty()) {
-    const TextLayout layout = layout_text(scene.title, figure::text_height(palette.style(Role::Label)));
-    push_text(labels_.data, layout, figure::kTitleInsetPx, figure::kTitleInsetPx, Role::Label);
+  const float title_px = figure::text_height(palette.style(Role::Label));
+  const figure::FigureFrame frame =
+      figure::figure_frame(scene, camera.width, camera.height, title_px, options_.draw_title);
+  std::vector<figure::InsetFrame> insets;
+  std::vector<PixelBox> obstacles = frame.obstacles();
+  for (const SceneInset& inset : scene.insets) {
+    insets.push_back(figure::inset_frame(inset, frame.picture, camera.width, camera.height, title_px));
+    obstacles.push_back(insets.back().panel);
   }
+  clear_layers();
+  collect(scene, camera, palette, obstacles);
+  for (const figure::PlacedText& t : frame.title)
+    push_text(labels_.data, layout_text(t.text, title_px), static_cast<float>(t.x), static_cast<float>(t.y), Role::Label);
 
   glViewport(0, 0, camera.width, camera.height);
   glDisable(GL_DEPTH_TEST);
@@ -453,7 +468,17 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
   }
   set_uniforms(palette, camera);
   submit();
-  for (const SceneInset& inset : scene.insets) draw_inset(inset, camera, palette);
+  for (std::size_t k = 0; k < insets.size(); ++k) draw_inset(scene.insets[k], insets[k], camera, palette);
+  if (!frame.caption.empty()) {
+    // The caption band below the picture: whatever of the picture reached into it is cleared.
+    clear_layers();
+    for (const figure::PlacedText& t : frame.caption)
+      push_text(labels_.data, layout_text(t.text, figure::kCaptionTextPx), static_cast<float>(t.x),
+                static_cast<float>(t.y), Role::Label);
+    clear_box(frame.band, camera, palette);
+    submit();
+    glDisable(GL_SCISSOR_TEST);
+  }
   glBindVertexArray(0);
   glUseProgram(0);
   const GLenum error = glGetError();

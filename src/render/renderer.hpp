@@ -6,11 +6,14 @@
 // one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
 // draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
 // shaded by signed distance (analytic anti-aliasing, real pixel widths); labels as stroke-font
-// rectangles on a background halo. A Scene's insets are drawn last, each in its corner panel
-// (scene/figure_layout.hpp) cleared to the background and clipped by the scissor box, through
-// its own camera. No paper equation: presentation only.
+// rectangles on a background halo, where scene/label_layout.hpp places them (moved ones with a
+// leader line, overlapping ones dropped). A Scene's insets are drawn last, each in its corner
+// panel (scene/figure_layout.hpp) cleared to the background and clipped by the scissor box,
+// through its own camera; then its caption in a band below the picture. No paper equation:
+// presentation only.
 #pragma once
 #include "scene/camera.hpp"
+#include "scene/figure_layout.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
@@ -27,6 +30,7 @@ std::string_view embedded_shader(std::string_view file_name);
 struct RenderOptions {
   bool clear = true;       // fill the framebuffer with the palette background first
   bool draw_title = true;  // the scene title as text at the top-left corner
+  // (the Scene's caption, if any, is always drawn, in its band below the picture)
 };
 
 // What the last draw() sent to GL (after culling to the viewport).
@@ -34,6 +38,8 @@ struct DrawStats {
   std::size_t triangles = 0;  // fill triangles, quads counted as two
   std::size_t instances = 0;  // circles + segments + arrows + points
   std::size_t glyph_rects = 0;
+  std::size_t labels_moved = 0;    // labels placed off their anchors, with a leader line
+  std::size_t labels_dropped = 0;  // labels in view left out: no free place (scene/label_layout.hpp)
   int draw_calls = 0;       // the insets' panels included
 };
 
@@ -66,11 +72,16 @@ class Renderer {
   struct ShapeLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<ShapeInstance> data; };
   void set_uniforms(const Palette& palette, const Camera& camera);
   void clear_layers();
-  // Appends the scene's items, culled to the viewport, to the layers' data.
-  void collect(const Scene& scene, const Camera& camera, const Palette& palette);
+  // Appends the scene's items, culled to the viewport, to the layers' data; labels as the
+  // placement pass puts them, clear of each other and of the obstacles.
+  void collect(const Scene& scene, const Camera& camera, const Palette& palette,
+               const std::vector<figure::PixelBox>& obstacles);
   void submit();  // draws the layers in order
+  // Clears box to the background and leaves the scissor test on, clipping to it.
+  void clear_box(const figure::PixelBox& box, const Camera& camera, const Palette& palette);
   // An inset in its corner panel (scene/figure_layout.hpp), over what is drawn.
-  void draw_inset(const SceneInset& inset, const Camera& camera, const Palette& palette);
+  void draw_inset(const SceneInset& inset, const figure::InsetFrame& frame, const Camera& camera,
+                  const Palette& palette);
   void draw_fill(FillLayer& layer);
   void draw_shapes(ShapeLayer& layer);
 

@@ -2,6 +2,8 @@
 // the sampled boundary of each domain, a zoom on a leading edge with labels, a structured ring
 // being mapped, and a finished ring. A change of what a stage draws fails these.
 #include "io/domain_json.hpp"
+#include "scene/figure_layout.hpp"
+#include "scene/label_layout.hpp"
 #include "snapshot_check.hpp"
 #include "stages/pipeline.hpp"
 #include <catch2/catch.hpp>
@@ -85,4 +87,27 @@ TEST_CASE("unstructured stages: front, Delaunay cavity, recovery, the final hybr
   Pipeline hybrid(shipped("naca0012-8-layers"), PipelineOptions{false});
   hybrid.run_to_end();
   snapshot::check_snapshot("hybrid-naca0012-8-layers", hybrid.draw(), 640, 480, light_palette(), box(-0.3, -0.4, 1.4, 0.4));
+}
+
+TEST_CASE("Delaunay stage with every boundary point numbered: labels apart, moved with a leader or dropped", "[snapshot][labels]") {
+  Pipeline p(shipped("naca0012-8-layers"), PipelineOptions{false});
+  p.run_to_stage("delaunay");
+  p.seek(p.step_count() + 100);
+  Pipeline::DrawOptions labels;
+  labels.labels = true;
+  const Scene scene = p.draw(labels);
+  const BBox view = box(-0.1, -0.3, 1.1, 0.3);
+  snapshot::check_snapshot("delaunay-naca0012-labels", scene, 640, 480, light_palette(), view);
+  // The renderer reports what the placement pass (the SVG writer's too) moved and dropped.
+  for (std::optional<BBox> v : {std::optional<BBox>(view), std::optional<BBox>()}) {
+    const Camera cam = headless::figure_camera(scene, 640, 480, v);
+    const figure::FigureFrame frame = figure::figure_frame(scene, 640, 480, 14, true);
+    const figure::LabelLayout layout = figure::layout_labels(scene.labels, cam, light_palette(), frame.obstacles());
+    snapshot::render_figure(scene, 640, 480, light_palette(), v);
+    const render::DrawStats& stats = snapshot::test_context().renderer().last_stats();
+    CHECK(stats.labels_dropped == layout.dropped);
+    CHECK(stats.labels_moved == layout.moved);
+    CHECK(stats.labels_dropped > 0);
+    CHECK(stats.labels_moved > 0);
+  }
 }

@@ -5,6 +5,7 @@
 #include "io/names.hpp"
 #include "scene/figure_geometry.hpp"
 #include "scene/figure_layout.hpp"
+#include "scene/label_layout.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -121,8 +122,9 @@ void text_block(std::string& out, const std::string& text, double x, double y,
   out += "</g>\n";
 }
 
-// The items of scene through cam (no title, no insets).
-void emit_items(std::string& out, const Scene& scene, const Camera& cam, const Palette& palette) {
+// The items of scene through cam (no title, no insets), its labels clear of the obstacles.
+void emit_items(std::string& out, const Scene& scene, const Camera& cam, const Palette& palette,
+                const std::vector<figure::PixelBox>& obstacles) {
   const View view{cam};
   auto open_element_group = [&](Role r) {
     const RoleStyle& s = palette.style(r);
@@ -264,24 +266,31 @@ void emit_items(std::string& out, const Scene& scene, const Camera& cam, const P
     out += "/>\n";
   }, "</g>\n");
 
-  for (const SceneLabel& l : scene.labels) {
-    const Vec2 p = cam.to_pixel(l.p);
-    if (view.outside(&p, 1, figure::kLabelCullPadPx)) continue;
-    const RoleStyle& s = palette.style(l.role);
-    const TextLayout layout = layout_text(l.text, figure::text_height(s));
-    text_block(out, l.text, std::round(p.x - 0.5 * layout.width),
-               std::round(p.y - 0.5 * layout.height), s, palette.background);
+  // Labels where the placement pass puts them (scene/label_layout.hpp), as the GL renderer does;
+  // a moved label's leader first, under its text.
+  const figure::LabelLayout placed = figure::layout_labels(scene.labels, cam, palette, obstacles);
+  for (const figure::PlacedLabel& l : placed.placed) {
+    const SceneLabel& label = scene.labels[l.index];
+    const RoleStyle& s = palette.style(label.role);
+    if (l.moved) {
+      out += "<path class=\"leader\" fill=\"none\" stroke-linecap=\"round\"";
+      colour_attr(out, "stroke", s.stroke);
+      width_attr(out, s.line_px);
+      out += " d=\"M";
+      xy(out, l.anchor);
+      out += 'L';
+      xy(out, l.leader_end);
+      out += "\"/>\n";
+    }
+    text_block(out, label.text, l.x, l.y, s, palette.background);
   }
 }
 
 // An inset in its corner panel (scene/figure_layout.hpp): the panel filled with the background
 // and framed, its content clipped to it, then its caption and axis names.
-void emit_inset(std::string& out, const SceneInset& inset, std::size_t index, const Camera& cam,
+void emit_inset(std::string& out, const SceneInset& inset, const figure::InsetFrame& frame, std::size_t index,
                 const Palette& palette) {
-  const figure::PixelBox area{0, 0, double(cam.width), double(cam.height)};
   const RoleStyle& text_style = palette.style(Role::Label);
-  const figure::InsetFrame frame =
-      figure::inset_frame(inset, area, cam.width, cam.height, figure::text_height(text_style));
   const figure::PixelBox& p = frame.panel;
   const std::string id = "inset-" + std::to_string(index);
   auto rect = [&](double inset_px) {
@@ -301,7 +310,7 @@ void emit_inset(std::string& out, const SceneInset& inset, std::size_t index, co
   rect(0);
   colour_attr(out, "fill", palette.background);
   out += "/>\n<g clip-path=\"url(#" + id + ")\">\n";
-  emit_items(out, inset.content, frame.camera, palette);
+  emit_items(out, inset.content, frame.camera, palette, {});
   // The frame inside the panel by half its line width, as the GL renderer draws it.
   const RoleStyle& axis = palette.style(Role::Axis);
   rect(0.5 * axis.line_px);
@@ -321,18 +330,42 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(cam.width) +
          "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
          std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
-  if (!scene.title.empty()) {
+  if (const std::string& name = scene.title.empty() ? scene.caption : scene.title; !name.empty()) {
     out += "<title>";
-    append_xml_escaped(out, scene.title);
+    append_xml_escaped(out, name);
     out += "</title>\n";
   }
   out += "<rect width=\"100%\" height=\"100%\"";
   colour_attr(out, "fill", palette.background);
   out += "/>\n";
-  emit_items(out, scene, cam, palette);
-  if (!scene.title.empty())
-    text_block(out, scene.title, figure::kTitleInsetPx, figure::kTitleInsetPx, palette.style(Role::Label), palette.background);
-  for (std::size_t k = 0; k < scene.insets.size(); ++k) emit_inset(out, scene.insets[k], k, cam, palette);
+  const RoleStyle& label_style = palette.style(Role::Label);
+  const figure::FigureFrame frame =
+      figure::figure_frame(scene, cam.width, cam.height, figure::text_height(label_style), true);
+  std::vector<figure::InsetFrame> insets;
+  std::vector<figure::PixelBox> obstacles = frame.obstacles();
+  for (const SceneInset& inset : scene.insets) {
+    insets.push_back(
+        figure::inset_frame(inset, frame.picture, cam.width, cam.height, figure::text_height(label_style)));
+    obstacles.push_back(insets.back().panel);
+  }
+  emit_items(out, scene, cam, palette, obstacles);
+  for (const figure::PlacedText& t : frame.title) text_block(out, t.text, t.x, t.y, label_style, palette.background);
+  for (std::size_t k = 0; k < insets.size(); ++k) emit_inset(out, scene.insets[k], insets[k], k, palette);
+  if (!frame.caption.empty()) {
+    // The caption band below the picture, over whatever of the picture reached into it.
+    const figure::PixelBox& b = frame.band;
+    out += "<g class=\"caption\">\n<rect x=\"0\" y=\"";
+    num(out, b.y0);
+    out += "\" width=\"" + std::to_string(cam.width) + "\" height=\"";
+    num(out, b.height());
+    out += '"';
+    colour_attr(out, "fill", palette.background);
+    out += "/>\n";
+    RoleStyle caption_style = label_style;
+    caption_style.point_px = figure::kCaptionTextPx;
+    for (const figure::PlacedText& t : frame.caption) text_block(out, t.text, t.x, t.y, caption_style, palette.background);
+    out += "</g>\n";
+  }
   out += "</svg>\n";
   return out;
 }

@@ -2,6 +2,8 @@
 // heights are layout_text's, so whatever font scene.cpp lays out, the boxes here fit it.
 #include "scene/figure_layout.hpp"
 
+#include "scene/figure_geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -75,6 +77,76 @@ double line_advance(float height_px) {
   return std::ceil(std::max<double>(layout_text("Ag", height_px).height, height_px) + 0.3 * height_px);
 }
 
+Camera fit_into(const BBox& box, const PixelBox& area, int width, int height, double margin_frac) {
+  const Camera fitted = Camera::fit(box, int(std::lround(area.width())), int(std::lround(area.height())), margin_frac);
+  Camera cam = fitted;
+  cam.width = width;
+  cam.height = height;
+  const double ppu = fitted.pixels_per_unit;
+  cam.center.x = fitted.center.x - (0.5 * (area.x0 + area.x1) - 0.5 * width) / ppu;
+  cam.center.y = fitted.center.y + (0.5 * (area.y0 + area.y1) - 0.5 * height) / ppu;
+  return cam;
+}
+
+namespace {
+
+// The caption's lines, as many as fit in half the figure's height.
+std::vector<std::string> caption_lines(const Scene& scene, int width, int height) {
+  if (scene.caption.empty()) return {};
+  std::vector<std::string> lines = wrap_text(scene.caption, kCaptionTextPx, width - 2 * kCaptionPadPx);
+  const double advance = line_advance(kCaptionTextPx);
+  const auto fit = std::size_t(std::max(1.0, std::floor((0.5 * height - 2 * kCaptionPadPx) / advance)));
+  if (lines.size() > fit) {
+    lines.resize(fit);
+    std::string& last = lines.back();
+    while (!last.empty() && text_width(last + "...", kCaptionTextPx) > width - 2 * kCaptionPadPx)
+      while (!last.empty()) {  // one code point off the end
+        const auto c = static_cast<unsigned char>(last.back());
+        last.pop_back();
+        if ((c & 0xC0) != 0x80) break;
+      }
+    last += "...";
+  }
+  return lines;
+}
+
+double band_height(std::size_t lines) {
+  return lines == 0 ? 0 : std::ceil(2 * kCaptionPadPx + double(lines) * line_advance(kCaptionTextPx));
+}
+
+}  // namespace
+
+PixelBox picture_area(const Scene& scene, int width, int height) {
+  const double band = band_height(caption_lines(scene, width, height).size());
+  return {0, 0, double(width), double(height) - band};
+}
+
+FigureFrame figure_frame(const Scene& scene, int width, int height, float title_px, bool draw_title) {
+  FigureFrame f;
+  const std::vector<std::string> lines = caption_lines(scene, width, height);
+  const double band = band_height(lines.size());
+  f.picture = {0, 0, double(width), double(height) - band};
+  f.band = {0, double(height) - band, double(width), double(height)};
+  if (draw_title && !scene.title.empty()) {
+    const TextLayout l = layout_text(scene.title, title_px);
+    f.title.push_back({scene.title, kTitleInsetPx, kTitleInsetPx, l.width, l.height});
+  }
+  const double advance = line_advance(kCaptionTextPx);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const TextLayout l = layout_text(lines[k], kCaptionTextPx);
+    f.caption.push_back({lines[k], std::round(0.5 * (width - l.width)), f.band.y0 + kCaptionPadPx + double(k) * advance,
+                         l.width, l.height});
+  }
+  return f;
+}
+
+std::vector<PixelBox> FigureFrame::obstacles() const {
+  std::vector<PixelBox> out;
+  for (const PlacedText& t : title) out.push_back(t.box());
+  if (band.height() > 0) out.push_back(band);
+  return out;
+}
+
 InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure_width, int figure_height,
                        float text_px) {
   InsetFrame f;
@@ -107,16 +179,7 @@ InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure
     f.texts.push_back({inset.y_axis, f.panel.x0 + kInsetPadPx, std::round(f.plot.y0 + 0.5 * (side - y_name.height)),
                        y_name.width, y_name.height});
 
-  // The content fitted into the plot box, then moved so that the box's centre in a viewport of
-  // the whole figure lands where the plot box is.
-  const Camera fitted = Camera::fit(inset.content.bounds(), int(side), int(side), kInsetContentMargin);
-  f.camera = fitted;
-  f.camera.width = figure_width;
-  f.camera.height = figure_height;
-  const double ppu = fitted.pixels_per_unit;
-  const double plot_cx = 0.5 * (f.plot.x0 + f.plot.x1), plot_cy = 0.5 * (f.plot.y0 + f.plot.y1);
-  f.camera.center.x = fitted.center.x - (plot_cx - 0.5 * figure_width) / ppu;
-  f.camera.center.y = fitted.center.y + (plot_cy - 0.5 * figure_height) / ppu;
+  f.camera = fit_into(inset.content.bounds(), f.plot, figure_width, figure_height, kInsetContentMargin);
   return f;
 }
 

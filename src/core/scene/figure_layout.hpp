@@ -1,6 +1,6 @@
-// Where the parts of a figure that are not in world coordinates go, in pixels: the corner panels
-// of a Scene's insets (their frame, their own fit camera, their caption and axis names) and text
-// wrapped to a width. Computed here, GL-free, so the GL renderer (render/renderer.cpp) and the
+// Where the parts of a figure that are not in world coordinates go, in pixels: the title overlay,
+// the caption band below the picture, the corner panels of a Scene's insets (their frame, their
+// own fit camera, their caption and axis names) and text wrapped to a width. Computed here, GL-free, so the GL renderer (render/renderer.cpp) and the
 // SVG writer (io/svg.cpp) place them identically. Text sizes come from layout_text's width and
 // height only. No paper equation: presentation only.
 #pragma once
@@ -38,6 +38,32 @@ std::vector<std::string> wrap_text(const std::string& text, float height_px, dou
 
 // The vertical distance between the tops of two lines of text of height_px.
 double line_advance(float height_px);
+
+// A camera showing box in the area (pixels) of a figure of width x height: Camera::fit into the
+// area's size, moved so that the area's centre is the box's. Its viewport is the whole figure.
+Camera fit_into(const BBox& box, const PixelBox& area, int width, int height, double margin_frac);
+
+// The caption band: the Scene's caption in kCaptionTextPx text, wrapped to the figure's width less
+// kCaptionPadPx a side, each line centred, the band kCaptionPadPx above and below the lines; at
+// most half the figure's height (lines that do not fit are left out, the last kept one ending in
+// "...").
+inline constexpr float kCaptionTextPx = 16;
+inline constexpr double kCaptionPadPx = 8;
+
+// The figure's own parts: the picture area (the whole figure, or what the caption band leaves
+// above it), the band, the title's line(s) at the top-left (kTitleInsetPx in) and the caption's
+// lines in the band.
+struct FigureFrame {
+  PixelBox picture;
+  PixelBox band;                    // zero height without a caption
+  std::vector<PlacedText> title;    // empty when the title is not drawn
+  std::vector<PlacedText> caption;  // the band's lines
+  // What labels must not cover: the title and the band.
+  std::vector<PixelBox> obstacles() const;
+};
+// The picture area alone (what the figure camera fits the view into).
+PixelBox picture_area(const Scene& scene, int width, int height);
+FigureFrame figure_frame(const Scene& scene, int width, int height, float title_px, bool draw_title);
 
 // An inset's panel: plot_side = kInsetFraction of the smaller side of the picture area, the
 // y-axis name left of it, the x-axis name below it, the caption above it (wrapped to the panel's

@@ -6,6 +6,7 @@
 // Text is the palette's label size (14 px in both palettes); labels are centred on their point,
 // so a left-aligned text is placed by its measured width. No paper equation.
 #include "scene/histogram_figure.hpp"
+#include "scene/label_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -190,7 +191,10 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
     b.quad(px(x0, bottom), px(x1, bottom), px(x1, y1), px(x0, y1), bar_role(m, h, k));
     const std::string count = std::to_string(c);
     const Extent e = measure(count);
-    if (e.w <= bar_w - 4) b.label(px(0.5 * (x0 + x1), y1 - 6 - 0.5 * e.h), count);
+    // Narrower than the bar by the room the label placement keeps between two labels side by
+    // side (scene/label_layout.hpp), so that no count is moved or dropped.
+    if (e.w <= bar_w - 2 * (figure::kLabelHaloPx + figure::kLabelGapPx))
+      b.label(px(0.5 * (x0 + x1), y1 - 6 - 0.5 * e.h), count);
   }
 
   // Thresholds: dashed lines over the whole plot height.

@@ -191,6 +191,11 @@ std::string to_text(const Scene& s) {
   out += "title ";
   append_quoted(out, s.title);
   out += '\n';
+  if (!s.caption.empty()) {
+    out += "caption ";
+    append_quoted(out, s.caption);
+    out += '\n';
+  }
   append_items(out, s, "");
   for (const SceneInset& inset : s.insets) {
     out += "inset ";
@@ -268,8 +273,8 @@ const PaletteRow kPaletteTable[] = {
      {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc}},
     {Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring},
      {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring}},
-    {Role::Label, {kNone, kInkLight, 0, 14, Marker::Disc},
-     {kNone, kInkDark, 0, 14, Marker::Disc}},
+    {Role::Label, {kNone, kInkLight, 1.0f, 14, Marker::Disc},
+     {kNone, kInkDark, 1.0f, 14, Marker::Disc}},
     {Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), kInkLight, 0.8f, 0, Marker::Disc},
      {with_alpha(kBluishGreen, 0.35f), kInkDark, 0.8f, 0, Marker::Disc}},
     {Role::QualityFair, {with_alpha(kYellow, 0.75f), kInkLight, 0.8f, 0, Marker::Disc},

@@ -52,7 +52,10 @@ struct SceneLabel { Vec2 p; std::string text; Role role; };
 struct SceneInset;
 
 struct Scene {
-  std::string title;                 // e.g. "sample boundary: step 12/240"
+  std::string title;                 // e.g. "sample boundary: step 12/240" (an overlay, top-left)
+  // A figure's caption ("Fig. 4. Hybrid grid ..."): drawn centred in a band below the picture,
+  // wrapped to the figure's width (scene/figure_layout.hpp). Empty: no band.
+  std::string caption;
   std::vector<SceneTriangle> triangles;  // drawn first (fills, with their edges)
   std::vector<SceneQuad> quads;
   std::vector<SceneCircle> circles;
@@ -88,7 +91,8 @@ struct SceneInset {
   Scene content;  // its title and insets are ignored
 };
 
-// Stable text form: one item per line, coordinates with 9 significant digits, in layer order;
+// Stable text form: the title, a "caption" line when there is one, then one item per line,
+// coordinates with 9 significant digits, in layer order;
 // then each inset as an "inset CORNER CAPTION X_AXIS Y_AXIS {" line, its items indented by two
 // spaces, and "}".
 std::string to_text(const Scene& s);
@@ -132,6 +136,7 @@ struct RoleStyle {
   Rgba stroke;      // lines, outlines of elements and circles, arrows, label text
   float line_px;    // line width (outlines of elements included)
   float point_px;   // point diameter; for labels the text height
+  // (for labels, line_px is the width of the leader from a label moved off its anchor)
   Marker marker = Marker::Disc;  // shape of points of this role
 };
 
