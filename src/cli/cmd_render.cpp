@@ -43,6 +43,7 @@ struct RenderArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
   FigureArgs figure;
+  CaptionArg caption;
   std::string out, at, stage, histogram;
   std::optional<std::uint64_t> step;
   bool quality = false;
@@ -76,6 +77,8 @@ CommandRun setup_render(CLI::App& cmd) {
   cmd.add_option("--stage", args->stage, "the same as --at NAME, or with --step N as --at NAME:N")->type_name("NAME");
   cmd.add_option("--step", args->step, "with --stage: --at NAME:N; alone: --at N")->type_name("N");
   add_figure_args(cmd, args->figure, "1600x1200", true);
+  add_caption_arg(cmd, args->caption, "what is drawn: \"Delaunay insertion: step 6075\"; not with --histogram, "
+                                      "whose chart has its own title and caption");
   cmd.add_flag("--quality", args->quality,
                "colour the elements by quality: triangles by their smallest angle (green >= 30, yellow >= 20 degrees, "
                "red below), quads by their scaled Jacobian (0.7, 0.4)");
@@ -94,11 +97,13 @@ CommandRun setup_render(CLI::App& cmd) {
     const Palette palette = parse_palette(args->figure.palette);
     const std::optional<BBox> view = args->figure.view_box();
     const std::optional<StagePosition> at = render_position(*args);
+    const CaptionChoice caption = args->caption.choice();
     const QualityMeasureInfo* histogram = nullptr;
     if (!args->histogram.empty()) {
       histogram = &parse_histogram_name(args->histogram);
       const std::pair<const char*, bool> others[] = {
-          {"--view", view.has_value()}, {"--labels", args->figure.labels}, {"--quality", args->quality}};
+          {"--view", view.has_value()}, {"--labels", args->figure.labels}, {"--quality", args->quality},
+          {"--caption", args->caption.given()}};
       for (const auto& [other, given] : others)
         if (given) throw UsageError(std::string(other) + " does not apply to --histogram (the chart fills the image)");
     }
@@ -119,7 +124,9 @@ CommandRun setup_render(CLI::App& cmd) {
       draw_options.labels = args->figure.labels;
       draw_options.quality = args->quality;
       draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
-      headless::render_scene_to_file(p.draw(draw_options), out, size.width, size.height, palette, view);
+      Scene scene = p.draw(draw_options);
+      apply_caption(scene, caption, p.caption(draw_options));
+      headless::render_scene_to_file(scene, out, size.width, size.height, palette, view);
     }
     std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),
                 current_stage_title(p).c_str());

@@ -138,6 +138,38 @@ void add_figure_args(CLI::App& cmd, FigureArgs& args, const char* default_size, 
   cmd.add_flag("--labels", args.labels, "number the boundary points (their index in their loop)");
 }
 
+CaptionChoice CaptionArg::choice() const {
+  CaptionChoice c;
+  if (value == "auto") return c;
+  if (value == "none") {
+    c.mode = CaptionChoice::Mode::None;
+    return c;
+  }
+  if (value.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw UsageError("--caption expects TEXT, auto or none, got an empty text");
+  c.mode = CaptionChoice::Mode::Text;
+  c.text = value;
+  return c;
+}
+
+void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means) {
+  arg.option = cmd.add_option("--caption", arg.value,
+                              std::string("a caption centred in a band below the picture, wrapped to its width, instead "
+                                          "of the title at the top-left: auto (") +
+                                  auto_means + "), none (no title and no caption) or the TEXT itself")
+                   ->type_name("TEXT|auto|none")
+                   ->capture_default_str();
+}
+
+void apply_caption(Scene& scene, const CaptionChoice& choice, const std::string& auto_text) {
+  scene.title.clear();
+  switch (choice.mode) {
+    case CaptionChoice::Mode::Auto: scene.caption = auto_text; break;
+    case CaptionChoice::Mode::None: scene.caption.clear(); break;
+    case CaptionChoice::Mode::Text: scene.caption = choice.text; break;
+  }
+}
+
 const char* const kPositionHelp =
     "a position: STAGE (its end), STAGE:N (after N steps of it, 0 its start), N (after N global steps) or end; "
     "stages: sample, structured, front, delaunay, recover, smooth";

@@ -89,6 +89,24 @@ struct FigureArgs {
 };
 void add_figure_args(CLI::App& cmd, FigureArgs& args, const char* default_size, bool with_view);
 
+// --caption TEXT|auto|none: what a figure's caption band says (scene.hpp Scene::caption). auto:
+// the command's own caption (Pipeline::caption for `render`, the paper's for `figures`); none: no
+// title and no caption; TEXT: that text. Either way the debug title overlay is not drawn.
+struct CaptionChoice {
+  enum class Mode { Auto, None, Text } mode = Mode::Auto;
+  std::string text;
+};
+// Adds --caption (default auto); given() says whether the command line named it.
+struct CaptionArg {
+  std::string value = "auto";
+  CLI::Option* option = nullptr;
+  bool given() const { return option && option->count() > 0; }
+  CaptionChoice choice() const;  // UsageError for an empty or blank text
+};
+void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means);
+// The scene as a figure with that caption: no title overlay; caption auto_text for auto.
+void apply_caption(Scene& scene, const CaptionChoice& choice, const std::string& auto_text);
+
 // The help text of a stage position, for the options that take one.
 extern const char* const kPositionHelp;
 // parse_stage_position, with a malformed position reported as a UsageError.

@@ -255,3 +255,49 @@ TEST_CASE("an inset sits in its corner panel with its own camera, its texts insi
     }
   }
 }
+
+TEST_CASE("a caption is a band below the picture, centred, wrapped; the picture is fitted above it", "[scene][layout]") {
+  SceneBuilder b;
+  b.title("debug title");
+  b.segment({0, 0}, {4, 3}, Role::Boundary);
+  Scene scene = std::move(b).build();
+  const figure::FigureFrame plain = figure::figure_frame(scene, 800, 600, 14, true);
+  CHECK(plain.caption.empty());
+  CHECK(plain.band.height() == 0);
+  CHECK(plain.picture.y1 == 600);
+  REQUIRE(plain.title.size() == 1);
+  CHECK(figure::figure_frame(scene, 800, 600, 14, false).title.empty());
+  scene.caption = "Fig. 5. Hybrid grid over BINACA0012 airfoil with appropriately 5 and 2 layers of quadrilateral "
+                  "structured grid over profiles";
+  for (int w : {400, 800, 1200}) {
+    INFO(w);
+    const figure::FigureFrame f = figure::figure_frame(scene, w, 300, 14, false);
+    REQUIRE_FALSE(f.caption.empty());
+    CHECK(f.band.y1 == 300);
+    CHECK(f.picture.y1 == f.band.y0);
+    CHECK(f.band.height() > 0);
+    for (const figure::PlacedText& t : f.caption) {
+      CHECK(f.band.contains(t.box()));
+      CHECK(std::abs(t.x + 0.5 * t.width - 0.5 * w) <= 1);  // centred
+    }
+    CHECK(figure::picture_area(scene, w, 300).y1 == f.band.y0);
+    // The figure camera's view fills the picture, not the band.
+    const Camera cam = figure::fit_into(scene.bounds(), f.picture, w, 300, 0.05);
+    CHECK(cam.to_pixel({0, 0}).y < f.band.y0);
+    CHECK(std::abs(0.5 * (cam.to_pixel({0, 0}).y + cam.to_pixel({4, 3}).y) - 0.5 * f.picture.y1) < 1e-9);
+  }
+  // A caption that cannot fit in half the figure ends in "..." at the band's last line.
+  scene.caption = std::string(2000, 'x');
+  const figure::FigureFrame tiny = figure::figure_frame(scene, 200, 100, 14, false);
+  CHECK(tiny.band.height() <= 50);
+  REQUIRE_FALSE(tiny.caption.empty());
+  CHECK(tiny.caption.back().text.substr(tiny.caption.back().text.size() - 3) == "...");
+  // The SVG draws the band and the caption text, not the title, when the title is cleared.
+  scene.title.clear();
+  scene.caption = "Fig. 5.";
+  const std::string svg = scene_to_svg(scene, figure::fit_into(scene.bounds(), figure::picture_area(scene, 400, 300), 400, 300, 0.05),
+                                       light_palette());
+  CHECK(svg.find("<g class=\"caption\">") != std::string::npos);
+  CHECK(svg.find("<title>Fig. 5.</title>") != std::string::npos);
+  CHECK(to_text(scene).find("\ncaption \"Fig. 5.\"\n") != std::string::npos);
+}
