@@ -111,12 +111,12 @@ int run_lesson(const LessonArgs& args) {
       const LessonBeat& beat = lesson.beats[k];
       Pipeline& p = *pipelines[beat.domain.get()];
       p.seek(steps[k]);
-      const Scene scene = beat_scene(p, beat);
+      const Scene scene = beat_scene(p, beat, size.width, size.height);
       char number[24];
       std::snprintf(number, sizeof number, "%02zu", k + 1);
       const std::string stem = std::string(number) + "-" + slug(beat.title);
       const std::string png = stem + ".png";
-      const std::optional<BBox> view = beat_view(beat, scene);
+      const std::optional<BBox> view = beat_view(beat, scene, size.width, size.height);
       headless::render_scene_to_file(scene, out_dir.file(png), size.width, size.height, palette, view);
       if (args.svg)
         headless::render_scene_to_file(scene, out_dir.file(stem + ".svg"), size.width, size.height, palette, view);

@@ -72,7 +72,7 @@ void ViewTarget::set_viewport(int width, int height) {
   // A fitted view stays fitted when the window (or the layout) changes size: a camera moved by
   // hand keeps its scale.
   if (fitted_) {
-    if (fitted_box_) camera_ = Camera::fit(*fitted_box_, width, height, 0.0);
+    if (fitted_box_) camera_ = Camera::fit(*fitted_box_, width, height, 0.05);
     else need_fit_ = true;
   }
   view_dirty_ = true;
@@ -123,10 +123,10 @@ void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& v
   }
   layers_.set(find_layer("labels"), beat.labels && !beat.hidden.count(Role::Label));
   if (view) {
-    camera_ = Camera::fit(*view, camera_.width, camera_.height, 0.0);
+    camera_ = Camera::fit(*view, camera_.width, camera_.height, 0.05);  // as the lesson pages frame it
     need_fit_ = false;
     fitted_ = true;
-    fitted_box_ = *beat.view;
+    fitted_box_ = *view;  // the box framed (the beat's own view, or one Session::beat_view made)
   } else {
     need_fit_ = true;
   }

@@ -4,6 +4,7 @@
 #include "io/lesson.hpp"
 #include "scene/camera.hpp"
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -254,4 +255,46 @@ TEST_CASE("a beat with no camera follows its operation; at a stage's end or with
   CHECK(!beat_view(beat, scene));  // nothing going on: the whole scene
   scene.focus.add({50, 0});        // a single point: 1.5 % of the scene's diagonal round it
   CHECK(beat_view(beat, scene)->size().x == Approx(kFollowMinimumFraction * 100));
+}
+
+TEST_CASE("lesson 9 beat 3 'What the histograms say' shows the quality histogram, not the mesh", "[lesson]") {
+  const Lesson lesson = read_lesson_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/09-smoothing-and-quality.json");
+  REQUIRE(lesson.beats.size() >= 3);
+  const LessonBeat& beat = lesson.beats[2];
+  REQUIRE(beat.title == "What the histograms say");
+  REQUIRE(beat.histogram != nullptr);
+  CHECK(std::string(beat.histogram->name) == "min-angle");
+  const std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+  Pipeline p(beat.domain);
+  p.seek(steps[2]);
+  const Scene scene = beat_scene(p, beat);
+  auto has = [&](Role r) {
+    return std::any_of(scene.quads.begin(), scene.quads.end(), [&](const SceneQuad& q) { return q.role == r; }) ||
+           std::any_of(scene.segments.begin(), scene.segments.end(), [&](const SceneSegment& s) { return s.role == r; });
+  };
+  CHECK(has(Role::Axis));
+  CHECK((has(Role::QualityGood) || has(Role::Bar)));  // min-angle bars are in the --quality colours
+  CHECK(scene.triangles.empty());                     // no mesh element
+  CHECK_FALSE(scene.labels.empty());                  // the chart's text, kept: its labels are on
+  CHECK(scene.title.find("Triangle minimum angle") != std::string::npos);
+  // The chart's own view, laid out for the size asked.
+  const std::optional<BBox> view = beat_view(beat, scene, 800, 600);
+  REQUIRE(view);
+  CHECK(view->lo == Vec2{40, 30});
+  CHECK(view->hi == Vec2{760, 570});
+}
+
+TEST_CASE("a beat's figure is mesh, histogram or histogram:NAME", "[lesson]") {
+  json doc = minimal_lesson();
+  doc["beats"][0]["figure"] = "histogram:jacobian";
+  const Lesson l = parse_lesson(doc, "l.json", kDomains);
+  REQUIRE(l.beats[0].histogram);
+  CHECK(std::string(l.beats[0].histogram->name) == "jacobian");
+  CHECK(l.beats[0].labels);
+  doc["beats"][0]["figure"] = "mesh";
+  CHECK(parse_lesson(doc, "l.json", kDomains).beats[0].histogram == nullptr);
+  doc["beats"][0]["figure"] = "pie";
+  CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].figure: expected \"mesh\", \"histogram\""));
+  doc["beats"][0]["figure"] = "histogram:angles";
+  CHECK_THAT(error_of(doc), Catch::Contains("got 'histogram:angles'"));
 }

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -403,6 +404,20 @@ TEST_CASE("the viewer's layer filter keeps the H mapping's unit-square inset, la
   REQUIRE(shown.insets.size() == 1);
   CHECK(shown.insets[0].caption.find("unit square") != std::string::npos);
   CHECK(to_text(shown.insets[0].content) == to_text(s.draw(false).insets[0].content));
+}
+
+TEST_CASE("lesson 9 beat 3 draws its quality histogram in the viewer, as its page does", "[session][lesson]") {
+  Session s;
+  s.open_lesson(kSrc + "/lessons/09-smoothing-and-quality.json");
+  REQUIRE(s.error().empty());
+  s.go_to_beat(2);
+  const Scene drawn = s.draw(true);
+  CHECK(to_text(drawn) == to_text(s.beat_scene()));
+  CHECK(std::any_of(drawn.segments.begin(), drawn.segments.end(), [](const SceneSegment& g) { return g.role == Role::Axis; }));
+  CHECK(drawn.triangles.empty());
+  REQUIRE(s.beat_view());
+  s.go_to_beat(1);  // the mesh again
+  CHECK_FALSE(s.draw(false).triangles.empty());
 }
 
 TEST_CASE("the inspector's step events are the last step's typed events, with the reasons of rejections", "[session]") {

@@ -2,6 +2,8 @@
 // each beat's position against a finished pipeline (see lesson.hpp and lessons/README.md). No
 // paper equation: this is the teaching layer over the pipeline.
 #include "io/lesson.hpp"
+#include "scene/histogram_figure.hpp"
+#include "stages/assemble.hpp"
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
 #include "scene/camera.hpp"
@@ -139,7 +141,7 @@ class LessonParser {
 
   LessonBeat beat(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides"});
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure"});
     LessonBeat b;
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
@@ -171,6 +173,17 @@ class LessonParser {
       else b.view = view(j["view"], path + ".view");
     }
     if (j.contains("labels")) b.labels = boolean(j["labels"], path + ".labels");
+    if (j.contains("figure")) {
+      const std::string f = string(j["figure"], path + ".figure");
+      const std::string name = f == "histogram" ? "min-angle" : f.rfind("histogram:", 0) == 0 ? f.substr(10) : "";
+      if (f != "mesh") {
+        b.histogram = find_quality_measure(name);
+        if (!b.histogram)
+          fail(path + ".figure", "expected \"mesh\", \"histogram\" or \"histogram:NAME\" with NAME one of " +
+                                     quality_measure_names() + ", got '" + f + "'");
+        b.labels = true;
+      }
+    }
     return b;
   }
 
@@ -260,16 +273,38 @@ std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson) {
   return steps;
 }
 
-std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene) {
+namespace {
+
+// The chart's box at one world unit a pixel (histogram_figure.hpp: the image less 5 % a side).
+BBox chart_view(int width, int height) {
+  BBox b;
+  b.add({0.05 * width, 0.05 * height});
+  b.add({0.95 * width, 0.95 * height});
+  return b;
+}
+
+}  // namespace
+
+std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene, int width, int height) {
+  if (beat.histogram) return chart_view(width, height);
   if (beat.view) return beat.view;
   if (beat.view_all || beat.at.end) return std::nullopt;
   return follow_view(scene.focus, scene.bounds());
 }
 
-Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat) {
+Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width, int height) {
   Pipeline::DrawOptions options;
   options.labels = beat.labels;
   options.stage_start = is_stage_start(beat.at);
+  if (beat.histogram) {
+    // The mesh as the viewer's Quality panel and `render --histogram` see it.
+    const QualityMeasureInfo& m = *beat.histogram;
+    const HybridMesh mesh = assemble_mesh(pipeline.state());
+    const Histogram h = make_histogram(quality_values(mesh, m.measure), m.lo, m.hi, m.bins);
+    HistogramFigure f = histogram_figure(m, h, std::string(m.title) + ": " + pipeline.state().domain->name,
+                                         pipeline.caption(options), width, height);
+    return filter_scene(f.scene, beat.hidden);
+  }
   return filter_scene(pipeline.draw(options), beat.hidden);
 }
 

@@ -13,6 +13,7 @@
 #include "io/markdown_lite.hpp"
 #include "io/scene_filter.hpp"
 #include "io/stage_position.hpp"
+#include "mesh/hybrid_mesh.hpp"
 #include "stages/pipeline.hpp"
 #include <nlohmann/json.hpp>
 #include <cstdint>
@@ -35,6 +36,11 @@ struct LessonBeat {
   std::optional<BBox> view;    // camera box in world coordinates (default: see beat_view)
   bool view_all = false;       // "view": "all": the whole scene whatever the step
   bool labels = false;         // number the boundary points
+  // What the beat's figure is: the mesh (the pipeline's drawing, the default) or, for "figure":
+  // "histogram" (or "histogram:NAME", NAME as `render --histogram`; min-angle by default), the
+  // quality histogram of the mesh at the beat's step (scene/histogram_figure.hpp). A histogram
+  // beat has its labels on: the chart's text is labels.
+  const QualityMeasureInfo* histogram = nullptr;
   // Overrides of this beat on top of the lesson's (e.g. another layer count, for a comparison),
   // and the domain the beat shows: the lesson's own unless the beat has overrides. Beats with
   // the same overrides share one Domain object, so a player can keep one Pipeline per domain.
@@ -62,12 +68,21 @@ Lesson parse_lesson(const nlohmann::json& doc, const std::string& file_name, con
 // its step to show it.
 std::vector<std::uint64_t> resolve_beat_steps(const Lesson& lesson);
 
-// The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers.
-Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat);
+// The size of image a histogram beat's chart is laid out for when none is given: the viewer's
+// (it fits the chart into its view, text at its pixel size, so a layout near the view's common
+// size keeps the text apart). The lesson pages give their --size.
+inline constexpr int kLessonFigureWidth = 720, kLessonFigureHeight = 480;
+
+// The scene of a beat: the pipeline's drawing (labels as the beat asks) filtered by its layers;
+// for a histogram beat its chart, laid out for a width x height image.
+Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width = kLessonFigureWidth,
+                 int height = kLessonFigureHeight);
 // The camera box of a beat (nullopt: the whole scene). Its own "view" if it gives one; the whole
 // scene for "view": "all" and at a stage's end ("end": true, where the figure shows a result);
 // otherwise the current operation and its neighbourhood (scene/camera.hpp follow_view), so the
 // cavity, column or segment the text speaks of is in the picture and large enough to see.
-std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene);
+// A histogram beat's view is its chart's (the width x height image it is laid out for).
+std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene, int width = kLessonFigureWidth,
+                              int height = kLessonFigureHeight);
 
 }  // namespace hymesh
