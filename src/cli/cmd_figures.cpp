@@ -144,7 +144,8 @@ CommandRun setup_figures(CLI::App& cmd) {
       ->capture_default_str();
   add_caption_arg(cmd, *caption,
                   "the paper's own caption for Figs. 2-8, what is drawn for the others; the histogram and the "
-                  "lesson thumbnails keep their own text");
+                  "lesson thumbnails keep their own text",
+                  "auto");
   return [out_dir, domains_dir, caption] { return run_figures(*out_dir, *domains_dir, caption->choice()); };
 }
 

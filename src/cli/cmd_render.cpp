@@ -78,7 +78,8 @@ CommandRun setup_render(CLI::App& cmd) {
   cmd.add_option("--step", args->step, "with --stage: --at NAME:N; alone: --at N")->type_name("N");
   add_figure_args(cmd, args->figure, "1600x1200", true);
   add_caption_arg(cmd, args->caption, "what is drawn: \"Delaunay insertion: step 6075\"; not with --histogram, "
-                                      "whose chart has its own title and caption");
+                                      "whose chart has its own title and caption",
+                  "the title at the top-left, as the viewer draws it");
   cmd.add_flag("--quality", args->quality,
                "colour the elements by quality: triangles by their smallest angle (green >= 30, yellow >= 20 degrees, "
                "red below), quads by their scaled Jacobian (0.7, 0.4)");
@@ -125,7 +126,7 @@ CommandRun setup_render(CLI::App& cmd) {
       draw_options.quality = args->quality;
       draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
       Scene scene = p.draw(draw_options);
-      apply_caption(scene, caption, p.caption(draw_options));
+      if (args->caption.given()) apply_caption(scene, caption, p.caption(draw_options));
       headless::render_scene_to_file(scene, out, size.width, size.height, palette, view);
     }
     std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),

@@ -152,13 +152,13 @@ CaptionChoice CaptionArg::choice() const {
   return c;
 }
 
-void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means) {
+void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means, const char* without) {
   arg.option = cmd.add_option("--caption", arg.value,
                               std::string("a caption centred in a band below the picture, wrapped to its width, instead "
                                           "of the title at the top-left: auto (") +
-                                  auto_means + "), none (no title and no caption) or the TEXT itself")
-                   ->type_name("TEXT|auto|none")
-                   ->capture_default_str();
+                                  auto_means + "), none (no title and no caption) or the TEXT itself; without it, " +
+                                  without)
+                   ->type_name("TEXT|auto|none");
 }
 
 void apply_caption(Scene& scene, const CaptionChoice& choice, const std::string& auto_text) {

@@ -96,14 +96,14 @@ struct CaptionChoice {
   enum class Mode { Auto, None, Text } mode = Mode::Auto;
   std::string text;
 };
-// Adds --caption (default auto); given() says whether the command line named it.
+// Adds --caption; given() says whether the command line named it (value is then "auto" if not).
 struct CaptionArg {
   std::string value = "auto";
   CLI::Option* option = nullptr;
   bool given() const { return option && option->count() > 0; }
   CaptionChoice choice() const;  // UsageError for an empty or blank text
 };
-void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means);
+void add_caption_arg(CLI::App& cmd, CaptionArg& arg, const char* auto_means, const char* without);
 // The scene as a figure with that caption: no title overlay; caption auto_text for auto.
 void apply_caption(Scene& scene, const CaptionChoice& choice, const std::string& auto_text);
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `hymesh render --caption TEXT|auto|none` (and `figures --caption`): none draws no text at all
 # (no title, no caption: the SVG has no <title> and no text group); TEXT appears in the SVG, in
-# the caption band, and not the title overlay; auto is the default, the pipeline's caption; an
+# the caption band, and not the title overlay; auto is the pipeline's caption; without --caption
+# the title overlay stays (as the viewer draws it); an
 # empty or blank text, or --caption with --histogram, is one line on stderr, exit status 2, and
 # no output file.
 # Usage: caption.sh HYMESH SOURCE_DIR
@@ -43,13 +44,19 @@ svg=$(cat "$out_dir/text.svg" 2>/dev/null)
 [[ "$svg" == *"Fig. 9. A hybrid grid &amp; its caption"* ]] || fail "--caption TEXT: the text is not in the SVG"
 [[ "$svg" != *"Laplacian smoothing: step"* ]] || fail "--caption TEXT: the title overlay is still drawn"
 
-# auto (the default): the pipeline's caption, in the PNG as in the SVG.
-timeout 120 "$hymesh" render "$domain" -o "$out_dir/auto.svg" >/dev/null || fail "render (default caption)"
+# auto: the pipeline's caption in the band, in the PNG as in the SVG.
+timeout 120 "$hymesh" render "$domain" -o "$out_dir/auto.svg" --caption auto >/dev/null || fail "render --caption auto"
 svg=$(cat "$out_dir/auto.svg" 2>/dev/null)
-[[ "$svg" == *'class="caption"'* ]] || fail "default: no caption band"
-[[ "$svg" == *"the final mesh"* ]] || fail "default: the caption is not the pipeline's ('..., the final mesh')"
+[[ "$svg" == *'class="caption"'* ]] || fail "auto: no caption band"
+[[ "$svg" == *"the final mesh"* ]] || fail "auto: the caption is not the pipeline's ('..., the final mesh')"
 timeout 120 "$hymesh" render "$domain" -o "$out_dir/auto.png" --caption auto >/dev/null || fail "render --caption auto to PNG"
 [[ -s "$out_dir/auto.png" ]] || fail "auto.png missing"
+
+# Without --caption: the title overlay, as the viewer draws it, and no band.
+timeout 120 "$hymesh" render "$domain" -o "$out_dir/default.svg" >/dev/null || fail "render (no --caption)"
+svg=$(cat "$out_dir/default.svg" 2>/dev/null)
+[[ "$svg" != *'class="caption"'* ]] || fail "default: a caption band"
+[[ "$svg" == *"<title>Laplacian smoothing: step"* ]] || fail "default: no title"
 
 [[ $fails -eq 0 ]] && echo "caption: all checks passed"
 exit $((fails > 0))
