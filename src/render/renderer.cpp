@@ -10,12 +10,15 @@
 #include "render/renderer.hpp"
 #include "scene/curve_flattening.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/figure_layout.hpp"
+#include "scene/label_layout.hpp"
 #include "scene/text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -43,6 +46,7 @@ constexpr std::uint32_t kHalo = 1;
 // Kinds of shape instances (packed << 8).
 constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
 using figure::kCullPadPx;
+using figure::PixelBox;
 
 std::uint32_t pack(Role r, std::uint32_t high) {
   return static_cast<std::uint32_t>(r) | (high << 8);
@@ -363,30 +367,6 @@ void Renderer::draw_shapes(ShapeLayer& layer) {
   ++stats_.draw_calls;
 }
 
-// Labels are centred on their point and snapped to whole pixels so the glyphs stay crisp; the
-// title is wrapped to the image. Text size and title inset follow the image's size
-// (figure::image_scale), as in the SVG writer.
-bool Renderer::push_texts(const Scene& scene, const Camera& camera, const Palette& palette) {
-  text_.data.clear();
-  const PixelMap map(camera);
-  const float scale = figure::image_scale(camera.width, camera.height);
-  for (const SceneLabel& l : scene.labels) {
-    const Vec2 px = map(l.p);
-    if (map.outside(&px, 1, figure::kLabelCullPadPx)) continue;
-    const TextLayout layout = layout_text(l.text, figure::text_height(palette.style(l.role), scale));
-    if (!push_text(text_.data, atlas_, layout, static_cast<float>(std::round(px.x - 0.5 * layout.width)),
-                   static_cast<float>(std::round(px.y - 0.5 * layout.height)), l.role))
-      return false;
-  }
-  if (options_.draw_title && !scene.title.empty()) {
-    const std::string title = figure::wrapped_title(scene.title, palette, camera.width, camera.height);
-    const TextLayout layout = layout_text(title, figure::text_height(palette.style(Role::Label), scale));
-    const float inset = figure::title_inset(scale);
-    if (!push_text(text_.data, atlas_, layout, inset, inset, Role::Label)) return false;
-  }
-  return true;
-}
-
 void Renderer::draw_text() {
   if (text_.data.empty()) return;
   glActiveTexture(GL_TEXTURE0);
@@ -410,12 +390,22 @@ void Renderer::draw_text() {
   ++stats_.draw_calls;
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
-  stats_ = {};
-  const PixelMap map(camera);
+void Renderer::clear_layers() {
   for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
+  text_.data.clear();
+  text_fits_ = true;
+}
 
+void Renderer::add_text(const std::string& text, float size_px, double x, double y, Role role) {
+  if (text_fits_ && !push_text(text_.data, atlas_, layout_text(text, size_px), static_cast<float>(x),
+                               static_cast<float>(y), role))
+    text_fits_ = false;
+}
+
+void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette,
+                       const std::vector<PixelBox>& obstacles) {
+  const PixelMap map(camera);
   triangles_.data.reserve(3 * scene.triangles.size());
   for (const SceneTriangle& t : scene.triangles) {
     const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
@@ -436,7 +426,6 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     push_fill_triangle(quads_.data, a, b, c, pack(q.role, kHideEdge1));
     push_fill_triangle(quads_.data, a, c, d, pack(q.role, kHideEdge2));
   }
-  stats_.triangles = triangles_.data.size() / 3 + quads_.data.size() / 3;
 
   const double viewport_diag = std::hypot(map.w, map.h);
   for (const SceneCircle& c : scene.circles) {
@@ -475,13 +464,91 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     if (map.outside(&px, 1, kCullPadPx)) continue;
     push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
   }
-  // A frame whose glyphs do not fit the atlas beside those of earlier frames starts it afresh.
-  if (!push_texts(scene, camera, palette)) {
-    atlas_.clear();
-    if (!push_texts(scene, camera, palette))
-      throw std::runtime_error("the glyphs of the scene's text do not fit the glyph atlas");
+  // Labels where the placement pass puts them (scene/label_layout.hpp): at their anchors, or
+  // moved with a leader, or dropped; on whole pixels so the glyphs stay crisp. Text size follows
+  // the image's size (figure::image_scale), as in the SVG writer.
+  const float scale = figure::image_scale(camera.width, camera.height);
+  const figure::LabelLayout placed = figure::layout_labels(scene.labels, camera, palette, obstacles);
+  for (const figure::PlacedLabel& l : placed.placed) {
+    const Role role = scene.labels[l.index].role;
+    if (l.moved) push_shape(segments_.data, l.anchor, l.leader_end, 0, pack(role, kCapsule));
+    add_text(scene.labels[l.index].text, figure::text_height(palette.style(role), scale), l.x, l.y, role);
   }
-  stats_.glyphs = text_.data.size() / 12;
+  stats_.labels_moved += placed.moved;
+  stats_.labels_dropped += placed.dropped;
+}
+
+void Renderer::submit() {
+  stats_.triangles += triangles_.data.size() / 3 + quads_.data.size() / 3;
+  stats_.glyphs += text_.data.size() / 12;
+  draw_fill(triangles_);
+  draw_fill(quads_);
+  draw_shapes(circles_);
+  draw_shapes(segments_);
+  draw_shapes(arrows_);
+  draw_shapes(points_);
+  draw_text();
+}
+
+void Renderer::collect_pass(const std::function<void()>& fill) {
+  clear_layers();
+  fill();
+  if (text_fits_) return;
+  // A pass whose glyphs do not fit the atlas beside those of earlier passes starts it afresh
+  // (what GL drew before keeps the atlas it was drawn with).
+  atlas_.clear();
+  const DrawStats kept = stats_;
+  clear_layers();
+  fill();
+  stats_ = kept;
+  if (!text_fits_) throw std::runtime_error("the glyphs of the scene's text do not fit the glyph atlas");
+}
+
+void Renderer::clear_box(const PixelBox& box, const Camera& camera, const Palette& palette) {
+  // GL's scissor box counts rows from the bottom.
+  const GLint x0 = static_cast<GLint>(std::floor(box.x0)), x1 = static_cast<GLint>(std::ceil(box.x1));
+  const GLint y0 = static_cast<GLint>(std::floor(box.y0)), y1 = static_cast<GLint>(std::ceil(box.y1));
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, camera.height - y1, x1 - x0, y1 - y0);
+  const Rgba& bg = palette.background;
+  glClearColor(bg.r, bg.g, bg.b, bg.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Renderer::draw_inset(const SceneInset& inset, const figure::InsetFrame& frame, const Camera& camera,
+                          const Palette& palette, float text_px) {
+  const PixelBox& p = frame.panel;
+  collect_pass([&] {
+    collect(inset.content, frame.camera, palette, {});
+    // The frame inside the panel by half its line width, so the clipping keeps all of it.
+    const double half = 0.5 * palette.style(Role::Axis).line_px;
+    const Vec2 corners[4] = {{p.x0 + half, p.y0 + half}, {p.x1 - half, p.y0 + half}, {p.x1 - half, p.y1 - half},
+                             {p.x0 + half, p.y1 - half}};
+    for (int k = 0; k < 4; ++k)
+      push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(Role::Axis, kCapsule));
+    for (const figure::PlacedText& t : frame.texts) add_text(t.text, text_px, t.x, t.y, Role::Label);
+  });
+  // The panel cleared to the background, and everything drawn in it clipped to it.
+  clear_box(p, camera, palette);
+  submit();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
+  stats_ = {};
+  const float text_px = figure::text_height(palette.style(Role::Label), figure::image_scale(camera.width, camera.height));
+  const figure::FigureFrame frame =
+      figure::figure_frame(scene, camera.width, camera.height, text_px, options_.draw_title);
+  std::vector<figure::InsetFrame> insets;
+  std::vector<PixelBox> obstacles = frame.obstacles();
+  for (const SceneInset& inset : scene.insets) {
+    insets.push_back(figure::inset_frame(inset, frame.picture, camera.width, camera.height, text_px));
+    obstacles.push_back(insets.back().panel);
+  }
+  collect_pass([&] {
+    collect(scene, camera, palette, obstacles);
+    for (const figure::PlacedText& t : frame.title) add_text(t.text, text_px, t.x, t.y, Role::Label);
+  });
 
   glViewport(0, 0, camera.width, camera.height);
   glDisable(GL_DEPTH_TEST);
@@ -495,13 +562,17 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     glClear(GL_COLOR_BUFFER_BIT);
   }
   set_uniforms(palette, camera);
-  draw_fill(triangles_);
-  draw_fill(quads_);
-  draw_shapes(circles_);
-  draw_shapes(segments_);
-  draw_shapes(arrows_);
-  draw_shapes(points_);
-  draw_text();
+  submit();
+  for (std::size_t k = 0; k < insets.size(); ++k) draw_inset(scene.insets[k], insets[k], camera, palette, text_px);
+  if (!frame.caption.empty()) {
+    // The caption band below the picture: whatever of the picture reached into it is cleared.
+    collect_pass([&] {
+      for (const figure::PlacedText& t : frame.caption) add_text(t.text, figure::kCaptionTextPx, t.x, t.y, Role::Label);
+    });
+    clear_box(frame.band, camera, palette);
+    submit();
+    glDisable(GL_SCISSOR_TEST);
+  }
   glBindVertexArray(0);
   glUseProgram(0);
   const GLenum error = glGetError();

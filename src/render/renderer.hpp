@@ -7,13 +7,18 @@
 // draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
 // shaded by signed distance (analytic anti-aliasing, real pixel widths); text (labels, the title)
 // as textured quads from a glyph atlas of anti-aliased DejaVu Sans glyphs, each over a halo of the
-// background colour. No paper equation: presentation only.
+// background colour, labels where scene/label_layout.hpp places them (moved ones with a leader
+// line, overlapping ones dropped). A Scene's insets are drawn last, each in its corner panel
+// (scene/figure_layout.hpp) cleared to the background and clipped by the scissor box, through its
+// own camera; then its caption in a band below the picture. No paper equation: presentation only.
 #pragma once
 #include "render/glyph_atlas.hpp"
 #include "scene/camera.hpp"
+#include "scene/figure_layout.hpp"
 #include "scene/scene.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,14 +32,17 @@ std::string_view embedded_shader(std::string_view file_name);
 struct RenderOptions {
   bool clear = true;       // fill the framebuffer with the palette background first
   bool draw_title = true;  // the scene title as text at the top-left corner
+  // (the Scene's caption, if any, is always drawn, in its band below the picture)
 };
 
 // What the last draw() sent to GL (after culling to the viewport).
 struct DrawStats {
   std::size_t triangles = 0;  // fill triangles, quads counted as two
   std::size_t instances = 0;  // circles + segments + arrows + points
-  std::size_t glyphs = 0;      // glyphs of labels and the title (each a halo and a glyph quad)
-  int draw_calls = 0;
+  std::size_t glyphs = 0;          // glyphs of all text (each a halo and a glyph quad)
+  std::size_t labels_moved = 0;    // labels placed off their anchors, with a leader line
+  std::size_t labels_dropped = 0;  // labels in view left out: no free place (scene/label_layout.hpp)
+  int draw_calls = 0;              // the insets' panels included
 };
 
 class Renderer {
@@ -70,9 +78,24 @@ class Renderer {
   struct FillLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FillVertex> data; };
   struct ShapeLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<ShapeInstance> data; };
   void set_uniforms(const Palette& palette, const Camera& camera);
+  void clear_layers();
+  // Appends the scene's items, culled to the viewport, to the layers' data; labels as the
+  // placement pass puts them, clear of each other and of the obstacles.
+  void collect(const Scene& scene, const Camera& camera, const Palette& palette,
+               const std::vector<figure::PixelBox>& obstacles);
+  void submit();  // draws the layers in order
+  // Clears box to the background and leaves the scissor test on, clipping to it.
+  void clear_box(const figure::PixelBox& box, const Camera& camera, const Palette& palette);
+  // An inset in its corner panel (scene/figure_layout.hpp), over what is drawn.
+  void draw_inset(const SceneInset& inset, const figure::InsetFrame& frame, const Camera& camera,
+                  const Palette& palette, float text_px);
+  // Runs fill on cleared layers; when its text did not fit the glyph atlas, clears the atlas and
+  // runs it again (std::runtime_error if it still does not fit).
+  void collect_pass(const std::function<void()>& fill);
+  // Text whose top-left corner is at (x, y), into the text layer (text_fits_ false if the atlas is full).
+  void add_text(const std::string& text, float size_px, double x, double y, Role role);
   void draw_fill(FillLayer& layer);
   void draw_shapes(ShapeLayer& layer);
-  bool push_texts(const Scene& scene, const Camera& camera, const Palette& palette);
   void draw_text();
 
   unsigned fill_program_ = 0, sdf_program_ = 0, text_program_ = 0;
@@ -80,6 +103,7 @@ class Renderer {
   struct TextLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<TextVertex> data; };
   TextLayer text_;
   GlyphAtlas atlas_;
+  bool text_fits_ = true;
   unsigned atlas_texture_ = 0;
   int atlas_texture_height_ = 0;
   ShapeLayer circles_, segments_, arrows_, points_;

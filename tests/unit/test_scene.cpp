@@ -2,6 +2,7 @@
 // precision that the float renderer relies on), and the SVG writer (text layout: test_text.cpp).
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
+#include "scene/figure_layout.hpp"
 #include "scene/scene.hpp"
 
 #include <catch2/catch.hpp>
@@ -171,4 +172,120 @@ TEST_CASE("SVG output uses the camera and the palette, deterministically", "[svg
         std::string::npos);
   CHECK(svg.find("<title>7</title>") != std::string::npos);
   CHECK(svg.rfind("</svg>\n") == svg.size() - 7);
+}
+
+TEST_CASE("wrap_text keeps every line within the width and loses no word", "[scene][layout]") {
+  const std::string text = "the unit square: H(u,v) = r'(u)(1-v) + s'(u)v";
+  for (double width : {60.0, 120.0, 200.0, 5000.0}) {
+    INFO(width);
+    const auto lines = figure::wrap_text(text, 14, width);
+    REQUIRE_FALSE(lines.empty());
+    std::string joined;
+    for (const std::string& l : lines) {
+      CHECK(layout_text(l, 14).width <= width);
+      if (!joined.empty()) joined += ' ';
+      joined += l;
+    }
+    if (width >= 120) CHECK(joined == text);  // no word is wider than 120 px
+  }
+  CHECK(figure::wrap_text(text, 14, 5000).size() == 1);
+  // A word wider than the line is cut between characters; '\n' always breaks; nothing from nothing.
+  const auto cut = figure::wrap_text("abcdefghijklmnopqrstuvwxyz", 14, 50);
+  CHECK(cut.size() > 1);
+  std::string all;
+  for (const std::string& l : cut) {
+    CHECK(layout_text(l, 14).width <= 50);
+    all += l;
+  }
+  CHECK(all == "abcdefghijklmnopqrstuvwxyz");
+  CHECK(figure::wrap_text("one\ntwo", 14, 5000) == std::vector<std::string>{"one", "two"});
+  CHECK(figure::wrap_text("", 14, 100).empty());
+}
+
+TEST_CASE("an inset sits in its corner panel with its own camera, its texts inside the figure", "[scene][layout]") {
+  SceneInset inset{"the unit square: H(u,v) = r'(u)(1-v) + s'(u)v", "u", "v", InsetCorner::BottomRight, {}};
+  SceneBuilder content;
+  content.polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, Role::Boundary, true);
+  inset.content = std::move(content).build();
+  for (auto [w, h] : {std::pair{480, 360}, {640, 480}, {1200, 900}, {1600, 600}}) {
+    INFO(w << "x" << h);
+    const figure::PixelBox figure_box{0, 0, double(w), double(h)};
+    for (InsetCorner corner : {InsetCorner::BottomRight, InsetCorner::TopLeft}) {
+      inset.corner = corner;
+      const figure::InsetFrame f = figure::inset_frame(inset, figure_box, w, h, 14);
+      CHECK(figure_box.contains(f.panel));
+      CHECK(f.panel.contains(f.plot));
+      CHECK(f.plot.width() == std::round(0.3 * std::min(w, h)));
+      CHECK(f.plot.height() == f.plot.width());
+      REQUIRE(f.texts.size() >= 3);
+      for (const figure::PlacedText& t : f.texts) {
+        INFO(t.text);
+        CHECK(f.panel.contains(t.box()));
+        CHECK_FALSE(t.box().overlaps(f.plot));
+      }
+      // The content's box is fitted into the plot box, centred, whatever the main camera does.
+      CHECK(f.camera.width == w);
+      CHECK(f.camera.height == h);
+      const Vec2 lo = f.camera.to_pixel({0, 0}), hi = f.camera.to_pixel({1, 1});
+      CHECK(std::abs(0.5 * (lo.x + hi.x) - 0.5 * (f.plot.x0 + f.plot.x1)) < 1e-9);
+      CHECK(std::abs(0.5 * (lo.y + hi.y) - 0.5 * (f.plot.y0 + f.plot.y1)) < 1e-9);
+      CHECK(lo.x > f.plot.x0);
+      CHECK(hi.x < f.plot.x1);
+      CHECK(hi.y > f.plot.y0);  // y down: v = 1 at the top
+      CHECK(lo.y < f.plot.y1);
+      if (corner == InsetCorner::BottomRight) {
+        CHECK(f.panel.x1 == w - figure::kInsetMarginPx);
+        CHECK(f.panel.y1 == h - figure::kInsetMarginPx);
+      } else {
+        CHECK(f.panel.x0 == figure::kInsetMarginPx);
+        CHECK(f.panel.y0 == figure::kInsetMarginPx);
+      }
+    }
+  }
+}
+
+TEST_CASE("a caption is a band below the picture, centred, wrapped; the picture is fitted above it", "[scene][layout]") {
+  SceneBuilder b;
+  b.title("debug title");
+  b.segment({0, 0}, {4, 3}, Role::Boundary);
+  Scene scene = std::move(b).build();
+  const figure::FigureFrame plain = figure::figure_frame(scene, 800, 600, 14, true);
+  CHECK(plain.caption.empty());
+  CHECK(plain.band.height() == 0);
+  CHECK(plain.picture.y1 == 600);
+  REQUIRE(plain.title.size() == 1);
+  CHECK(figure::figure_frame(scene, 800, 600, 14, false).title.empty());
+  scene.caption = "Fig. 5. Hybrid grid over BINACA0012 airfoil with appropriately 5 and 2 layers of quadrilateral "
+                  "structured grid over profiles";
+  for (int w : {400, 800, 1200}) {
+    INFO(w);
+    const figure::FigureFrame f = figure::figure_frame(scene, w, 300, 14, false);
+    REQUIRE_FALSE(f.caption.empty());
+    CHECK(f.band.y1 == 300);
+    CHECK(f.picture.y1 == f.band.y0);
+    CHECK(f.band.height() > 0);
+    for (const figure::PlacedText& t : f.caption) {
+      CHECK(f.band.contains(t.box()));
+      CHECK(std::abs(t.x + 0.5 * t.width - 0.5 * w) <= 1);  // centred
+    }
+    CHECK(figure::picture_area(scene, w, 300).y1 == f.band.y0);
+    // The figure camera's view fills the picture, not the band.
+    const Camera cam = figure::fit_into(scene.bounds(), f.picture, w, 300, 0.05);
+    CHECK(cam.to_pixel({0, 0}).y < f.band.y0);
+    CHECK(std::abs(0.5 * (cam.to_pixel({0, 0}).y + cam.to_pixel({4, 3}).y) - 0.5 * f.picture.y1) < 1e-9);
+  }
+  // A caption that cannot fit in half the figure ends in "..." at the band's last line.
+  scene.caption = std::string(2000, 'x');
+  const figure::FigureFrame tiny = figure::figure_frame(scene, 200, 100, 14, false);
+  CHECK(tiny.band.height() <= 50);
+  REQUIRE_FALSE(tiny.caption.empty());
+  CHECK(tiny.caption.back().text.substr(tiny.caption.back().text.size() - 3) == "...");
+  // The SVG draws the band and the caption text, not the title, when the title is cleared.
+  scene.title.clear();
+  scene.caption = "Fig. 5.";
+  const std::string svg = scene_to_svg(scene, figure::fit_into(scene.bounds(), figure::picture_area(scene, 400, 300), 400, 300, 0.05),
+                                       light_palette());
+  CHECK(svg.find("<g class=\"caption\">") != std::string::npos);
+  CHECK(svg.find("<title>Fig. 5.</title>") != std::string::npos);
+  CHECK(to_text(scene).find("\ncaption \"Fig. 5.\"\n") != std::string::npos);
 }

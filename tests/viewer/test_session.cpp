@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -391,6 +392,32 @@ TEST_CASE("the layer toggles hide their groups' roles, and no toggle for the str
   CHECK_FALSE(layers.role_visible(Role::Sample));
   CHECK(layers.role_visible(Role::Highlight));
   CHECK(viewer::find_layer("grid") < 0);
+}
+
+TEST_CASE("the viewer's layer filter keeps the H mapping's unit-square inset, labels off", "[session]") {
+  Session s;
+  s.open(kSrc + "/lessons/domains/naca0012-8-layers.json");
+  s.run_to_stage("structured");
+  s.step_forward(300);
+  const viewer::LayerSet layers;  // the default: labels hidden
+  const Scene shown = filter_scene(s.draw(layers.labels_on()), layers.hidden_roles());
+  REQUIRE(shown.insets.size() == 1);
+  CHECK(shown.insets[0].caption.find("unit square") != std::string::npos);
+  CHECK(to_text(shown.insets[0].content) == to_text(s.draw(false).insets[0].content));
+}
+
+TEST_CASE("lesson 9 beat 3 draws its quality histogram in the viewer, as its page does", "[session][lesson]") {
+  Session s;
+  s.open_lesson(kSrc + "/lessons/09-smoothing-and-quality.json");
+  REQUIRE(s.error().empty());
+  s.go_to_beat(2);
+  const Scene drawn = s.draw(true);
+  CHECK(to_text(drawn) == to_text(s.beat_scene()));
+  CHECK(std::any_of(drawn.segments.begin(), drawn.segments.end(), [](const SceneSegment& g) { return g.role == Role::Axis; }));
+  CHECK(drawn.triangles.empty());
+  REQUIRE(s.beat_view());
+  s.go_to_beat(1);  // the mesh again
+  CHECK_FALSE(s.draw(false).triangles.empty());
 }
 
 TEST_CASE("the inspector's step events are the last step's typed events, with the reasons of rejections", "[session]") {

@@ -5,6 +5,8 @@
 #include "io/names.hpp"
 #include "scene/curve_flattening.hpp"
 #include "scene/figure_geometry.hpp"
+#include "scene/figure_layout.hpp"
+#include "scene/label_layout.hpp"
 #include "scene/text.hpp"
 
 #include <algorithm>
@@ -166,24 +168,11 @@ void glyph_defs(std::string& out, const std::set<GlyphKey>& glyphs) {
   out += "</defs>\n";
 }
 
-}  // namespace
-
-std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+// The items of scene through cam (no title, no insets), its labels clear of the obstacles; the
+// glyphs they use are collected for the <defs>.
+void emit_items(std::string& out, std::set<GlyphKey>& glyphs, const Scene& scene, const Camera& cam,
+                const Palette& palette, const std::vector<figure::PixelBox>& obstacles) {
   const View view{cam};
-  std::string out;
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(cam.width) +
-         "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
-         std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
-  if (!scene.title.empty()) {
-    out += "<title>";
-    append_xml_escaped(out, scene.title);
-    out += "</title>\n";
-  }
-  out += "<rect width=\"100%\" height=\"100%\"";
-  colour_attr(out, "fill", palette.background);
-  out += "/>\n";
-
   auto open_element_group = [&](Role r) {
     const RoleStyle& s = palette.style(r);
     out += "<g class=\"";
@@ -348,24 +337,110 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
     out += "/>\n";
   }, "</g>\n");
 
-  // Text as the renderer draws it: sized by the image, labels centred on whole pixels, the title
-  // wrapped to the image.
-  const float scale = figure::image_scale(cam.width, cam.height);
-  std::set<GlyphKey> glyphs;
-  for (const SceneLabel& l : scene.labels) {
-    const Vec2 p = cam.to_pixel(l.p);
-    if (view.outside(&p, 1, figure::kLabelCullPadPx)) continue;
-    const RoleStyle& s = palette.style(l.role);
-    const float size = figure::text_height(s, scale);
-    const TextLayout layout = layout_text(l.text, size);
-    text_block(out, glyphs, l.text, size, std::round(p.x - 0.5 * layout.width),
-               std::round(p.y - 0.5 * layout.height), s, palette.background);
-  }
-  if (!scene.title.empty()) {
-    const float inset = figure::title_inset(scale);
-    text_block(out, glyphs, figure::wrapped_title(scene.title, palette, cam.width, cam.height),
-               figure::text_height(palette.style(Role::Label), scale), inset, inset, palette.style(Role::Label),
+  // Labels where the placement pass puts them (scene/label_layout.hpp), as the GL renderer does;
+  // a moved label's leader first, under its text.
+  const figure::LabelLayout placed = figure::layout_labels(scene.labels, cam, palette, obstacles);
+  for (const figure::PlacedLabel& l : placed.placed) {
+    const SceneLabel& label = scene.labels[l.index];
+    const RoleStyle& s = palette.style(label.role);
+    if (l.moved) {
+      out += "<path class=\"leader\" fill=\"none\" stroke-linecap=\"round\"";
+      colour_attr(out, "stroke", s.stroke);
+      width_attr(out, s.line_px);
+      out += " d=\"M";
+      xy(out, l.anchor);
+      out += 'L';
+      xy(out, l.leader_end);
+      out += "\"/>\n";
+    }
+    text_block(out, glyphs, label.text, figure::text_height(s, figure::image_scale(cam.width, cam.height)), l.x, l.y, s,
                palette.background);
+  }
+}
+
+// An inset in its corner panel (scene/figure_layout.hpp): the panel filled with the background
+// and framed, its content clipped to it, then its caption and axis names.
+void emit_inset(std::string& out, std::set<GlyphKey>& glyphs, const SceneInset& inset, const figure::InsetFrame& frame, std::size_t index,
+                const Palette& palette, float text_px) {
+  const RoleStyle& text_style = palette.style(Role::Label);
+  const figure::PixelBox& p = frame.panel;
+  const std::string id = "inset-" + std::to_string(index);
+  auto rect = [&](double inset_px) {
+    out += "<rect x=\"";
+    num(out, p.x0 + inset_px);
+    out += "\" y=\"";
+    num(out, p.y0 + inset_px);
+    out += "\" width=\"";
+    num(out, p.width() - 2 * inset_px);
+    out += "\" height=\"";
+    num(out, p.height() - 2 * inset_px);
+    out += '"';
+  };
+  out += "<g class=\"inset\">\n<clipPath id=\"" + id + "\">";
+  rect(0);
+  out += "/></clipPath>\n";
+  rect(0);
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n<g clip-path=\"url(#" + id + ")\">\n";
+  emit_items(out, glyphs, inset.content, frame.camera, palette, {});
+  // The frame inside the panel by half its line width, as the GL renderer draws it.
+  const RoleStyle& axis = palette.style(Role::Axis);
+  rect(0.5 * axis.line_px);
+  out += " fill=\"none\"";
+  colour_attr(out, "stroke", axis.stroke);
+  width_attr(out, axis.line_px);
+  out += " stroke-linejoin=\"round\"/>\n</g>\n";
+  for (const figure::PlacedText& t : frame.texts)
+    text_block(out, glyphs, t.text, text_px, t.x, t.y, text_style, palette.background);
+  out += "</g>\n";
+}
+
+}  // namespace
+std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+  std::string out;
+  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(cam.width) +
+         "\" height=\"" + std::to_string(cam.height) + "\" viewBox=\"0 0 " +
+         std::to_string(cam.width) + " " + std::to_string(cam.height) + "\">\n";
+  if (const std::string& name = scene.title.empty() ? scene.caption : scene.title; !name.empty()) {
+    out += "<title>";
+    append_xml_escaped(out, name);
+    out += "</title>\n";
+  }
+  out += "<rect width=\"100%\" height=\"100%\"";
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n";
+  const RoleStyle& label_style = palette.style(Role::Label);
+  // Text as the renderer draws it: sized by the image (figure_geometry.hpp image_scale).
+  const float text_px = figure::text_height(label_style, figure::image_scale(cam.width, cam.height));
+  const figure::FigureFrame frame = figure::figure_frame(scene, cam.width, cam.height, text_px, true);
+  std::set<GlyphKey> glyphs;
+  std::vector<figure::InsetFrame> insets;
+  std::vector<figure::PixelBox> obstacles = frame.obstacles();
+  for (const SceneInset& inset : scene.insets) {
+    insets.push_back(
+        figure::inset_frame(inset, frame.picture, cam.width, cam.height, text_px));
+    obstacles.push_back(insets.back().panel);
+  }
+  emit_items(out, glyphs, scene, cam, palette, obstacles);
+  for (const figure::PlacedText& t : frame.title)
+    text_block(out, glyphs, t.text, text_px, t.x, t.y, label_style, palette.background);
+  for (std::size_t k = 0; k < insets.size(); ++k) emit_inset(out, glyphs, scene.insets[k], insets[k], k, palette, text_px);
+  if (!frame.caption.empty()) {
+    // The caption band below the picture, over whatever of the picture reached into it.
+    const figure::PixelBox& b = frame.band;
+    out += "<g class=\"caption\">\n<rect x=\"0\" y=\"";
+    num(out, b.y0);
+    out += "\" width=\"" + std::to_string(cam.width) + "\" height=\"";
+    num(out, b.height());
+    out += '"';
+    colour_attr(out, "fill", palette.background);
+    out += "/>\n";
+    RoleStyle caption_style = label_style;
+    caption_style.point_px = figure::kCaptionTextPx;
+    for (const figure::PlacedText& t : frame.caption)
+      text_block(out, glyphs, t.text, figure::kCaptionTextPx, t.x, t.y, caption_style, palette.background);
+    out += "</g>\n";
   }
   glyph_defs(out, glyphs);
   out += "</svg>\n";

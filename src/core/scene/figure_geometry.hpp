@@ -36,7 +36,7 @@ inline float title_inset(float image_scale) { return std::round(kTitleInsetPx * 
 // The title as drawn: wrapped to the image's width inside the inset on both sides.
 inline std::string wrapped_title(const std::string& title, const Palette& palette, int width, int height) {
   const float s = image_scale(width, height);
-  return wrap_text(title, text_height(palette.style(Role::Label), s), width - 2.0 * title_inset(s));
+  return hymesh::wrap_text(title, text_height(palette.style(Role::Label), s), width - 2.0 * title_inset(s));
 }
 
 // An arrow: a shaft of the role's line width ending kArrowShaftEnd head lengths before the tip,

@@ -138,22 +138,34 @@ void append_curve(std::string& out, const Curve& c) {
 
 }  // namespace
 
-std::string to_text(const Scene& s) {
-  std::string out;
-  out += "title ";
-  append_quoted(out, s.title);
-  out += '\n';
+const char* inset_corner_name(InsetCorner c) {
+  switch (c) {
+    case InsetCorner::BottomRight: return "bottom_right";
+    case InsetCorner::BottomLeft: return "bottom_left";
+    case InsetCorner::TopRight: return "top_right";
+    case InsetCorner::TopLeft: return "top_left";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The items of s, one a line, each line starting with indent.
+void append_items(std::string& out, const Scene& s, const char* indent) {
   for (const auto& t : s.triangles) {
+    out += indent;
     begin_item(out, "triangle", t.role);
     append_points(out, t.v.data(), 3);
     out += '\n';
   }
   for (const auto& q : s.quads) {
+    out += indent;
     begin_item(out, "quad", q.role);
     append_points(out, q.v.data(), 4);
     out += '\n';
   }
   for (const auto& c : s.circles) {
+    out += indent;
     begin_item(out, "circle", c.role);
     append_points(out, &c.center, 1);
     out += ' ';
@@ -166,28 +178,60 @@ std::string to_text(const Scene& s) {
     out += '\n';
   }
   for (const auto& g : s.segments) {
+    out += indent;
     begin_item(out, "segment", g.role);
     append_points(out, &g.a, 1);
     append_points(out, &g.b, 1);
     out += '\n';
   }
   for (const auto& a : s.arrows) {
+    out += indent;
     begin_item(out, "arrow", a.role);
     append_points(out, &a.from, 1);
     append_points(out, &a.to, 1);
     out += '\n';
   }
   for (const auto& p : s.points) {
+    out += indent;
     begin_item(out, "point", p.role);
     append_points(out, &p.p, 1);
     out += '\n';
   }
   for (const auto& l : s.labels) {
+    out += indent;
     begin_item(out, "label", l.role);
     append_points(out, &l.p, 1);
     out += ' ';
     append_quoted(out, l.text);
     out += '\n';
+  }
+}
+
+}  // namespace
+
+std::string to_text(const Scene& s) {
+  std::string out;
+  out += "title ";
+  append_quoted(out, s.title);
+  out += '\n';
+  if (!s.caption.empty()) {
+    out += "caption ";
+    append_quoted(out, s.caption);
+    out += '\n';
+  }
+  append_items(out, s, "");
+  for (const SceneInset& inset : s.insets) {
+    out += "inset ";
+    out += inset_corner_name(inset.corner);
+    out += ' ';
+    append_quoted(out, inset.caption);
+    out += ' ';
+    append_quoted(out, inset.x_axis);
+    out += ' ';
+    append_quoted(out, inset.y_axis);
+    out += " {\n";
+    append_items(out, inset.content, "  ");
+    out += "}\n";
   }
   return out;
 }
@@ -252,8 +296,8 @@ const PaletteRow kPaletteTable[] = {
      {with_alpha(kYellow, 0.45f), kYellow, 2.0f, 0, Marker::Disc}},
     {Role::Highlight, {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring},
      {with_alpha(kReddishPurple, 0.45f), kReddishPurple, 3.0f, 13, Marker::Ring}},
-    {Role::Label, {kNone, kInkLight, 0, 14, Marker::Disc},
-     {kNone, kInkDark, 0, 14, Marker::Disc}},
+    {Role::Label, {kNone, kInkLight, 1.0f, 14, Marker::Disc},
+     {kNone, kInkDark, 1.0f, 14, Marker::Disc}},
     {Role::QualityGood, {with_alpha(kBluishGreen, 0.35f), kInkLight, 0.8f, 0, Marker::Disc},
      {with_alpha(kBluishGreen, 0.35f), kInkDark, 0.8f, 0, Marker::Disc}},
     {Role::QualityFair, {with_alpha(kYellow, 0.75f), kInkLight, 0.8f, 0, Marker::Disc},
