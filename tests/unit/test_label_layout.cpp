@@ -91,7 +91,7 @@ TEST_CASE("sparse labels stay at their anchors, centred", "[scene][labels]") {
   REQUIRE(layout.placed.size() == scene.labels.size());
   for (const figure::PlacedLabel& p : layout.placed) {
     const SceneLabel& l = scene.labels[p.index];
-    const TextLayout t = layout_text(l.text, 14);
+    const TextLayout t = layout_text(l.text, figure::text_height(light_palette().style(Role::Label), figure::image_scale(800, 600)));
     const Vec2 a = cam.to_pixel(l.p);
     CHECK_FALSE(p.moved);
     CHECK(p.x == std::round(a.x - 0.5 * t.width));

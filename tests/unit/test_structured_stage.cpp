@@ -134,12 +134,14 @@ TEST_CASE("the H mapping draws the (u, v) unit square as an inset, not in the pi
   CHECK(square.hi == Vec2{1, 1});
   // The main picture is the domain and the ring only: its bounds (what the fit and follow
   // cameras frame) stay inside the domain; the square used to be drawn to the right of the ring.
+  // (within 1 % of its size: the control polygon of s'(u) reaches a little outside the curve).
   const BBox domain = d->bounds();
   const BBox main = scene.bounds();
-  CHECK(main.hi.x <= domain.hi.x + 1e-9);
-  CHECK(main.lo.x >= domain.lo.x - 1e-9);
-  CHECK(main.hi.y <= domain.hi.y + 1e-9);
-  CHECK(main.lo.y >= domain.lo.y - 1e-9);
+  const double slack = 0.01 * std::max(domain.size().x, domain.size().y);
+  CHECK(main.hi.x <= domain.hi.x + slack);
+  CHECK(main.lo.x >= domain.lo.x - slack);
+  CHECK(main.hi.y <= domain.hi.y + slack);
+  CHECK(main.lo.y >= domain.lo.y - slack);
   for (const SceneLabel& l : scene.labels) CHECK(l.text.find("unit square") == std::string::npos);
   // The snapshot text carries the inset; the layer filter keeps it whole (labels off included).
   const std::string text = to_text(scene);
