@@ -7,7 +7,9 @@ namespace hymesh::viewer {
 
 const std::vector<LayerGroup>& layer_groups() {
   static const std::vector<LayerGroup> groups = {
-      {"boundary", "Boundary curves", {Role::Boundary, Role::ControlPolygon, Role::Knot, Role::OuterCurve, Role::Corner}},
+      {"boundary", "Boundary curves", {Role::Boundary, Role::OuterCurve, Role::Corner}},
+      // The B-splines' control polygons and knots: lesson 2's subject, clutter on a whole profile.
+      {"construction", "B-spline construction", {Role::ControlPolygon, Role::Knot}},
       {"samples", "Boundary samples", {Role::Sample, Role::NewPoint}},
       {"quads", "Quadrilaterals", {Role::Quad}},
       {"front", "Advancing front", {Role::FrontEdge, Role::ActiveEdge}},
