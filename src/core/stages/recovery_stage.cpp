@@ -171,6 +171,10 @@ void RecoveryStage::draw(const PipelineState& state, SceneBuilder& out) const {
     out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
     out.focus(pts[size_t(a)], pts[size_t(b)]);
     for (const auto& e : r.active->crossing()) out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
+  } else if (const auto* present = find_event<event::SegmentPresent>(state.events)) {
+    // The segment just checked, found to be an edge already: the common case is shown too.
+    out.segment(pts[size_t(present->a)], pts[size_t(present->b)], Role::ActiveEdge);
+    out.focus(pts[size_t(present->a)], pts[size_t(present->b)]);
   }
   if (const auto* flip = find_event<event::EdgeFlipped>(state.events); flip && flip->added[0] >= 0 && !r.cursor.done) {
     out.segment(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])], Role::NewTriangle);
