@@ -69,6 +69,13 @@ void ViewTarget::set_viewport(int width, int height) {
   if (width == camera_.width && height == camera_.height) return;
   camera_.width = width;
   camera_.height = height;
+  // A beat's chart is laid out for the canvas it is shown in, and refitted when that changes.
+  session_.set_figure_size(width, height);
+  if (session_.at_chart_beat()) {
+    fitted_box_ = session_.beat_view();
+    fitted_ = true;
+    scene_dirty_ = true;
+  }
   // A fitted view stays fitted when the window (or the layout) changes size: a camera moved by
   // hand keeps its scale.
   if (fitted_) {

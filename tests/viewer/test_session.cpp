@@ -416,7 +416,16 @@ TEST_CASE("lesson 9 beat 3 draws its quality histogram in the viewer, as its pag
   CHECK(std::any_of(drawn.segments.begin(), drawn.segments.end(), [](const SceneSegment& g) { return g.role == Role::Axis; }));
   CHECK(drawn.triangles.empty());
   REQUIRE(s.beat_view());
+  // Shown in a canvas of another size, the chart is laid out for that canvas (at 720x480 in a
+  // 514 px wide view its legend ran off the left edge and overlapped itself).
+  CHECK(s.at_chart_beat());
+  s.set_figure_size(514, 486);
+  const std::optional<BBox> small = s.beat_view();
+  REQUIRE(small);
+  CHECK(small->size().x / small->size().y == Approx(514.0 / 486.0));  // 720 / 480 before
+  CHECK(to_text(s.draw(true)) == to_text(beat_scene(*s.pipeline(), s.lesson()->beats[2], 514, 486)));
   s.go_to_beat(1);  // the mesh again
+  CHECK_FALSE(s.at_chart_beat());
   CHECK_FALSE(s.draw(false).triangles.empty());
 }
 

@@ -465,7 +465,7 @@ const std::vector<StageInfo>& Session::stages() const {
 Scene Session::draw(bool labels) const {
   if (!pipeline_) return Scene{};
   // A lesson beat whose figure is not the mesh (a quality histogram) shows it while at its step.
-  if (lesson_ && lesson_->beats[size_t(beat_)].histogram && pipeline_->step_count() == beat_step()) return beat_scene();
+  if (at_chart_beat()) return beat_scene();
   Pipeline::DrawOptions opt;
   opt.labels = labels;
   return pipeline_->draw(opt);

@@ -88,6 +88,11 @@ class Session {
   Scene beat_scene() const;
   // The current beat's camera box as its lesson page frames it (io/lesson.hpp beat_view).
   std::optional<BBox> beat_view() const;
+  // The size a beat's chart is laid out for (the lesson pages' 720x480 until the view sets the
+  // canvas's): a histogram beat shown in a 514 px wide canvas had its legend cut and overlapping.
+  void set_figure_size(int width, int height) { figure_w_ = width, figure_h_ = height; }
+  // At a beat whose figure is a chart, at its step: the chart is what draw() returns.
+  bool at_chart_beat() const;
   // The overrides of the beat shown (on top of the lesson's), empty outside a lesson.
   const std::vector<std::string>& beat_overrides() const { return beat_overrides_; }
   void previous_beat() { go_to_beat(beat_ - 1); }
@@ -229,6 +234,7 @@ class Session {
   nlohmann::json doc_;
   std::string base_dir_;
   std::vector<std::string> base_overrides_;
+  int figure_w_ = kLessonFigureWidth, figure_h_ = kLessonFigureHeight;
   std::vector<std::string> beat_overrides_;  // the current beat's, applied after the lesson's
   std::map<std::string, std::string> overrides_;
   PipelineOptions options_;

@@ -91,12 +91,16 @@ void Session::go_to_beat(int index) {
 
 std::optional<BBox> Session::beat_view() const {
   if (!pipeline_ || !lesson_) return std::nullopt;
-  return hymesh::beat_view(lesson_->beats[size_t(beat_)], beat_scene());
+  return hymesh::beat_view(lesson_->beats[size_t(beat_)], beat_scene(), figure_w_, figure_h_);
 }
 
 Scene Session::beat_scene() const {
   if (!pipeline_ || !lesson_) return Scene{};
-  return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)]);
+  return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)], figure_w_, figure_h_);
+}
+
+bool Session::at_chart_beat() const {
+  return pipeline_ && lesson_ && lesson_->beats[size_t(beat_)].histogram && pipeline_->step_count() == beat_step();
 }
 
 }  // namespace hymesh::viewer
