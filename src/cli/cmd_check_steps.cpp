@@ -38,6 +38,17 @@ CommandRun setup_check(CLI::App& cmd) {
       std::printf("  %-10s %-9s %zu curve%s, %s, enclosed area %.6g\n", l.name.c_str(), loop_kind_name(l.kind),
                   l.curves.size(), l.curves.size() == 1 ? "" : "s", a > 0 ? "counter-clockwise" : "clockwise",
                   std::abs(a));
+      if (const auto& af = l.airfoil) {
+        // Which coordinates the profile kept (README "airfoil"): the one thing a user of a
+        // pre-positioned flap must know before trusting chord, angle and leading_edge.
+        std::printf("             airfoil %s: %s; chord %.6g, angle %.6g deg; LE (%.6g, %.6g), TE (%.6g, %.6g)\n",
+                    af->source.c_str(),
+                    !af->from_file    ? "unit-chord formula, placed by chord, angle and leading_edge"
+                    : af->normalised  ? "file normalised to unit chord (LE at the origin), then placed"
+                                      : "file coordinates kept (chord scales and angle turns about the file's origin)",
+                    af->chord, af->angle_deg, af->leading_edge.x, af->leading_edge.y, af->trailing_edge.x,
+                    af->trailing_edge.y);
+      }
     }
     BBox b = d->bounds();
     std::printf("  domain area %.6g, bounding box [%.6g, %.6g] x [%.6g, %.6g]\n", domain_area(*d), b.lo.x, b.hi.x,

@@ -29,6 +29,17 @@ inline constexpr double kMinRelativeExtent = 1e-9;
 enum class LoopKind { Outer, Hole, Interior };
 const char* loop_kind_name(LoopKind k);
 
+// What an `airfoil` loop was made from and where it was put, for `check`'s summary (README
+// "airfoil"): the profile's coordinates are those of its file unless `normalise` asked for unit
+// chord with the leading edge at the origin (a formula's are unit chord already).
+struct LoopAirfoil {
+  std::string source;        // "NACA 0012" or the file's path as given
+  bool from_file = false;
+  bool normalised = false;   // the file was normalised to unit chord, leading edge at (0, 0)
+  double chord = 1, angle_deg = 0;
+  Vec2 leading_edge{0, 0}, trailing_edge{0, 0};  // in the world, after placing
+};
+
 struct Loop {
   std::string name;
   LoopKind kind = LoopKind::Hole;
@@ -40,6 +51,7 @@ struct Loop {
   // loop's name. curve_names[c] is "" for a curve without a name.
   std::string boundary;
   std::vector<std::string> curve_names;
+  std::optional<LoopAirfoil> airfoil;  // set for a loop given as `airfoil`
   const std::string& boundary_of_curve(std::size_t c) const {
     return c < curve_names.size() && !curve_names[c].empty() ? curve_names[c] : boundary.empty() ? name : boundary;
   }

@@ -310,15 +310,51 @@ AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_
   return result;
 }
 
-void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 leading_edge_pos) {
-  if (!(chord > 0.0) || !std::isfinite(chord))
-    throw std::invalid_argument("place_airfoil: chord must be positive and finite");
+Vec2 AirfoilPlacement::to_world(Vec2 own) const {
   const double angle = angle_deg * std::numbers::pi / 180.0;
   const double c = std::cos(angle), s = std::sin(angle);
+  const Vec2 q = chord * own;
+  // Clockwise rotation by the angle of attack: nose up, trailing edge down.
+  return leading_edge + Vec2{c * q.x + s * q.y, -s * q.x + c * q.y};
+}
+
+void place_airfoil(AirfoilPoints& airfoil, const AirfoilPlacement& placement) {
+  if (!(placement.chord > 0.0) || !std::isfinite(placement.chord))
+    throw std::invalid_argument("place_airfoil: chord must be positive and finite");
+  for (Vec2& p : airfoil.points) p = placement.to_world(p);
+}
+
+void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 leading_edge_pos) {
+  place_airfoil(airfoil, AirfoilPlacement{chord, angle_deg, leading_edge_pos});
+}
+
+Vec2 airfoil_trailing_edge(const AirfoilPoints& airfoil) {
+  if (airfoil.points.empty()) return {0, 0};
+  if (!airfoil.blunt_trailing_edge) return airfoil.points.front();
+  return 0.5 * (airfoil.points.front() + airfoil.points.back());
+}
+
+Vec2 airfoil_leading_edge(const AirfoilPoints& airfoil) {
+  const Vec2 te = airfoil_trailing_edge(airfoil);
+  Vec2 best = te;
+  double best_d2 = -1;
+  for (const Vec2& p : airfoil.points) {
+    const double d2 = dot2(p - te, p - te);
+    if (d2 > best_d2) best_d2 = d2, best = p;  // the first of equals: deterministic
+  }
+  return best;
+}
+
+void normalise_airfoil(AirfoilPoints& airfoil) {
+  const Vec2 le = airfoil_leading_edge(airfoil), te = airfoil_trailing_edge(airfoil);
+  const Vec2 chord = te - le;
+  const double length = std::hypot(chord.x, chord.y);
+  if (!(length > 0.0)) throw std::invalid_argument("the leading and trailing edges coincide");
+  const double c = chord.x / length, s = chord.y / length;
   for (Vec2& p : airfoil.points) {
-    const Vec2 q = chord * p;
-    // Clockwise rotation by the angle of attack: nose up, trailing edge down.
-    p = leading_edge_pos + Vec2{c * q.x + s * q.y, -s * q.x + c * q.y};
+    const Vec2 q = p - le;
+    // Rotate the chord onto +x (by minus its direction), then scale to unit chord.
+    p = Vec2{(c * q.x + s * q.y) / length, (-s * q.x + c * q.y) / length};
   }
 }
 

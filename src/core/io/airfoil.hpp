@@ -42,12 +42,36 @@ struct AirfoilPoints {
 AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_te = true,
                     bool cosine_spacing = true);
 
-// Places a unit-chord profile (leading edge at the coordinate origin, chord along +x, as naca4 and
-// the file formats give) in the world: scales by chord, then rotates about the leading edge by the
-// angle of attack, then moves the leading edge to leading_edge_pos. A positive angle is nose up:
-// the profile turns CLOCKWISE about its leading edge, so the trailing edge moves down. The rotation
-// keeps the loop counter-clockwise. Throws std::invalid_argument when chord <= 0 or not finite.
+// Where a profile's own coordinates (those of its formula or its file) go in the world: scaled by
+// chord about the own origin, then rotated about it by the angle of attack, then moved by
+// leading_edge. For a unit-chord profile (leading edge at the origin, chord along +x, as naca4
+// gives and normalise_airfoil makes) the leading edge lands on `leading_edge`. A positive angle
+// is nose up: the profile turns CLOCKWISE, so the trailing edge moves down. The rotation keeps the
+// loop counter-clockwise. Density sources given relative to a body (domain JSON `relative_to`)
+// go through the same map, so they follow the body.
+struct AirfoilPlacement {
+  double chord = 1;
+  double angle_deg = 0;
+  Vec2 leading_edge{0, 0};
+  Vec2 to_world(Vec2 own) const;
+};
+
+// Places a profile in the world by `placement` (see above). Throws std::invalid_argument when the
+// chord is not positive and finite.
+void place_airfoil(AirfoilPoints& airfoil, const AirfoilPlacement& placement);
 void place_airfoil(AirfoilPoints& airfoil, double chord, double angle_deg, Vec2 leading_edge_pos);
+
+// The trailing edge of a profile: its first point when sharp, the midpoint of the blunt edge
+// otherwise; and its leading edge: the point farthest from the trailing edge (the usual
+// definition, which makes the chord line the longest line from the trailing edge).
+Vec2 airfoil_trailing_edge(const AirfoilPoints& airfoil);
+Vec2 airfoil_leading_edge(const AirfoilPoints& airfoil);
+
+// Moves, turns and scales a profile so that its leading edge is at (0, 0) and its trailing edge at
+// (1, 0) (to rounding): the unit-chord frame of the formulas, for files in any frame (a flap
+// stored where it sits behind the main element, a chord of 100 in millimetres, a profile at an
+// angle). Throws std::invalid_argument when the two edges coincide.
+void normalise_airfoil(AirfoilPoints& airfoil);
 
 // Reads an airfoil coordinate file. The format is detected:
 //  * Selig: an optional name line, then "x y" pairs TE -> upper -> LE -> lower -> TE.

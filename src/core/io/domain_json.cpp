@@ -182,8 +182,17 @@ class Reader {
     fail(path + ".type", "unknown curve type '" + type + "' (expected segment, arc, circle, bspline or interpolate)");
   }
 
-  std::vector<Curve> airfoil_curves(const json& a, const std::string& path, bool as_hole) const {
-    only_keys(a, path, {"naca", "file", "points_per_side", "chord", "angle", "leading_edge", "closed_te", "cosine_spacing"});
+  // An airfoil loop's profile in its own coordinates and where it was put: what a density source
+  // given `relative_to` that loop is placed by.
+  struct AirfoilBody {
+    AirfoilPlacement placement;
+    Vec2 leading_edge{0, 0}, trailing_edge{0, 0};  // own coordinates
+  };
+
+  std::vector<Curve> airfoil_curves(const json& a, const std::string& path, bool as_hole, LoopAirfoil& info,
+                                    AirfoilBody& body) const {
+    only_keys(a, path, {"naca", "file", "points_per_side", "chord", "angle", "leading_edge", "closed_te", "cosine_spacing",
+                        "normalise"});
     AirfoilPoints af;
     if (a.contains("naca")) {
       std::string digits = string(a, path, "naca");
@@ -193,17 +202,38 @@ class Reader {
       } catch (const std::invalid_argument& e) {
         fail(path + ".naca", reason(e));
       }
+      info.source = af.name;
+      if (a.contains("normalise")) fail(path + ".normalise", "applies to a 'file' only: a NACA formula is unit chord already");
     } else if (a.contains("file")) {
       std::filesystem::path f = string(a, path, "file");
+      info.source = f.string();
+      info.from_file = true;
       if (f.is_relative()) f = std::filesystem::path(base_dir_) / f;
       af = read_airfoil_file(f.string());
+      // Without `normalise` the file's coordinates are kept (a flap stored where it sits behind
+      // the main element must stay there); with it the file becomes unit chord, LE at the origin.
+      if (boolean_or(a, path, "normalise", false)) {
+        try {
+          normalise_airfoil(af);
+        } catch (const std::invalid_argument& e) {
+          fail(path + ".normalise", reason(e));
+        }
+        info.normalised = true;
+      }
     } else {
       fail(path, "an airfoil needs 'naca' (4 digits) or 'file' (Selig or Lednicer .dat)");
     }
     double chord = length_or(a, path, "chord", 1.0);
     if (!(chord > 0)) fail(path + ".chord", "chord must be positive");
     Vec2 le = a.contains("leading_edge") ? point(a, path, "leading_edge") : Vec2{0, 0};
-    place_airfoil(af, chord, number_or(a, path, "angle", 0.0), le);
+    body.placement = AirfoilPlacement{chord, number_or(a, path, "angle", 0.0), le};
+    body.leading_edge = airfoil_leading_edge(af);
+    body.trailing_edge = airfoil_trailing_edge(af);
+    place_airfoil(af, body.placement);
+    info.chord = chord;
+    info.angle_deg = body.placement.angle_deg;
+    info.leading_edge = body.placement.to_world(body.leading_edge);
+    info.trailing_edge = body.placement.to_world(body.trailing_edge);
 
     // Selig order (trailing edge, upper surface, leading edge, lower surface) runs counter-
     // clockwise; a hole must run clockwise, so reverse it before building the curves.
@@ -228,8 +258,20 @@ class Reader {
     return curves;
   }
 
-  DensityTerm density_term(const json& d, const std::string& path,
-                           const std::map<std::string, const Loop*>& loops) const {
+  // A source point: [x, y], or with relative_to "le" / "te" (the body's leading or trailing edge).
+  Vec2 source_point(const json& j, const std::string& path, const AirfoilBody* body) const {
+    if (j.is_string()) {
+      if (!body) fail(path, "'" + j.get<std::string>() + "' names an edge of a body: give 'relative_to' (an airfoil loop)");
+      const std::string& which = j.get_ref<const std::string&>();
+      if (which == "le") return body->leading_edge;
+      if (which == "te") return body->trailing_edge;
+      fail(path, "unknown point '" + which + "' (expected [x, y], \"le\" or \"te\")");
+    }
+    return point(j, path);
+  }
+
+  DensityTerm density_term(const json& d, const std::string& path, const std::map<std::string, const Loop*>& loops,
+                           const std::map<std::string, AirfoilBody>& bodies) const {
     DensityTerm t;
     t.json_path = path;
     std::string type = d.contains("type") ? string(d, path, "type") : "constant";
@@ -243,13 +285,76 @@ class Reader {
       fail(path + ".type", "a 'min' term cannot hold another 'min' (expected constant or distance)");
     if (type != "distance")
       fail(path + ".type", "unknown density type '" + type + "' (expected constant, distance or min)");
-    only_keys(d, path, {"type", "h0", "growth", "hmin", "hmax", "points", "loops"});
+    only_keys(d, path, {"type", "h0", "growth", "hmin", "hmax", "points", "loops", "lines", "boxes", "wake", "relative_to"});
     t.kind = DensityTerm::Kind::Distance;
     t.h0 = length(d, path, "h0");
     t.growth = number(d, path, "growth");
     t.hmin = length_or(d, path, "hmin", 0.0);
     t.hmax = length_or(d, path, "hmax", 0.0);
-    if (d.contains("points")) t.points = points(d, path, "points", 1);
+    // relative_to: the points, lines, boxes and wake are in an airfoil's own coordinates (those
+    // of its formula or file, unit chord when normalised) and go where its chord, angle and
+    // leading_edge put it, so a trailing-edge source stays at the trailing edge of a rotated or
+    // moved body. h0, hmin, hmax and growth stay world lengths.
+    const AirfoilBody* body = nullptr;
+    if (d.contains("relative_to")) {
+      const std::string name = string(d, path, "relative_to");
+      auto it = bodies.find(name);
+      if (it == bodies.end())
+        fail(path + ".relative_to", loops.count(name) ? "loop '" + name + "' is not an airfoil: sources follow an 'airfoil' loop only"
+                                                       : "no loop named '" + name + "'");
+      body = &it->second;
+    }
+    auto to_world = [&](Vec2 own) { return body ? body->placement.to_world(own) : own; };
+    if (d.contains("points")) {
+      const json& j = d.at("points");
+      const std::string p = path + ".points";
+      if (!j.is_array()) fail(p, std::string("expected an array of [x, y], got ") + type_of(j));
+      if (j.empty()) fail(p, "needs at least 1 points, got 0");
+      for (size_t i = 0; i < j.size(); ++i) t.points.push_back(to_world(source_point(j[i], p + "[" + std::to_string(i) + "]", body)));
+    }
+    if (d.contains("lines")) {
+      const json& j = d.at("lines");
+      const std::string p = path + ".lines";
+      if (!j.is_array() || j.empty()) fail(p, std::string("expected a non-empty array of [[x0, y0], [x1, y1]], got ") + type_of(j));
+      for (size_t i = 0; i < j.size(); ++i) {
+        const std::string pi = p + "[" + std::to_string(i) + "]";
+        if (!j[i].is_array() || j[i].size() != 2) fail(pi, std::string("expected [[x0, y0], [x1, y1]], got ") + type_of(j[i]));
+        t.segments.emplace_back(to_world(source_point(j[i][0], pi + "[0]", body)), to_world(source_point(j[i][1], pi + "[1]", body)));
+      }
+    }
+    if (d.contains("boxes")) {
+      const json& j = d.at("boxes");
+      const std::string p = path + ".boxes";
+      if (!j.is_array() || j.empty()) fail(p, std::string("expected a non-empty array of [[xmin, ymin], [xmax, ymax]], got ") + type_of(j));
+      for (size_t i = 0; i < j.size(); ++i) {
+        const std::string pi = p + "[" + std::to_string(i) + "]";
+        if (!j[i].is_array() || j[i].size() != 2) fail(pi, std::string("expected [[xmin, ymin], [xmax, ymax]], got ") + type_of(j[i]));
+        const Vec2 lo = point(j[i][0], pi + "[0]"), hi = point(j[i][1], pi + "[1]");
+        if (!(lo.x < hi.x && lo.y < hi.y)) fail(pi, "expected [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax");
+        // Its centre and axis through the body's map; the map scales lengths by the chord.
+        const Vec2 c = to_world(0.5 * (lo + hi)), ex = to_world(Vec2{0.5 * (lo.x + hi.x) + 1, 0.5 * (lo.y + hi.y)}) - c;
+        const double scale = norm(ex);
+        t.boxes.push_back(SourceBox{c, ex / scale, 0.5 * (hi - lo) * scale});
+      }
+    }
+    if (d.contains("wake")) {
+      // A line from the trailing edge downstream: along the world's +x (the free stream, which an
+      // angle of attack leaves where it is) or along the chord.
+      const std::string p = path + ".wake";
+      if (!body) fail(p, "a wake starts at a body's trailing edge: give 'relative_to' (an airfoil loop)");
+      const json& w = d.at("wake");
+      only_keys(w, p, {"length", "direction"});
+      const double len = number(w, p, "length");
+      if (!(len > 0)) fail(p + ".length", "must be positive (in chords)");
+      const std::string dir = string_or(w, p, "direction", "freestream");
+      const Vec2 te = to_world(body->trailing_edge);
+      const Vec2 own_chord = body->trailing_edge - body->leading_edge;  // unit length when normalised
+      Vec2 end;
+      if (dir == "freestream") end = te + Vec2{len * body->placement.chord * norm(own_chord), 0};
+      else if (dir == "chord") end = to_world(body->trailing_edge + len * own_chord);
+      else fail(p + ".direction", "expected freestream or chord, got '" + dir + "'");
+      t.segments.emplace_back(te, end);
+    }
     if (d.contains("loops")) {
       const json& ls = d.at("loops");
       if (!ls.is_array()) fail(path + ".loops", "expected an array of loop names");
@@ -325,6 +430,7 @@ class Reader {
     const json& loops = member(doc, "(top)", "loops");
     if (!loops.is_array() || loops.empty()) fail("loops", "expected a non-empty array of loops");
     std::map<std::string, int> loop_index;
+    std::map<std::string, AirfoilBody> bodies;
     for (size_t i = 0; i < loops.size(); ++i) {
       std::string path = "loops[" + std::to_string(i) + "]";
       const json& l = loops[i];
@@ -346,7 +452,9 @@ class Reader {
       if (loop_index.count(loop.name)) fail(path + ".name", "two loops are named '" + loop.name + "'");
       if (l.contains("curves") == l.contains("airfoil")) fail(path, "a loop needs either 'curves' or 'airfoil'");
       if (l.contains("airfoil")) {
-        loop.curves = airfoil_curves(l.at("airfoil"), path + ".airfoil", loop.kind != LoopKind::Outer);
+        LoopAirfoil info;
+        loop.curves = airfoil_curves(l.at("airfoil"), path + ".airfoil", loop.kind != LoopKind::Outer, info, bodies[loop.name]);
+        loop.airfoil = info;
         for (size_t c = 0; c < loop.curves.size(); ++c)
           loop.curve_paths.push_back(path + ".airfoil" + (c ? "(trailing edge)" : ""));
       } else {
@@ -378,10 +486,10 @@ class Reader {
       const json& terms = member(dens, "density", "terms");
       if (!terms.is_array() || terms.empty()) fail("density.terms", "expected a non-empty array of density terms");
       for (size_t i = 0; i < terms.size(); ++i)
-        d.density.terms.push_back(density_term(terms[i], "density.terms[" + std::to_string(i) + "]", by_name));
+        d.density.terms.push_back(density_term(terms[i], "density.terms[" + std::to_string(i) + "]", by_name, bodies));
     } else {
       if (!dens.is_object()) fail("density", std::string("expected an object, got ") + type_of(dens));
-      d.density.terms.push_back(density_term(dens, "density", by_name));
+      d.density.terms.push_back(density_term(dens, "density", by_name, bodies));
     }
     d.density.validate(file_);
 

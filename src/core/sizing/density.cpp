@@ -123,8 +123,16 @@ double DensityTerm::distance_to_points_capped(Vec2 p, double cap) const {
   return d;
 }
 
+double SourceBox::distance(Vec2 p) const {
+  const Vec2 q = p - center;
+  const double du = std::max(0.0, std::abs(dot2(q, axis)) - half.x);
+  const double dv = std::max(0.0, std::abs(dot2(q, perp_left(axis))) - half.y);
+  return std::hypot(du, dv);
+}
+
 double DensityTerm::distance_to_sources_capped(Vec2 p, double cap) const {
   double d = distance_to_points_capped(p, cap);
+  for (const SourceBox& b : boxes) d = std::min(d, b.distance(p));
   if (segments.size() < kScanBelow || !is_finite(p)) {
     for (const auto& [a, b] : segments) d = std::min(d, point_segment_distance(p, a, b));
     return d;
@@ -225,7 +233,8 @@ void DensityFunction::validate(const std::string& file) const {
       if (!(t.h0 > 0)) fail(t, "h must be positive, got " + std::to_string(t.h0));
       continue;
     }
-    if (t.points.empty() && t.segments.empty()) fail(t, "distance density needs points or loops to measure from");
+    if (t.points.empty() && t.segments.empty() && t.boxes.empty())
+      fail(t, "distance density needs points, loops, lines, boxes or a wake to measure from");
     if (t.hmin < 0 || t.hmax < 0) fail(t, "hmin and hmax must not be negative");
     if (t.hmax > 0 && t.hmin > t.hmax) fail(t, "hmin is larger than hmax");
     // h = h0 + growth*d with d >= 0: its least value is h0 when growth >= 0; with growth < 0 it

@@ -2,8 +2,10 @@
 // structured zones' inner loop and the advancing front all read the same h.
 // A density is the minimum of one or more terms:
 //  - constant:  h = h0;
-//  - distance:  h = clamp(h0 + growth * d, hmin, hmax), d the distance to a set of points and/or
-//               loops (the paper's "affine function of the distance from the heads and tails").
+//  - distance:  h = clamp(h0 + growth * d, hmin, hmax), d the distance to a set of points, line
+//               segments (loops, lines, a wake) and boxes (0 inside one): the paper's "affine
+//               function of the distance from the heads and tails", with the sources CFD
+//               pre-processors offer beside points.
 // Construction validates that h is positive and finite everywhere (see validate()).
 // The distance to many source segments, and to many source points, is answered by a
 // bounding-volume tree over them (built on the first evaluation; branches are skipped when their
@@ -57,6 +59,15 @@ class LazySegmentTree {
   std::unique_ptr<State> state_;
 };
 
+// A rectangle source, possibly turned (a box given relative to a rotated airfoil): the distance to
+// it is 0 inside, else the distance to its nearest side.
+struct SourceBox {
+  Vec2 center{0, 0};
+  Vec2 axis{1, 0};   // unit direction of its first side
+  Vec2 half{0, 0};   // half side lengths along axis and perp_left(axis)
+  double distance(Vec2 p) const;
+};
+
 struct DensityTerm {
   enum class Kind { Constant, Distance };
   Kind kind = Kind::Constant;
@@ -65,7 +76,8 @@ struct DensityTerm {
   double hmin = 0;    // 0: no lower clamp
   double hmax = 0;    // 0: no upper clamp
   std::vector<Vec2> points;                // distance sources
-  std::vector<std::pair<Vec2, Vec2>> segments;  // flattened source loops
+  std::vector<std::pair<Vec2, Vec2>> segments;  // flattened source loops, lines, wakes
+  std::vector<SourceBox> boxes;            // few: scanned
   std::string json_path;                   // for error messages
 
   double distance_to_sources(Vec2 p) const;
