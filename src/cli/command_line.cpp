@@ -46,6 +46,7 @@ const std::vector<CommandSpec>& commands() {
       {"figures", "regenerate the figures of screenshots/", setup_figures},
       {"lesson", "render a lesson's beats and an index.html", setup_lesson},
       {"animate", "a GIF or MP4 of the steps between two positions", setup_animate},
+      {"wall-spacing", "the first-cell height for a target y+, Reynolds number and chord", setup_wall_spacing},
   };
   return list;
 }

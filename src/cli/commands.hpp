@@ -23,6 +23,7 @@ CommandRun setup_mesh(CLI::App& cmd);
 CommandRun setup_figures(CLI::App& cmd);
 CommandRun setup_lesson(CLI::App& cmd);
 CommandRun setup_animate(CLI::App& cmd);
+CommandRun setup_wall_spacing(CLI::App& cmd);
 
 // --histogram NAME: the measure, or a UsageError listing the names.
 struct QualityMeasureInfo;

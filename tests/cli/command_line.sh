@@ -26,6 +26,7 @@ help_lists mesh -o --stats --max-elements --smoothing-sweeps
 help_lists figures --out --domains
 help_lists lesson --out --svg --check --size --palette
 help_lists animate -o --from --to --every --fps --size --view --labels
+help_lists wall-spacing --yplus --reynolds --chord
 out=$("$hymesh" --help) || fail "hymesh --help"
 for c in check steps render mesh figures lesson animate; do [[ "$out" == *"  $c "* ]] || fail "hymesh --help lacks $c"; done
 
@@ -48,6 +49,10 @@ usage_error "hymesh: " "a command is needed"
 usage_error "hymesh steps: " "--triangulator" steps "$dom" --triangulator lo
 usage_error "hymesh mesh: " "--smoothing-sweeps" mesh "$dom" -o "$tmp/m.msh" --smoothing-sweeps 5000
 usage_error "hymesh render: " "--palette expects light or dark, got 'blue'" render "$dom" -o "$tmp/x.png" --palette blue
+usage_error "hymesh wall-spacing: " "Reynolds number must be at least 1e4" wall-spacing --reynolds 100
+usage_error "hymesh wall-spacing: " "--reynolds is required" wall-spacing --yplus 1
+ws=$("$hymesh" wall-spacing --yplus 1 --reynolds 1e6) || fail "wall-spacing exit status"
+[[ "$ws" == "first_height 2.35288e-05 "* ]] || fail "wall-spacing y+ 1 Re 1e6: $ws (expected 2.35288e-05, White's Cf = 0.026 Re^-1/7)"
 usage_error "hymesh render: " "give --at or --stage/--step, not both" render "$dom" -o "$tmp/x.png" --at front --step 3
 
 # 3. One size limit: 16384 px in render, lesson and animate alike.

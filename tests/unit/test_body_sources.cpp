@@ -6,6 +6,7 @@
 #include "io/domain_json.hpp"
 #include "io/input_error.hpp"
 #include "mesh/quality.hpp"
+#include "sizing/wall_spacing.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include <catch2/catch.hpp>
@@ -208,4 +209,26 @@ TEST_CASE("a rotated airfoil meshed with body-relative sources keeps 30 degrees 
   const Vec2 le = d->loops[1].airfoil->leading_edge, te = d->loops[1].airfoil->trailing_edge;
   CHECK(std::min(dist(centroid, le), dist(centroid, te)) < 0.02);
   CHECK(dist(centroid, Vec2{1, 0}) > 0.2);
+}
+
+TEST_CASE("first-cell height from a target y+: the flat-plate estimate, in the CLI and in a ring", "[wall-spacing]") {
+  // Re 1e6, y+ 1, unit chord: Cf = 0.026 / 1e6^(1/7) = 0.0036127, y = 1 / (1e6 sqrt(Cf / 2)).
+  const WallSpacing w = wall_spacing(1, 1e6, 1);
+  CHECK(w.skin_friction == Approx(0.0036127).epsilon(1e-4));
+  CHECK(w.first_height == Approx(2.35288e-5).epsilon(1e-5));
+  CHECK(wall_spacing(30, 1e6, 2).first_height == Approx(60 * w.first_height));  // linear in y+ and chord
+  CHECK_THROWS_WITH(wall_spacing(1, 5000, 1), Catch::Contains("at least 1e4"));
+  CHECK_THROWS_WITH(wall_spacing(0, 1e6, 1), Catch::Contains("y+ must be positive"));
+
+  // In a ring: the chord defaults to the inner airfoil's (2 here), and what it gives is the ring's
+  // first_height.
+  json doc = rotated_airfoil_domain(5, {{"type", "distance"}, {"h0", 0.01}, {"growth", 0.2}, {"loops", {"wing"}}});
+  doc["zones"] = {{{"inner", "wing"}, {"offset", 0.05}, {"layers", 6}, {"distribution", "geometric"},
+                   {"first_height", {{"yplus", 1}, {"reynolds", 1e6}}}}};
+  const Domain d = parse_domain(doc, "d.json", ".");
+  CHECK(d.zones[0].first_height == Approx(wall_spacing(1, 1e6, 2).first_height));
+  doc["zones"][0]["first_height"]["reynolds"] = 10;
+  CHECK_THROWS_WITH(parse_domain(doc, "d.json", "."), Catch::Contains("zones[0].first_height: the Reynolds number must be at least 1e4"));
+  doc["zones"][0]["first_height"] = {{"yplus", 1}, {"reynold", 1e6}};
+  CHECK_THROWS_WITH(parse_domain(doc, "d.json", "."), Catch::Contains("zones[0].first_height.reynold: unknown key"));
 }

@@ -2,6 +2,7 @@
 // typed accessors keeps the current JSON path so every error says exactly where it is.
 #include "io/domain_json.hpp"
 #include "io/airfoil.hpp"
+#include "sizing/wall_spacing.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/names.hpp"
@@ -370,7 +371,29 @@ class Reader {
     return t;
   }
 
-  ZoneSpec zone(const json& z, const std::string& path, const std::map<std::string, int>& loop_index) const {
+  // first_height given as {"yplus": Y, "reynolds": RE[, "chord": L]}: the height the flat-plate
+  // correlation gives for that y+ (sizing/wall_spacing.hpp); the chord defaults to the inner
+  // loop's, when it is an airfoil.
+  double first_height_for_yplus(const json& f, const std::string& path, const std::vector<Loop>& loops, int inner) const {
+    only_keys(f, path, {"yplus", "reynolds", "chord"});
+    const double y_plus = number(f, path, "yplus"), reynolds = number(f, path, "reynolds");
+    double chord = 0;
+    if (f.contains("chord")) {
+      chord = length(f, path, "chord");
+    } else {
+      const Loop& l = loops[size_t(inner)];
+      if (!l.airfoil) fail(path + ".chord", "missing: the inner loop '" + l.name + "' is not an airfoil, so give the chord the Reynolds number is based on");
+      chord = dist(l.airfoil->leading_edge, l.airfoil->trailing_edge);
+    }
+    try {
+      return wall_spacing(y_plus, reynolds, chord).first_height;
+    } catch (const std::invalid_argument& e) {
+      fail(path, reason(e));
+    }
+  }
+
+  ZoneSpec zone(const json& z, const std::string& path, const std::map<std::string, int>& loop_index,
+                const std::vector<Loop>& loops) const {
     only_keys(z, path, {"type", "inner", "outer", "offset", "layers", "distribution", "first_height", "ratio",
                         "beta", "outer_reading", "outer_start"});
     ZoneSpec s;
@@ -397,7 +420,11 @@ class Reader {
     s.distribution = string_or(z, path, "distribution", "uniform");
     if (s.distribution != "uniform" && s.distribution != "geometric" && s.distribution != "tanh")
       fail(path + ".distribution", "unknown distribution '" + s.distribution + "' (expected uniform, geometric or tanh)");
-    s.first_height = length_or(z, path, "first_height", 0.0);
+    if (z.contains("first_height") && z.at("first_height").is_object()) {
+      s.first_height = first_height_for_yplus(z.at("first_height"), path + ".first_height", loops, s.inner_loop);
+    } else {
+      s.first_height = length_or(z, path, "first_height", 0.0);
+    }
     s.growth_ratio = number_or(z, path, "ratio", 1.2);
     s.tanh_beta = number_or(z, path, "beta", 2.0);
     if (s.first_height < 0) fail(path + ".first_height", "must not be negative");
@@ -496,7 +523,7 @@ class Reader {
     if (doc.contains("zones")) {
       const json& zs = doc.at("zones");
       if (!zs.is_array()) fail("zones", "expected an array of zones");
-      for (size_t i = 0; i < zs.size(); ++i) d.zones.push_back(zone(zs[i], "zones[" + std::to_string(i) + "]", loop_index));
+      for (size_t i = 0; i < zs.size(); ++i) d.zones.push_back(zone(zs[i], "zones[" + std::to_string(i) + "]", loop_index, d.loops));
       validate_zones(d);
     }
     return d;
