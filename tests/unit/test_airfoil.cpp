@@ -293,3 +293,33 @@ TEST_CASE("a surface that really crosses is still refused, not taken for Lednice
   CHECK(error_of_text("0 0\n0.5 0.05\n1 0\n0 0\n0.5 -0.05\n1 0\n0 0\n0.5 0.1\n1 0.01\n")
             .find("mem.dat:") == 0);
 }
+
+TEST_CASE("naca5 23012: the tabulated mean line, 1.84% camber near 15% chord; reflexed and malformed", "[airfoil]") {
+  const AirfoilPoints a = naca5("23012", 201);
+  CHECK(a.name == "NACA 23012");
+  REQUIRE_FALSE(a.blunt_trailing_edge);
+  CHECK(a.points.front() == Vec2{1, 0});
+  // Upper surface from the TE to the LE, then the lower back: mean line = (upper + lower) / 2 at
+  // the same station (the thickness is laid off perpendicular to it: x differs slightly).
+  const std::size_t n = 201;
+  double max_camber = 0, at = 0, max_thickness = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 up = a.points[n - 1 - i], lo = a.points[n - 1 + i];
+    const Vec2 mid = 0.5 * (up + lo);
+    if (mid.y > max_camber) max_camber = mid.y, at = mid.x;
+    max_thickness = std::max(max_thickness, dist(up, lo));
+  }
+  CHECK(max_camber == Approx(0.0184).margin(0.0003));
+  CHECK(at == Approx(0.15).margin(0.02));
+  CHECK(max_thickness == Approx(0.12).margin(0.002));
+  // A reflexed line (23112) closes at the trailing edge too, and its camber goes negative near it
+  // less than a normal one's stays positive: the aft camber is lifted back.
+  const AirfoilPoints r = naca5("23112", 101, false);
+  CHECK(r.blunt_trailing_edge);
+  CHECK(0.5 * (r.points.front().y + r.points.back().y) == Approx(0).margin(1e-12));
+  CHECK_THROWS_WITH(naca5("2301", 50), Catch::Contains("not a 5-digit"));
+  CHECK_THROWS_WITH(naca5("03012", 50), Catch::Contains("no design lift"));
+  CHECK_THROWS_WITH(naca5("23212", 50), Catch::Contains("third digit is 0 (normal) or 1"));
+  CHECK_THROWS_WITH(naca5("21112", 50), Catch::Contains("no tabulated mean line 211"));
+  CHECK_THROWS_WITH(naca5("26012", 50), Catch::Contains("no tabulated mean line 260"));
+}

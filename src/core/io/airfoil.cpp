@@ -10,6 +10,7 @@
 #include "io/input_file.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -253,6 +254,38 @@ std::vector<NumberedPoint> surfaces_to_selig(const std::vector<NumberedPoint>& s
   return points;
 }
 
+// The profile of a NACA section from its thickness and mean line (x in [0, 1] -> y_c, slope):
+// the thickness laid off perpendicular to the mean line at n chord stations on each surface.
+AirfoilPoints naca_profile(std::string name, double thickness, double a4,
+                           const std::function<double(double, double&)>& mean_line, int points_per_side, bool closed_te,
+                           bool cosine_spacing) {
+  auto half_thickness = [&](double x) {
+    return 5.0 * thickness *
+           (0.2969 * std::sqrt(x) + x * (-0.1260 + x * (-0.3516 + x * (0.2843 + x * a4))));
+  };
+  const int n = points_per_side;
+  std::vector<Vec2> upper(n), lower(n);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / (n - 1);
+    double x = cosine_spacing ? 0.5 * (1.0 - std::cos(std::numbers::pi * s)) : s;
+    if (i == n - 1) x = 1.0;
+    double slope = 0.0;
+    const double yc = mean_line(x, slope);
+    const double yt = (closed_te && i == n - 1) ? 0.0 : half_thickness(x);
+    const double theta = std::atan(slope);
+    upper[i] = {x - yt * std::sin(theta), yc + yt * std::cos(theta)};
+    lower[i] = {x + yt * std::sin(theta), yc - yt * std::cos(theta)};
+  }
+
+  AirfoilPoints result;
+  result.name = std::move(name);
+  result.blunt_trailing_edge = !closed_te;
+  for (int i = n - 1; i >= 0; --i) result.points.push_back(upper[i]);
+  const int lower_end = closed_te ? n - 1 : n;  // closed: the lower TE is the first point
+  for (int i = 1; i < lower_end; ++i) result.points.push_back(lower[i]);
+  return result;
+}
+
 }  // namespace
 
 AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_te,
@@ -271,10 +304,6 @@ AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_
     throw std::invalid_argument("naca4: '" + digits + "' has camber but no camber position");
   const double a4 = closed_te ? -0.1036 : -0.1015;
 
-  auto half_thickness = [&](double x) {
-    return 5.0 * thickness *
-           (0.2969 * std::sqrt(x) + x * (-0.1260 + x * (-0.3516 + x * (0.2843 + x * a4))));
-  };
   // Mean line y_c and its slope: one parabola ahead of the maximum camber, another behind it.
   auto mean_line = [&](double x, double& slope) {
     if (max_camber == 0.0) { slope = 0.0; return 0.0; }
@@ -287,27 +316,51 @@ AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_
     return m / ((1.0 - p) * (1.0 - p)) * ((1.0 - 2.0 * p) + 2.0 * p * x - x * x);
   };
 
-  const int n = points_per_side;
-  std::vector<Vec2> upper(n), lower(n);
-  for (int i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / (n - 1);
-    double x = cosine_spacing ? 0.5 * (1.0 - std::cos(std::numbers::pi * s)) : s;
-    if (i == n - 1) x = 1.0;
-    double slope = 0.0;
-    const double yc = mean_line(x, slope);
-    const double yt = (closed_te && i == n - 1) ? 0.0 : half_thickness(x);
-    const double theta = std::atan(slope);
-    upper[i] = {x - yt * std::sin(theta), yc + yt * std::cos(theta)};
-    lower[i] = {x + yt * std::sin(theta), yc - yt * std::cos(theta)};
-  }
+  return naca_profile("NACA " + digits, thickness, a4, mean_line, points_per_side, closed_te, cosine_spacing);
+}
 
-  AirfoilPoints result;
-  result.name = "NACA " + digits;
-  result.blunt_trailing_edge = !closed_te;
-  for (int i = n - 1; i >= 0; --i) result.points.push_back(upper[i]);
-  const int lower_end = closed_te ? n - 1 : n;  // closed: the lower TE is the first point
-  for (int i = 1; i < lower_end; ++i) result.points.push_back(lower[i]);
-  return result;
+AirfoilPoints naca5(const std::string& digits, int points_per_side, bool closed_te, bool cosine_spacing) {
+  if (digits.size() != 5 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    throw std::invalid_argument("naca5: '" + digits + "' is not a 5-digit NACA designation");
+  if (points_per_side < 3)
+    throw std::invalid_argument("naca5: points_per_side must be at least 3, got " + std::to_string(points_per_side));
+  const int design_lift = digits[0] - '0', position = digits[1] - '0', reflex = digits[2] - '0';
+  const double thickness = std::stoi(digits.substr(3)) / 100.0;
+  if (thickness <= 0.0) throw std::invalid_argument("naca5: '" + digits + "' has zero thickness");
+  if (design_lift == 0) throw std::invalid_argument("naca5: '" + digits + "' has no design lift (first digit 0)");
+  if (reflex > 1) throw std::invalid_argument("naca5: '" + digits + "': the third digit is 0 (normal) or 1 (reflexed)");
+  // Abbott & von Doenhoff's table of the mean lines for a design lift coefficient of 0.3 (first
+  // digit 2), scaled linearly for the others: m (where the cubic ends) and k1, and for reflexed
+  // lines k2/k1. Normal lines for P = 1..5; reflexed lines for P = 2..5.
+  struct Line { double m, k1, k2_over_k1; };
+  static const Line normal[5] = {{0.0580, 361.4, 0}, {0.1260, 51.64, 0}, {0.2025, 15.957, 0}, {0.2900, 6.643, 0},
+                                 {0.3910, 3.230, 0}};
+  static const Line reflexed[5] = {{0, 0, 0}, {0.1300, 51.99, 0.000764}, {0.2170, 15.793, 0.00677},
+                                   {0.3180, 6.520, 0.0303}, {0.4410, 3.191, 0.1355}};
+  if (position < 1 || position > 5 || (reflex && position < 2))
+    throw std::invalid_argument("naca5: '" + digits + "': no tabulated mean line " + digits.substr(0, 3) +
+                                " (normal lines 210-250, reflexed 221-251)");
+  const Line line = (reflex ? reflexed : normal)[position - 1];
+  const double scale = design_lift / 2.0, m = line.m, k1 = line.k1, r = line.k2_over_k1;
+  auto mean_line = [&](double x, double& slope) {
+    if (!reflex) {
+      if (x < m) {
+        slope = scale * k1 / 6.0 * (3 * x * x - 6 * m * x + m * m * (3 - m));
+        return scale * k1 / 6.0 * (x * x * x - 3 * m * x * x + m * m * (3 - m) * x);
+      }
+      slope = -scale * k1 * m * m * m / 6.0;
+      return scale * k1 * m * m * m / 6.0 * (1 - x);
+    }
+    const double tail = r * (1 - m) * (1 - m) * (1 - m) + m * m * m;
+    if (x < m) {
+      slope = scale * k1 / 6.0 * (3 * (x - m) * (x - m) - tail);
+      return scale * k1 / 6.0 * ((x - m) * (x - m) * (x - m) - tail * x + m * m * m);
+    }
+    slope = scale * k1 / 6.0 * (3 * r * (x - m) * (x - m) - tail);
+    return scale * k1 / 6.0 * (r * (x - m) * (x - m) * (x - m) - tail * x + m * m * m);
+  };
+  const double a4 = closed_te ? -0.1036 : -0.1015;
+  return naca_profile("NACA " + digits, thickness, a4, mean_line, points_per_side, closed_te, cosine_spacing);
 }
 
 Vec2 AirfoilPlacement::to_world(Vec2 own) const {

@@ -42,6 +42,14 @@ struct AirfoilPoints {
 AirfoilPoints naca4(const std::string& digits, int points_per_side, bool closed_te = true,
                     bool cosine_spacing = true);
 
+// NACA 5-digit section "LPQTT" (e.g. "23012"): design lift coefficient 0.15 L, the mean line's
+// maximum camber near P/20 of the chord (Q = 0 normal, 1 reflexed), thickness TT/100, with the
+// tabulated mean-line constants of Abbott & von Doenhoff (1959) and the 4-digit thickness
+// distribution. Same point layout and arguments as naca4. Throws std::invalid_argument for a
+// malformed or untabulated designation.
+AirfoilPoints naca5(const std::string& digits, int points_per_side, bool closed_te = true,
+                    bool cosine_spacing = true);
+
 // Where a profile's own coordinates (those of its formula or its file) go in the world: scaled by
 // chord about the own origin, then rotated about it by the angle of attack, then moved by
 // leading_edge. For a unit-chord profile (leading edge at the origin, chord along +x, as naca4

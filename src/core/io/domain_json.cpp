@@ -199,7 +199,8 @@ class Reader {
       std::string digits = string(a, path, "naca");
       int n = integer_or(a, path, "points_per_side", 3, 100000, 80);
       try {
-        af = naca4(digits, n, boolean_or(a, path, "closed_te", true), boolean_or(a, path, "cosine_spacing", true));
+        const bool closed = boolean_or(a, path, "closed_te", true), cosine = boolean_or(a, path, "cosine_spacing", true);
+        af = digits.size() == 5 ? naca5(digits, n, closed, cosine) : naca4(digits, n, closed, cosine);
       } catch (const std::invalid_argument& e) {
         fail(path + ".naca", reason(e));
       }
@@ -222,7 +223,7 @@ class Reader {
         info.normalised = true;
       }
     } else {
-      fail(path, "an airfoil needs 'naca' (4 digits) or 'file' (Selig or Lednicer .dat)");
+      fail(path, "an airfoil needs 'naca' (4 or 5 digits) or 'file' (Selig or Lednicer .dat)");
     }
     double chord = length_or(a, path, "chord", 1.0);
     if (!(chord > 0)) fail(path + ".chord", "chord must be positive");
