@@ -6,6 +6,7 @@
 #include "io/input_error.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
+#include "sizing/density_field.hpp"
 #include "stages/pipeline.hpp"
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +47,7 @@ struct RenderArgs {
   FigureArgs figure;
   CaptionArg caption;
   std::string out, at, stage, histogram;
+  std::vector<std::string> layers;
   std::optional<std::uint64_t> step;
   bool quality = false;
 };
@@ -90,8 +92,18 @@ CommandRun setup_render(CLI::App& cmd) {
                  "the scaled jacobian of the quads; with the --quality classes for min-angle and jacobian. Not with "
                  "--view, --labels or --quality")
       ->type_name("NAME");
+  cmd.add_option("--layer", args->layers,
+                 "draw an extra layer (repeatable): density, the density function h(x, y) as a colour map under the "
+                 "figure (inside the domain only; element fills left out so it shows between the edges), with a "
+                 "legend in the top-right corner")
+      ->type_name("NAME");
   add_pipeline_args(cmd, args->pipeline);
   return [args] {
+    bool density = false;
+    for (const std::string& layer : args->layers) {
+      if (layer != "density") throw UsageError("--layer expects density, got '" + layer + "'");
+      density = true;
+    }
     const std::string& out = args->out;
     std::string ext = std::filesystem::path(out).extension().string();
     if (ext != ".png" && ext != ".svg") throw UsageError("-o must end in .png or .svg, got '" + out + "'");
@@ -105,7 +117,7 @@ CommandRun setup_render(CLI::App& cmd) {
       histogram = &parse_histogram_name(args->histogram);
       const std::pair<const char*, bool> others[] = {
           {"--view", view.has_value()}, {"--labels", args->figure.labels}, {"--quality", args->quality},
-          {"--caption", args->caption.given()}};
+          {"--caption", args->caption.given()}, {"--layer", density}};
       for (const auto& [other, given] : others)
         if (given) throw UsageError(std::string(other) + " does not apply to --histogram (the chart fills the image)");
     }
@@ -125,6 +137,7 @@ CommandRun setup_render(CLI::App& cmd) {
       draw_options.quality = args->quality;
       draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
       Scene scene = p.draw(draw_options);
+      if (density) scene.fields.push_back(density_field(*p.state().domain));
       if (args->caption.given()) apply_caption(scene, caption, p.caption(draw_options));
       headless::render_scene_to_file(scene, out, size.width, size.height, palette, view);
     }

@@ -9,6 +9,7 @@
 
 #include "render/renderer.hpp"
 #include "scene/curve_flattening.hpp"
+#include "scene/field.hpp"
 #include "scene/figure_geometry.hpp"
 #include "scene/figure_layout.hpp"
 #include "scene/label_layout.hpp"
@@ -62,6 +63,7 @@ std::string with_defines(std::string_view source) {
       1 + std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(split), '\n');
   std::string out(source.substr(0, split));
   out += "#define ROLE_COUNT " + std::to_string(kRoleCount) + "\n";
+  out += "#define COLOUR_MAP_SIZE " + std::to_string(kColourMapStops) + "\n";
   // The figure geometry the SVG writer shares (scene/figure_geometry.hpp).
   auto real = [](double v) { return std::to_string(v); };
   out += "#define ARROW_HEAD_PER_LINE " + real(figure::kArrowHeadPerLine) + "\n";
@@ -258,6 +260,20 @@ void setup_shape_vao(unsigned& vao, unsigned& vbo) {
   glBindVertexArray(0);
 }
 
+void setup_field_vao(unsigned& vao, unsigned& vbo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  using FV = Renderer::FieldVertex;
+  const auto stride = static_cast<GLsizei>(sizeof(FV));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(FV, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(FV, t)));
+  glBindVertexArray(0);
+}
+
 void setup_text_vao(unsigned& vao, unsigned& vbo) {
   glGenVertexArrays(1, &vao);
   glGenBuffers(1, &vbo);
@@ -281,11 +297,14 @@ Renderer::Renderer() {
   try {
     sdf_program_ = link_program("sdf.vert", "sdf.frag");
     text_program_ = link_program("text.vert", "text.frag");
+    field_program_ = link_program("field.vert", "field.frag");
   } catch (...) {
     glDeleteProgram(fill_program_);
     if (sdf_program_) glDeleteProgram(sdf_program_);
+    if (text_program_) glDeleteProgram(text_program_);
     throw;
   }
+  setup_field_vao(field_.vao, field_.vbo);
   for (FillLayer* l : {&triangles_, &quads_}) setup_fill_vao(l->vao, l->vbo);
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) setup_shape_vao(l->vao, l->vbo);
   setup_text_vao(text_.vao, text_.vbo);
@@ -303,6 +322,9 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &text_.vbo);
   glDeleteVertexArrays(1, &text_.vao);
   glDeleteProgram(text_program_);
+  glDeleteBuffers(1, &field_.vbo);
+  glDeleteVertexArrays(1, &field_.vao);
+  glDeleteProgram(field_program_);
   for (FillLayer* l : {&triangles_, &quads_}) {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
@@ -330,6 +352,11 @@ void Renderer::set_uniforms(const Palette& palette, const Camera& camera) {
     marker[static_cast<std::size_t>(i)] = static_cast<GLint>(s.marker);
   }
   const float viewport[2] = {static_cast<float>(camera.width), static_cast<float>(camera.height)};
+  glUseProgram(field_program_);
+  glUniform2fv(glGetUniformLocation(field_program_, "u_viewport"), 1, viewport);
+  std::vector<float> map;
+  for (const Rgba& c : colour_map_stops("viridis")) map.insert(map.end(), {c.r, c.g, c.b});
+  glUniform3fv(glGetUniformLocation(field_program_, "u_map"), kColourMapStops, map.data());
   for (GLuint program : {fill_program_, sdf_program_, text_program_}) {
     glUseProgram(program);
     glUniform2fv(glGetUniformLocation(program, "u_viewport"), 1, viewport);
@@ -353,6 +380,16 @@ void Renderer::draw_fill(FillLayer& layer) {
   glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
   upload(layer.data, layer.capacity);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.data.size()));
+  ++stats_.draw_calls;
+}
+
+void Renderer::draw_field() {
+  if (field_.data.empty()) return;
+  glUseProgram(field_program_);
+  glBindVertexArray(field_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, field_.vbo);
+  upload(field_.data, field_.capacity);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(field_.data.size()));
   ++stats_.draw_calls;
 }
 
@@ -391,6 +428,7 @@ void Renderer::draw_text() {
 }
 
 void Renderer::clear_layers() {
+  field_.data.clear();
   for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
   for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
   text_.data.clear();
@@ -406,6 +444,15 @@ void Renderer::add_text(const std::string& text, float size_px, double x, double
 void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette,
                        const std::vector<PixelBox>& obstacles) {
   const PixelMap map(camera);
+  for (const SceneField& f : scene.fields) {
+    for (const auto& t : f.triangles) {
+      const Vec2 px[3] = {map(f.points[t[0]]), map(f.points[t[1]]), map(f.points[t[2]])};
+      if (map.outside(px, 3, kCullPadPx)) continue;
+      for (int k = 0; k < 3; ++k)
+        field_.data.push_back({static_cast<float>(px[k].x), static_cast<float>(px[k].y),
+                               static_cast<float>(field_parameter(f, f.values[t[size_t(k)]]))});
+    }
+  }
   triangles_.data.reserve(3 * scene.triangles.size());
   for (const SceneTriangle& t : scene.triangles) {
     const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
@@ -481,6 +528,7 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
 void Renderer::submit() {
   stats_.triangles += triangles_.data.size() / 3 + quads_.data.size() / 3;
   stats_.glyphs += text_.data.size() / 12;
+  draw_field();
   draw_fill(triangles_);
   draw_fill(quads_);
   draw_shapes(circles_);
@@ -534,8 +582,41 @@ void Renderer::draw_inset(const SceneInset& inset, const figure::InsetFrame& fra
   glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
+void Renderer::draw_legend(const SceneField& field, const figure::LegendFrame& frame, const Camera& camera,
+                           const Palette& palette, float text_px) {
+  const PixelBox& p = frame.panel;
+  collect_pass([&] {
+    // The bar: strips whose ends carry t, so the shader interpolates the map as on the field.
+    const PixelBox& b = frame.bar;
+    constexpr int kStrips = 4 * (kColourMapStops - 1);
+    for (int k = 0; k < kStrips; ++k) {
+      const float t0 = float(k) / kStrips, t1 = float(k + 1) / kStrips;
+      const auto y0 = static_cast<float>(b.y1 - t0 * b.height()), y1 = static_cast<float>(b.y1 - t1 * b.height());
+      const auto x0 = static_cast<float>(b.x0), x1 = static_cast<float>(b.x1);
+      for (const FieldVertex& v : {FieldVertex{x0, y0, t0}, {x1, y0, t0}, {x1, y1, t1}, {x0, y0, t0}, {x1, y1, t1},
+                                   {x0, y1, t1}})
+        field_.data.push_back(v);
+    }
+    const double half = 0.5 * palette.style(field.role).line_px;
+    const Vec2 corners[4] = {{p.x0 + half, p.y0 + half}, {p.x1 - half, p.y0 + half}, {p.x1 - half, p.y1 - half},
+                             {p.x0 + half, p.y1 - half}};
+    for (int k = 0; k < 4; ++k)
+      push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(field.role, kCapsule));
+    for (const figure::LegendTick& t : frame.ticks) {
+      push_shape(segments_.data, {b.x1, t.y}, {b.x1 + figure::kLegendTickPx, t.y}, 0, pack(field.role, kCapsule));
+      add_text(t.text.text, text_px, t.text.x, t.text.y, Role::Label);
+    }
+    add_text(frame.title.text, text_px, frame.title.x, frame.title.y, Role::Label);
+  });
+  clear_box(p, camera, palette);
+  submit();
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& given_palette) {
   stats_ = {};
+  // Over a field the element fills are transparent, so its colours show between the edges.
+  const Palette palette = scene.fields.empty() ? given_palette : palette_over_field(given_palette);
   const float text_px = figure::text_height(palette.style(Role::Label), figure::image_scale(camera.width, camera.height));
   const figure::FigureFrame frame =
       figure::figure_frame(scene, camera.width, camera.height, text_px, options_.draw_title);
@@ -545,6 +626,8 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
     insets.push_back(figure::inset_frame(inset, frame.picture, camera.width, camera.height, text_px));
     obstacles.push_back(insets.back().panel);
   }
+  const std::vector<figure::LegendFrame> legends = figure::legend_frames(scene, frame.picture, text_px);
+  for (const figure::LegendFrame& l : legends) obstacles.push_back(l.panel);
   collect_pass([&] {
     collect(scene, camera, palette, obstacles);
     for (const figure::PlacedText& t : frame.title) add_text(t.text, text_px, t.x, t.y, Role::Label);
@@ -564,6 +647,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& pal
   set_uniforms(palette, camera);
   submit();
   for (std::size_t k = 0; k < insets.size(); ++k) draw_inset(scene.insets[k], insets[k], camera, palette, text_px);
+  for (std::size_t k = 0; k < legends.size(); ++k) draw_legend(scene.fields[k], legends[k], camera, palette, text_px);
   if (!frame.caption.empty()) {
     // The caption band below the picture: whatever of the picture reached into it is cleared.
     collect_pass([&] {

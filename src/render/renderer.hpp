@@ -5,7 +5,9 @@
 // centre) before they become floats, so deep zooms show no jitter. Every layer is one buffer and
 // one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
 // draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
-// shaded by signed distance (analytic anti-aliasing, real pixel widths); text (labels, the title)
+// shaded by signed distance (analytic anti-aliasing, real pixel widths); a Scene's fields (the
+// density) first, under everything, as triangles coloured by a colour map in the fragment shader,
+// each with its legend panel drawn after the insets; text (labels, the title)
 // as textured quads from a glyph atlas of anti-aliased DejaVu Sans glyphs, each over a halo of the
 // background colour, labels where scene/label_layout.hpp places them (moved ones with a leader
 // line, overlapping ones dropped). A Scene's insets are drawn last, each in its corner panel
@@ -68,6 +70,10 @@ class Renderer {
     float radius;           // circle radius in pixels
     std::uint32_t packed;   // role | kind << 8
   };
+  struct FieldVertex {
+    float x, y;             // pixels, y down
+    float t;                // the value mapped to [0, 1] (scene/field.hpp)
+  };
   struct TextVertex {
     float x, y;             // pixels, y down
     float u, v;             // texels of the glyph atlas
@@ -94,11 +100,17 @@ class Renderer {
   void collect_pass(const std::function<void()>& fill);
   // Text whose top-left corner is at (x, y), into the text layer (text_fits_ false if the atlas is full).
   void add_text(const std::string& text, float size_px, double x, double y, Role role);
+  // A field's legend in its panel (scene/figure_layout.hpp), over what is drawn.
+  void draw_legend(const SceneField& field, const figure::LegendFrame& frame, const Camera& camera,
+                   const Palette& palette, float text_px);
   void draw_fill(FillLayer& layer);
+  void draw_field();
   void draw_shapes(ShapeLayer& layer);
   void draw_text();
 
-  unsigned fill_program_ = 0, sdf_program_ = 0, text_program_ = 0;
+  unsigned fill_program_ = 0, sdf_program_ = 0, text_program_ = 0, field_program_ = 0;
+  struct FieldLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FieldVertex> data; };
+  FieldLayer field_;
   FillLayer triangles_, quads_;
   struct TextLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<TextVertex> data; };
   TextLayer text_;

@@ -6,6 +6,7 @@
 #include <GL/glext.h>
 
 #include "viewer/view_target.hpp"
+#include "sizing/density_field.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/svg.hpp"
@@ -148,6 +149,7 @@ void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& v
     layers_.set(int(g), !all_hidden);
   }
   layers_.set(find_layer("labels"), beat.labels && !beat.hidden.count(Role::Label));
+  layers_.set(find_layer("density"), beat.density && !beat.hidden.count(Role::Density));
   if (view) {
     camera_ = Camera::fit(*view, camera_.width, camera_.height, 0.05);  // as the lesson pages frame it
     need_fit_ = false;
@@ -164,6 +166,11 @@ void ViewTarget::apply_beat(const LessonBeat& beat, const std::optional<BBox>& v
 
 void ViewTarget::rebuild_scene() {
   scene_ = session_.draw(layers_.labels_on());
+  if (layers_.on(find_layer("density")) && session_.pipeline()) {
+    const std::shared_ptr<const Domain>& domain = session_.pipeline()->state().domain;
+    if (domain != field_domain_) density_field_ = density_field(*domain), field_domain_ = domain;
+    scene_.fields.push_back(density_field_);
+  }
   std::set<Role> hidden = layers_.hidden_roles();
   hidden.insert(beat_hidden_.begin(), beat_hidden_.end());
   shown_ = filter_scene(scene_, hidden);

@@ -96,6 +96,9 @@ class ViewTarget {
   std::optional<BBox> fitted_box_;    // the beat's view it was fitted to (else the scene)
   Scene scene_;  // the session's drawing of the current step
   Scene shown_;  // filtered by the layers, plus the highlights
+  // The density layer's field, built once per domain (sizing/density_field.hpp).
+  std::shared_ptr<const Domain> field_domain_;
+  SceneField density_field_;
   bool scene_dirty_ = true, view_dirty_ = true;
   std::uint64_t seen_revision_ = ~0ull;
 

@@ -2,6 +2,7 @@
 // each beat's position against a finished pipeline (see lesson.hpp and lessons/README.md). No
 // paper equation: this is the teaching layer over the pipeline.
 #include "io/lesson.hpp"
+#include "sizing/density_field.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "io/domain_json.hpp"
@@ -141,7 +142,7 @@ class LessonParser {
 
   LessonBeat beat(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure"});
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "density", "overrides", "figure"});
     LessonBeat b;
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
@@ -173,6 +174,7 @@ class LessonParser {
       else b.view = view(j["view"], path + ".view");
     }
     if (j.contains("labels")) b.labels = boolean(j["labels"], path + ".labels");
+    if (j.contains("density")) b.density = boolean(j["density"], path + ".density");
     if (j.contains("figure")) {
       const std::string f = string(j["figure"], path + ".figure");
       const std::string name = f == "histogram" ? "min-angle" : f.rfind("histogram:", 0) == 0 ? f.substr(10) : "";
@@ -305,7 +307,9 @@ Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width, in
                                          pipeline.caption(options), width, height);
     return filter_scene(f.scene, beat.hidden);
   }
-  return filter_scene(pipeline.draw(options), beat.hidden);
+  Scene scene = pipeline.draw(options);
+  if (beat.density) scene.fields.push_back(density_field(*pipeline.state().domain));
+  return filter_scene(scene, beat.hidden);
 }
 
 }  // namespace hymesh

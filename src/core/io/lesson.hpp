@@ -36,6 +36,7 @@ struct LessonBeat {
   std::optional<BBox> view;    // camera box in world coordinates (default: see beat_view)
   bool view_all = false;       // "view": "all": the whole scene whatever the step
   bool labels = false;         // number the boundary points
+  bool density = false;        // "density": true: the density h(x, y) as a colour map with a legend
   // What the beat's figure is: the mesh (the pipeline's drawing, the default) or, for "figure":
   // "histogram" (or "histogram:NAME", NAME as `render --histogram`; min-angle by default), the
   // quality histogram of the mesh at the beat's step (scene/histogram_figure.hpp). A histogram

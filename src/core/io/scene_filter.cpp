@@ -13,6 +13,7 @@ Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
     for (const auto& item : from)
       if (!hidden.count(item.role)) to.push_back(item);
   };
+  keep(scene.fields, out.fields);
   keep(scene.triangles, out.triangles);
   keep(scene.quads, out.quads);
   keep(scene.circles, out.circles);

@@ -3,6 +3,8 @@
 // three decimals, printed with std::to_chars (locale-independent, deterministic).
 #include "io/svg.hpp"
 #include "io/names.hpp"
+#include "io/svg_field.hpp"
+#include "scene/field.hpp"
 #include "scene/curve_flattening.hpp"
 #include "scene/figure_geometry.hpp"
 #include "scene/figure_layout.hpp"
@@ -395,8 +397,65 @@ void emit_inset(std::string& out, std::set<GlyphKey>& glyphs, const SceneInset& 
   out += "</g>\n";
 }
 
+// A field's legend (scene/figure_layout.hpp legend_frames): the panel filled and framed, the
+// colour bar as a gradient through the colour map's stops, the ticks and their values, the title.
+void emit_legend(std::string& out, std::set<GlyphKey>& glyphs, const SceneField& field, const figure::LegendFrame& frame,
+                 std::size_t index, const Palette& palette, float text_px) {
+  const RoleStyle& frame_style = palette.style(field.role);
+  const RoleStyle& text_style = palette.style(Role::Label);
+  auto rect = [&](const figure::PixelBox& b, double inset_px) {
+    out += "<rect x=\"";
+    num(out, b.x0 + inset_px);
+    out += "\" y=\"";
+    num(out, b.y0 + inset_px);
+    out += "\" width=\"";
+    num(out, b.width() - 2 * inset_px);
+    out += "\" height=\"";
+    num(out, b.height() - 2 * inset_px);
+    out += '"';
+  };
+  const std::string id = "legend-" + std::to_string(index);
+  out += "<g class=\"legend\">\n<linearGradient id=\"" + id + "\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
+  const auto& stops = colour_map_stops(field.colour_map);
+  for (std::size_t k = 0; k < stops.size(); ++k) {
+    out += "<stop offset=\"";
+    num(out, double(k) / double(stops.size() - 1));
+    out += '"';
+    colour_attr(out, "stop-color", stops[k]);
+    out += "/>";
+  }
+  out += "</linearGradient>\n";
+  rect(frame.panel, 0);
+  colour_attr(out, "fill", palette.background);
+  out += "/>\n";
+  rect(frame.panel, 0.5 * frame_style.line_px);
+  out += " fill=\"none\"";
+  colour_attr(out, "stroke", frame_style.stroke);
+  width_attr(out, frame_style.line_px);
+  out += "/>\n";
+  rect(frame.bar, 0);
+  out += " fill=\"url(#" + id + ")\"/>\n";
+  out += "<path d=\"";
+  for (const figure::LegendTick& t : frame.ticks) {
+    out += 'M';
+    xy(out, {frame.bar.x1, t.y});
+    out += 'H';
+    num(out, frame.bar.x1 + figure::kLegendTickPx);
+  }
+  out += "\" fill=\"none\"";
+  colour_attr(out, "stroke", frame_style.stroke);
+  width_attr(out, frame_style.line_px);
+  out += "/>\n";
+  for (const figure::LegendTick& t : frame.ticks)
+    text_block(out, glyphs, t.text.text, text_px, t.text.x, t.text.y, text_style, palette.background);
+  text_block(out, glyphs, frame.title.text, text_px, frame.title.x, frame.title.y, text_style, palette.background);
+  out += "</g>\n";
+}
+
 }  // namespace
-std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& given_palette) {
+  // Over a field the element fills are transparent, as in the GL renderer.
+  const Palette palette = scene.fields.empty() ? given_palette : palette_over_field(given_palette);
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(cam.width) +
@@ -422,10 +481,14 @@ std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& p
         figure::inset_frame(inset, frame.picture, cam.width, cam.height, text_px));
     obstacles.push_back(insets.back().panel);
   }
+  const std::vector<figure::LegendFrame> legends = figure::legend_frames(scene, frame.picture, text_px);
+  for (const figure::LegendFrame& l : legends) obstacles.push_back(l.panel);
+  for (const SceneField& f : scene.fields) out += svg_field_image(f, cam);
   emit_items(out, glyphs, scene, cam, palette, obstacles);
   for (const figure::PlacedText& t : frame.title)
     text_block(out, glyphs, t.text, text_px, t.x, t.y, label_style, palette.background);
   for (std::size_t k = 0; k < insets.size(); ++k) emit_inset(out, glyphs, scene.insets[k], insets[k], k, palette, text_px);
+  for (std::size_t k = 0; k < legends.size(); ++k) emit_legend(out, glyphs, scene.fields[k], legends[k], k, palette, text_px);
   if (!frame.caption.empty()) {
     // The caption band below the picture, over whatever of the picture reached into it.
     const figure::PixelBox& b = frame.band;

@@ -2,6 +2,7 @@
 // heights are layout_text's, so whatever font scene.cpp lays out, the boxes here fit it.
 #include "scene/figure_layout.hpp"
 
+#include "scene/field.hpp"
 #include "scene/figure_geometry.hpp"
 
 #include <algorithm>
@@ -184,6 +185,43 @@ InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure
 
   f.camera = fit_into(inset.content.bounds(), f.plot, figure_width, figure_height, kInsetContentMargin);
   return f;
+}
+
+std::vector<LegendFrame> legend_frames(const Scene& scene, const PixelBox& area, float text_px) {
+  std::vector<LegendFrame> out;
+  double top = area.y0 + kInsetMarginPx;
+  for (const SceneField& field : scene.fields) {
+    LegendFrame f;
+    const TextLayout title = layout_text(field.title, text_px);
+    const double bar_h = std::round(std::max(kLegendBarMinPx, kLegendBarFraction * area.height()));
+    const std::vector<double> ticks = field_ticks(field);
+    double label_w = 0, label_h = 0;
+    std::vector<TextLayout> labels;
+    for (double v : ticks) {
+      labels.push_back(layout_text(tick_text(v), text_px));
+      label_w = std::max<double>(label_w, labels.back().width);
+      label_h = std::max<double>(label_h, labels.back().height);
+    }
+    const double body_w = kLegendBarWidthPx + kLegendTickPx + kInsetGapPx + label_w;
+    const double panel_w = std::ceil(2 * kInsetPadPx + std::max<double>(title.width, body_w));
+    const double above = title.height > 0 ? line_advance(text_px) : 0;
+    // Half a label's height of room above and below the bar for the end ticks' text.
+    const double panel_h = std::ceil(2 * kInsetPadPx + above + label_h + bar_h);
+    const double x0 = std::round(area.x1 - kInsetMarginPx - panel_w);
+    f.panel = box_at(x0, top, panel_w, panel_h);
+    f.title = {field.title, x0 + kInsetPadPx, top + kInsetPadPx, title.width, title.height};
+    const double bar_y0 = std::round(top + kInsetPadPx + above + 0.5 * label_h);
+    f.bar = box_at(x0 + kInsetPadPx, bar_y0, kLegendBarWidthPx, bar_h);
+    for (std::size_t k = 0; k < ticks.size(); ++k) {
+      const double y = f.bar.y1 - field_parameter(field, ticks[k]) * bar_h;
+      f.ticks.push_back({y,
+                         {tick_text(ticks[k]), f.bar.x1 + kLegendTickPx + kInsetGapPx,
+                          std::round(y - 0.5 * labels[k].height), labels[k].width, labels[k].height}});
+    }
+    out.push_back(f);
+    top = f.panel.y1 + kInsetMarginPx;
+  }
+  return out;
 }
 
 }  // namespace hymesh::figure

@@ -85,4 +85,27 @@ struct InsetFrame {
 InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure_width, int figure_height,
                        float text_px);
 
+// A field's legend (scene.hpp SceneField): a panel in the top-right corner of the area
+// (kInsetMarginPx in; a second field's below the first's), its title above a vertical colour bar
+// (kLegendBarWidthPx wide, kLegendBarFraction of the area's height, at least kLegendBarMinPx),
+// the bar's lowest value at its bottom, and a tick mark with its value right of the bar at each
+// of field_ticks (scene/field.hpp).
+inline constexpr double kLegendBarWidthPx = 14;
+inline constexpr double kLegendBarFraction = 0.3;
+inline constexpr double kLegendBarMinPx = 60;
+inline constexpr double kLegendTickPx = 5;
+
+struct LegendTick {
+  double y = 0;      // pixel row of the tick
+  PlacedText text;   // its value, left-aligned right of the tick mark, centred on y
+};
+struct LegendFrame {
+  PixelBox panel;  // background and frame (the field's role); labels keep out of it
+  PixelBox bar;    // the colour bar: t = 0 at y1, t = 1 at y0
+  PlacedText title;
+  std::vector<LegendTick> ticks;
+};
+// The legends of a scene's fields in order, each below the one before it.
+std::vector<LegendFrame> legend_frames(const Scene& scene, const PixelBox& area, float text_px);
+
 }  // namespace hymesh::figure

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 
@@ -40,6 +41,7 @@ const char* role_name(Role r) {
     case Role::Bar: return "bar";
     case Role::Knot: return "knot";
     case Role::OuterCurve: return "outer_curve";
+    case Role::Density: return "density";
     case Role::Count: break;
   }
   return "unknown";
@@ -47,6 +49,8 @@ const char* role_name(Role r) {
 
 BBox Scene::bounds() const {
   BBox box;
+  for (const auto& f : fields)
+    for (Vec2 p : f.points) box.add(p);
   for (const auto& t : triangles)
     for (const auto& v : t.v) box.add(v);
   for (const auto& q : quads)
@@ -65,7 +69,7 @@ BBox Scene::bounds() const {
 }
 
 bool Scene::empty() const {
-  return triangles.empty() && quads.empty() && circles.empty() && curves.empty() && segments.empty() &&
+  return fields.empty() && triangles.empty() && quads.empty() && circles.empty() && curves.empty() && segments.empty() &&
          arrows.empty() && points.empty() && labels.empty();
 }
 
@@ -150,8 +154,64 @@ const char* inset_corner_name(InsetCorner c) {
 
 namespace {
 
+// FNV-1a, 64 bits, over bytes.
+void fnv1a(std::uint64_t& h, const std::string& bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+}
+
+// The summary line of a field (see to_text in scene.hpp).
+void append_field(std::string& out, const SceneField& f) {
+  begin_item(out, "field", f.role);
+  out += ' ';
+  append_quoted(out, f.title);
+  out += ' ' + f.colour_map + (f.log_scale ? " log" : " linear") + " range ";
+  append_number(out, f.lo);
+  out += ' ';
+  append_number(out, f.hi);
+  BBox box;
+  for (Vec2 p : f.points) box.add(p);
+  out += " box";
+  if (f.points.empty()) out += " empty";
+  else {
+    append_points(out, &box.lo, 1);
+    append_points(out, &box.hi, 1);
+  }
+  out += " points " + std::to_string(f.points.size()) + " triangles " + std::to_string(f.triangles.size());
+  if (!f.values.empty()) {
+    out += " min ";
+    append_number(out, *std::min_element(f.values.begin(), f.values.end()));
+    out += " max ";
+    append_number(out, *std::max_element(f.values.begin(), f.values.end()));
+  }
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  std::string text;
+  for (Vec2 p : f.points) {
+    text.clear();
+    append_points(text, &p, 1);
+    fnv1a(h, text);
+  }
+  for (double v : f.values) {
+    text.clear();
+    append_number(text, v);
+    fnv1a(h, text);
+  }
+  for (const auto& t : f.triangles) fnv1a(h, std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]) + ';');
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  out += " checksum ";
+  out += hex;
+}
+
 // The items of s, one a line, each line starting with indent.
 void append_items(std::string& out, const Scene& s, const char* indent) {
+  for (const auto& f : s.fields) {
+    out += indent;
+    append_field(out, f);
+    out += '\n';
+  }
   for (const auto& t : s.triangles) {
     out += indent;
     begin_item(out, "triangle", t.role);
@@ -314,6 +374,9 @@ const PaletteRow kPaletteTable[] = {
      {kNone, kOrange, 1.5f, 7, Marker::Ring}},
     {Role::OuterCurve, {kNone, with_alpha(kReddishPurple, 0.9f), 1.5f, 0, Marker::Disc},
      {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
+    // The field's colours come from its colour map; this is its legend's frame and ticks.
+    {Role::Density, {kNone, kInkLight, 1.0f, 0, Marker::Disc},
+     {kNone, kInkDark, 1.0f, 0, Marker::Disc}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

@@ -40,6 +40,7 @@ enum class Role : std::uint8_t {
   Bar,             // a histogram bar with no quality class
   Knot,            // a B-spline's knot, marked on the curve at the knot's parameter
   OuterCurve,      // the outer curve s'(u) of a structured ring (paper eqs. 6-12)
+  Density,         // a colour-mapped field (SceneField: the density h(x, y)) and its legend
   Count
 };
 const char* role_name(Role r);
@@ -55,6 +56,23 @@ struct SceneLabel { Vec2 p; std::string text; Role role; };
 // their camera (scene/curve_flattening.hpp), so it is never faceted at any zoom.
 struct SceneCurve { Curve curve; Role role; };
 
+// A continuous scalar field drawn as a colour map under everything else (the density h(x, y)):
+// triangles with a value at each corner, the colour interpolated between them; only the
+// triangles are coloured (they cover the domain, not its holes or the outside). A legend (a colour
+// bar with ticks in the units of the values, titled `title`) goes in the figure's top-right corner
+// (scene/figure_layout.hpp legend_frame). Values map to [0, 1] over [lo, hi], logarithmically when
+// log_scale (scene/field.hpp), then to the colour map (only "viridis").
+struct SceneField {
+  std::vector<Vec2> points;
+  std::vector<double> values;  // one per point
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  double lo = 0, hi = 0;
+  bool log_scale = false;
+  std::string colour_map = "viridis";
+  std::string title;
+  Role role = Role::Density;
+};
+
 struct SceneInset;
 
 struct Scene {
@@ -62,7 +80,8 @@ struct Scene {
   // A figure's caption ("Fig. 4. Hybrid grid ..."): drawn centred in a band below the picture,
   // wrapped to the figure's width (scene/figure_layout.hpp). Empty: no band.
   std::string caption;
-  std::vector<SceneTriangle> triangles;  // drawn first (fills, with their edges)
+  std::vector<SceneField> fields;    // drawn first, under everything; each with its legend
+  std::vector<SceneTriangle> triangles;  // fills, with their edges
   std::vector<SceneQuad> quads;
   std::vector<SceneCircle> circles;
   std::vector<SceneCurve> curves;    // drawn with the segments, before them
@@ -99,7 +118,10 @@ struct SceneInset {
   Scene content;  // its title and insets are ignored
 };
 
-// Stable text form: the title, a "caption" line when there is one, then one item per line,
+// Stable text form: the title, a "caption" line when there is one, then one item per line (a
+// field as one summary line: "field ROLE TITLE MAP log|linear range LO HI box X0 Y0 X1 Y1
+// points N triangles M min MIN max MAX checksum HEX", HEX an FNV-1a hash of its points, values
+// and triangles as printed at 9 significant digits),
 // coordinates with 9 significant digits, in layer order;
 // then each inset as an "inset CORNER CAPTION X_AXIS Y_AXIS {" line, its items indented by two
 // spaces, and "}".
@@ -124,6 +146,7 @@ class SceneBuilder {
   void focus(Vec2 p) { scene_.focus.add(p); }
   void focus(Vec2 a, Vec2 b) { scene_.focus.add(a), scene_.focus.add(b); }
   void inset(SceneInset i) { scene_.insets.push_back(std::move(i)); }
+  void field(SceneField f) { scene_.fields.push_back(std::move(f)); }
   const Scene& peek() const { return scene_; }
   Scene build() && { return std::move(scene_); }
 

@@ -17,6 +17,8 @@ const std::vector<LayerGroup>& layer_groups() {
       {"circumcircles", "Circumcircles, cavity", {Role::Circumcircle, Role::Cavity, Role::Located}},
       {"triangles", "Triangles", {Role::Triangle, Role::NewTriangle}},
       {"labels", "Node numbers, labels", {Role::Label}},
+      // h(x, y) as a colour map (sizing/density_field.hpp): built only while the layer is on.
+      {"density", "Density h(x, y)", {Role::Density}},
   };
   return groups;
 }
@@ -36,6 +38,7 @@ std::string layer_name_list() {
 
 LayerSet::LayerSet() : on_(layer_groups().size(), true) {
   set(find_layer("labels"), false);  // numbers clutter a fine mesh; opt in
+  set(find_layer("density"), false);  // colours under everything: opt in
 }
 
 bool LayerSet::role_visible(Role r) const {
