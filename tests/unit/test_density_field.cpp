@@ -74,7 +74,10 @@ TEST_CASE("density field: the domain is covered, the outside and the hole are no
   }
   CHECK(near_source > 4 * far);
   // Deterministic.
-  CHECK(to_text(Scene{.fields = {f}}) == to_text(Scene{.fields = {density_field(d)}}));
+  Scene once, again;
+  once.fields = {f};
+  again.fields = {density_field(d)};
+  CHECK(to_text(once) == to_text(again));
 }
 
 TEST_CASE("density field: holes of a profile are not coloured (naca0012)", "[density_field]") {
@@ -98,8 +101,10 @@ TEST_CASE("field scale, colour map and ticks", "[density_field]") {
   CHECK(field_parameter(f, 0.5) == 1);
   CHECK(field_parameter(f, std::sqrt(0.01 * 0.5)) == Approx(0.5));
   CHECK(field_ticks(f) == std::vector<double>{0.01, 0.02, 0.05, 0.1, 0.2, 0.5});
-  f.lo = 0.003, f.hi = 2;  // more than two decades: powers of ten only
-  CHECK(field_ticks(f) == std::vector<double>{0.01, 0.1, 1});
+  f.lo = 0.003, f.hi = 2;  // under three decades: 1, 2 and 5 times the powers of ten
+  CHECK(field_ticks(f) == std::vector<double>{0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2});
+  f.lo = 0.001, f.hi = 2;  // three decades or more: powers of ten only
+  CHECK(field_ticks(f) == std::vector<double>{0.001, 0.01, 0.1, 1});
   f.lo = 0.12, f.hi = 0.4, f.log_scale = wants_log_scale(f.lo, f.hi);
   CHECK(!f.log_scale);
   CHECK(field_parameter(f, 0.26) == Approx(0.5));
