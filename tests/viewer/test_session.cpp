@@ -386,9 +386,9 @@ TEST_CASE("a histogram bar and a pin select elements of the assembled mesh", "[s
 
 TEST_CASE("the layer toggles hide their groups' roles, and no toggle for the structured grid lines (no stage draws them)", "[session]") {
   viewer::LayerSet layers;
-  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label});  // labels are opt-in
+  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label, Role::Density});  // labels and h(x, y) are opt-in
   layers.set(viewer::find_layer("samples"), false);
-  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label, Role::Sample, Role::NewPoint});
+  CHECK(layers.hidden_roles() == std::set<Role>{Role::Label, Role::Sample, Role::NewPoint, Role::Density});
   CHECK_FALSE(layers.role_visible(Role::Sample));
   CHECK(layers.role_visible(Role::Highlight));
   CHECK(viewer::find_layer("grid") < 0);
