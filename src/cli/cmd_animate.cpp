@@ -112,7 +112,7 @@ struct AnimateArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
   FigureArgs figure;
-  std::string out, from, to;
+  std::string out, from, to, until;
   std::optional<long> every;
   long fps = 10;
   bool follow = false;
@@ -123,7 +123,11 @@ int run_animate(const AnimateArgs& args) {
   const std::string ext = fs::path(out).extension().string();
   if (ext != ".gif" && ext != ".mp4") throw UsageError("-o must end in .gif or .mp4, got '" + out + "'");
   const StagePosition from = parse_position_arg(args.from, "--from");
-  const StagePosition to = parse_position_arg(args.to, "--to");
+  if (args.to.empty() == args.until.empty()) throw UsageError("give --to or --until (one of them)");
+  const std::optional<StagePosition> to =
+      args.to.empty() ? std::nullopt : std::optional<StagePosition>(parse_position_arg(args.to, "--to"));
+  const std::optional<UntilTarget> until =
+      args.until.empty() ? std::nullopt : std::optional<UntilTarget>(parse_until_arg(args.until));
   const long fps = args.fps;
   const auto [w, h] = args.figure.image(ext == ".mp4");
   const Palette palette = parse_palette(args.figure.palette);
@@ -139,7 +143,13 @@ int run_animate(const AnimateArgs& args) {
   auto domain = load_domain(args.domain);
   Pipeline p(domain, pipeline_options(args.pipeline, true));
   const std::uint64_t a = resolve_position(p, from, "--from");
-  const std::uint64_t b = resolve_position(p, to, "--to");
+  std::uint64_t b = 0;
+  if (to) {
+    b = resolve_position(p, *to, "--to");
+  } else {
+    p.seek(a);
+    b = run_until_or_throw(p, *until);
+  }
   print_warnings(p);
   if (b < a)
     throw UsageError("--to (step " + std::to_string(b) + ") comes before --from (step " + std::to_string(a) + ")");
@@ -210,7 +220,11 @@ CommandRun setup_animate(CLI::App& cmd) {
   args->domain.bytes_per_element = kSteppingBytesPerElement;  // it narrates: stepping mode
   cmd.add_option("-o", args->out, "the animation to write")->type_name("OUT.gif|OUT.mp4")->required();
   cmd.add_option("--from", args->from, std::string("the first frame: ") + kPositionHelp)->type_name("A")->required();
-  cmd.add_option("--to", args->to, "the last frame, a position as --from")->type_name("B")->required();
+  cmd.add_option("--to", args->to, "the last frame, a position as --from (or --until)")->type_name("B");
+  cmd.add_option("--until", args->until,
+                 until_help("instead of --to: the last frame is the first step after --from that is such an event; an "
+                            "error when the pipeline ends without one"))
+      ->type_name("EVENT");
   cmd.add_option("--every", args->every, "one frame every K steps (default: about 100 frames over the range)")
       ->type_name("K")
       ->check(CLI::Range(1L, 1L << 40));

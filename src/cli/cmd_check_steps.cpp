@@ -54,7 +54,7 @@ namespace {
 struct StepsArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
-  std::string stage, from;
+  std::string stage, from, until;
   long count = -1;
 };
 
@@ -72,22 +72,39 @@ CommandRun setup_steps(CLI::App& cmd) {
                              "stage's first step); ") + kPositionHelp)
       ->type_name("POS");
   cmd.add_option("--count", args->count, "print at most K lines")->type_name("K")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--until", args->until,
+                 until_help("stop after the first step from --from on (default: the first step) that is such an event "
+                            "(its line is the last printed; with --stage, only that stage's lines are printed); an "
+                            "error after the last line when the pipeline ends without one"))
+      ->type_name("EVENT");
   add_pipeline_args(cmd, args->pipeline);
   return [args] {
     if (!args->stage.empty()) check_stage_arg(args->stage, "--stage");
+    const std::optional<UntilTarget> until =
+        args->until.empty() ? std::nullopt : std::optional<UntilTarget>(parse_until_arg(args->until));
     const StagePosition from = args->from.empty() ? StagePosition{} : parse_position_arg(args->from, "--from");
     auto d = load_domain(args->domain);
     Pipeline p(d, pipeline_options(args->pipeline, true));
     if (!args->from.empty()) p.seek(std::max<std::uint64_t>(1, resolve_position(p, from, "--from")) - 1);
     const std::uint64_t count = args->count < 0 ? ~std::uint64_t{0} : std::uint64_t(args->count);
     std::uint64_t printed = 0;
-    while (printed < count && !p.finished()) {
+    const std::uint64_t start = p.step_count();
+    bool reached = false;
+    while (printed < count && !p.finished() && !reached) {
       const std::string name = current_stage(p)->name;
       p.step();
+      reached = until && last_step_matches(p, *until);
       if (!args->stage.empty() && name != args->stage) continue;
       std::printf("%8llu %-10s %s\n", static_cast<unsigned long long>(p.step_count()), name.c_str(),
                   p.narration().c_str());
       ++printed;
+    }
+    if (until && !reached && printed < count) {
+      print_warnings(p);
+      throw_if_failed(p);
+      throw std::runtime_error("--until " + until_target_name(*until) + ": no " + until_target_noun(*until) +
+                               " after step " + std::to_string(start) + " (the pipeline ends at step " +
+                               std::to_string(p.step_count()) + ")");
     }
     if (!args->stage.empty() && printed == 0 && p.finished() && !p.failed())
       resolve_position(p, StagePosition{args->stage, 0, true}, "--stage");  // a stage without steps: an error

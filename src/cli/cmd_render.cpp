@@ -45,7 +45,7 @@ struct RenderArgs {
   PipelineArgs pipeline;
   FigureArgs figure;
   CaptionArg caption;
-  std::string out, at, stage, histogram;
+  std::string out, at, stage, histogram, until;
   std::optional<std::uint64_t> step;
   bool quality = false;
 };
@@ -77,6 +77,10 @@ CommandRun setup_render(CLI::App& cmd) {
   cmd.add_option("--at", args->at, kPositionHelp)->type_name("POS");
   cmd.add_option("--stage", args->stage, "the same as --at NAME, or with --step N as --at NAME:N")->type_name("NAME");
   cmd.add_option("--step", args->step, "with --stage: --at NAME:N; alone: --at N")->type_name("N");
+  cmd.add_option("--until", args->until,
+                 until_help("draw the first step after the position (--at, --stage/--step; default: step 0) that is "
+                            "such an event; an error when the pipeline ends without one"))
+      ->type_name("EVENT");
   add_figure_args(cmd, args->figure, "1600x1200", true);
   add_caption_arg(cmd, args->caption, "what is drawn: \"Delaunay insertion: step 6075\"; not with --histogram, "
                                       "whose chart has its own title and caption",
@@ -100,6 +104,8 @@ CommandRun setup_render(CLI::App& cmd) {
     const std::optional<BBox> view = args->figure.view_box();
     const std::optional<StagePosition> at = render_position(*args);
     const CaptionChoice caption = args->caption.choice();
+    const std::optional<UntilTarget> until =
+        args->until.empty() ? std::nullopt : std::optional<UntilTarget>(parse_until_arg(args->until));
     const QualityMeasureInfo* histogram = nullptr;
     if (!args->histogram.empty()) {
       histogram = &parse_histogram_name(args->histogram);
@@ -114,7 +120,8 @@ CommandRun setup_render(CLI::App& cmd) {
     check_output_path(out);  // before the run; the writer checks again
     Pipeline p(d, pipeline_options(args->pipeline, true));
     if (at) seek_position(p, *at, args->at.empty() ? (args->stage.empty() ? "--step" : "--stage") : "--at");
-    else p.run_to_end();
+    else if (!until) p.run_to_end();
+    if (until) run_until_or_throw(p, *until);
     print_warnings(p);
     if (histogram) {
       const HistogramFigure f = pipeline_histogram(p, *histogram, size.width, size.height);
@@ -123,7 +130,7 @@ CommandRun setup_render(CLI::App& cmd) {
       Pipeline::DrawOptions draw_options;
       draw_options.labels = args->figure.labels;
       draw_options.quality = args->quality;
-      draw_options.stage_start = at && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
+      draw_options.stage_start = at && !until && is_stage_start(*at);  // STAGE:0 is drawn by STAGE
       Scene scene = p.draw(draw_options);
       if (args->caption.given()) apply_caption(scene, caption, p.caption(draw_options));
       headless::render_scene_to_file(scene, out, size.width, size.height, palette, view);

@@ -190,4 +190,22 @@ void check_stage_arg(const std::string& name, const std::string& what) {
   }
 }
 
+std::string until_help(const char* what_it_does) {
+  return std::string(what_it_does) + "; EVENT: " + until_target_list();
+}
+
+UntilTarget parse_until_arg(const std::string& text) {
+  if (auto t = parse_until_target(text)) return *t;
+  throw UsageError("--until expects " + until_target_list() + "; got '" + text + "'");
+}
+
+std::uint64_t run_until_or_throw(Pipeline& p, const UntilTarget& target) {
+  const RunUntilResult r = run_until(p, target);
+  if (!r.found)
+    throw std::runtime_error("--until " + until_target_name(target) + ": no " + until_target_noun(target) +
+                             " after step " + std::to_string(r.from) + " (the pipeline ends at step " +
+                             std::to_string(r.at) + (p.failed() ? ", where it stopped" : "") + ")");
+  return r.at;
+}
+
 }  // namespace hymesh

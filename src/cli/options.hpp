@@ -10,6 +10,7 @@
 #include "sizing/memory_estimate.hpp"
 #include "scene/camera.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/run_until.hpp"
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
@@ -113,5 +114,12 @@ extern const char* const kPositionHelp;
 StagePosition parse_position_arg(const std::string& text, const std::string& what);
 // A stage name (not a position), or a UsageError naming the stages.
 void check_stage_arg(const std::string& name, const std::string& what);
+
+// --until EVENT (render, steps, animate): the help text, the name checked against the fixed list
+// (a UsageError naming them all), and the search: from where p stands to the first step that is
+// such an event, or a one-line error (exit 1) when the pipeline ends without one.
+std::string until_help(const char* what_it_does);
+UntilTarget parse_until_arg(const std::string& text);
+std::uint64_t run_until_or_throw(Pipeline& p, const UntilTarget& target);
 
 }  // namespace hymesh

@@ -194,6 +194,15 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::NextBeat: s.next_beat(); return 1;
     case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
     case ScriptOp::UiScale: app.ui().user_scale = app.ui().scale_field = float(c.a); return 2;
+    case ScriptOp::Until:
+      s.run_until(*hymesh::parse_until_target(c.text));
+      std::printf("hymesh-view: until %s: %s\n", c.text.c_str(), s.status().c_str());
+      return 1;
+    case ScriptOp::Marks: {
+      const auto& names = hymesh::until_target_names();
+      app.ui().marks_kind = int(std::find(names.begin(), names.end(), c.text) - names.begin());
+      return 1;
+    }
     case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
   }
   return 1;

@@ -5,6 +5,7 @@
 #include "viewer/session/inspector.hpp"
 #include "viewer/session/layers.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/run_until.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 
@@ -134,6 +135,11 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     } else if (op == "next" || op == "prev") {
       want_args(0, 0, op.c_str());
       c.op = op == "next" ? ScriptOp::NextBeat : ScriptOp::PreviousBeat;
+    } else if (op == "until" || op == "marks") {
+      want_args(1, 1, (op + " EVENT").c_str());
+      c.op = op == "until" ? ScriptOp::Until : ScriptOp::Marks;
+      c.text = w[1];
+      if (!parse_until_target(c.text)) throw fail(op + ": expected " + until_target_list() + "; got '" + c.text + "'");
     } else if (op == "report") {
       want_args(0, 0, "report");
       c.op = ScriptOp::Report;

@@ -21,6 +21,9 @@
 //   click-bar min-angle|jacobian BIN   a real click on that bar of the Quality panel
 //   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
 //   ui-scale F                      the UI scale, as --ui-scale and the View panel's slider
+//   until EVENT                     run until the next event: rejection, flip, fold, refusal or a
+//                                   stage name (its next step), as keys 1-5 and the Timeline's buttons
+//   marks EVENT                     the kind of event marked on the Timeline's step bar
 //   report                          print one line of the window's state (ViewerApp::report)
 // No paper equation.
 #pragma once
@@ -37,7 +40,8 @@ struct ScriptError : std::runtime_error {
 };
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
-                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report };
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report,
+                      Until, Marks };
 
 struct ScriptCommand {
   int line = 0;

@@ -80,6 +80,11 @@ void ViewerApp::press_key(const KeyChord& key) {
     case KeyCommand::Presentation: ui_.presentation = !ui_.presentation; break;
     case KeyCommand::Fullscreen: toggle_fullscreen(); break;
     case KeyCommand::Follow: view_->set_follow(!view_->follow()); break;
+    case KeyCommand::NextRejection: session_.run_until({UntilKind::Rejection, {}}); break;
+    case KeyCommand::NextFlip: session_.run_until({UntilKind::Flip, {}}); break;
+    case KeyCommand::NextFold: session_.run_until({UntilKind::Fold, {}}); break;
+    case KeyCommand::NextRefusal: session_.run_until({UntilKind::Refusal, {}}); break;
+    case KeyCommand::NextStageStep: session_.run_until({UntilKind::Stage, Pipeline::stage_names()[size_t(ui_.until_stage)]}); break;
   }
 }
 
@@ -148,7 +153,7 @@ void ViewerApp::handle_view_mouse() {
   }
   // A click without a drag pins the point under the cursor (shown as a highlight).
   if (session_.loaded() && ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9.0f)
-    session_.pin(camera.to_world(px));
+    session_.pin(camera.to_world(px), kPinTolerancePixels / camera.pixels_per_unit);
   ui_.hover_world = camera.to_world(px);
   if (session_.loaded()) {
     const MeshInspector& mi = session_.inspector();

@@ -62,7 +62,13 @@ struct UiState {
   // Text a panel had to cut this frame (drawn by hand with a clip rectangle, so ImGui cannot
   // tell); the layout check reports it.
   std::vector<LayoutProblem> cut;
+  // The Timeline's choices: the stage key 5 and "Next step of" run to (a Pipeline::stage_names()
+  // index), and the kind of event marked on the step bar (an until_target_names() index).
+  int until_stage = 4, marks_kind = 0;
 };
+
+// How near a click must be to an item of the current step (a point, an edge) to pin it.
+inline constexpr double kPinTolerancePixels = 8.0;
 
 class ViewerApp {
  public:

@@ -1,6 +1,8 @@
 // The Timeline panel: the stages as a bar (progress, steps so far; a click goes to a stage's
 // first step), the transport buttons, the play speed, the step field, and where the pipeline
-// stands. No paper equation.
+// stands; "run until the next event" buttons (keys 1-5) and a scrubber over all steps (drag to
+// seek) with the stage boundaries and the steps of a chosen kind of event marked on it
+// (Session::event_marks). No paper equation.
 #include "viewer/panels/panels.hpp"
 #include "viewer/viewer_app.hpp"
 
@@ -113,12 +115,115 @@ void draw_stage_bar(ViewerApp& app, const PipelinePosition& at) {
   if (!target.empty()) s.run_to_stage(target);  // after the loop: moving changes the stage table
 }
 
+// The buttons of "run until the next event" (keys 1-5), the stage of the last one, and the kind
+// of event the scrubber marks.
+void draw_until_row(ViewerApp& app) {
+  Session& s = app.session();
+  UiState& ui = app.ui();
+  const std::vector<std::string>& stages = Pipeline::stage_names();
+  const std::vector<std::string>& kinds = until_target_names();
+  ui.until_stage = std::clamp(ui.until_stage, 0, int(stages.size()) - 1);
+  ui.marks_kind = std::clamp(ui.marks_kind, 0, int(kinds.size()) - 1);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Next:");
+  const struct {
+    const char* label;
+    UntilKind kind;
+    const char* tip;
+  } buttons[] = {{"rejection (1)", UntilKind::Rejection, "run until a candidate point is rejected (front, Delaunay front)"},
+                 {"flip (2)", UntilKind::Flip, "run until boundary recovery flips an edge"},
+                 {"fold (3)", UntilKind::Fold, "run until a structured ring is found folded"},
+                 {"refused move (4)", UntilKind::Refusal, "run until smoothing refuses to move a node"}};
+  for (const auto& b : buttons) {
+    same_line_if_fits(button_width(b.label));
+    if (ImGui::Button(b.label)) s.run_until({b.kind, {}});
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
+  }
+  const float combo_w = 110.0f * ui.scale;
+  same_line_if_fits(button_width("step of (5)") + ImGui::GetStyle().ItemSpacing.x + combo_w);
+  if (ImGui::Button("step of (5)")) s.run_until({UntilKind::Stage, stages[size_t(ui.until_stage)]});
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("run until the chosen stage takes its next step");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(combo_w);
+  if (ImGui::BeginCombo("##until_stage", stages[size_t(ui.until_stage)].c_str())) {
+    for (int i = 0; i < int(stages.size()); ++i)
+      if (ImGui::Selectable(stages[size_t(i)].c_str(), i == ui.until_stage)) ui.until_stage = i;
+    ImGui::EndCombo();
+  }
+  same_line_if_fits(text_width("Marks:") + combo_w + 2 * ImGui::GetStyle().ItemSpacing.x);
+  ImGui::TextUnformatted("Marks:");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(combo_w);
+  if (ImGui::BeginCombo("##marks_kind", kinds[size_t(ui.marks_kind)].c_str())) {
+    for (int i = 0; i < int(kinds.size()); ++i)
+      if (ImGui::Selectable(kinds[size_t(i)].c_str(), i == ui.marks_kind)) ui.marks_kind = i;
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the kind of event marked on the step bar below");
+}
+
+// The scrubber: one bar over every step, the stages as bands with their boundaries, the steps of
+// the chosen kind of event as ticks, the current step as a marker; click or drag to seek.
+void draw_scrubber(ViewerApp& app) {
+  Session& s = app.session();
+  UiState& ui = app.ui();
+  const UntilTarget target = *parse_until_target(until_target_names()[size_t(ui.marks_kind)]);
+  const Session::EventMarks& marks = s.event_marks(target);
+  const std::uint64_t total = std::max<std::uint64_t>({marks.scanned_to, s.step(), 1});
+  const float w = ImGui::GetContentRegionAvail().x, h = 1.3f * ImGui::GetTextLineHeight();
+  const ImVec2 a = ImGui::GetCursorScreenPos(), b(a.x + w, a.y + h);
+  auto x_of = [&](std::uint64_t step) { return a.x + float(double(step) / double(total)) * w; };
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(a, b, IM_COL32(45, 48, 56, 255), 3.0f);
+  const ImU32 bands[2] = {IM_COL32(52, 62, 78, 255), IM_COL32(62, 72, 90, 255)};
+  int band = 0;
+  for (size_t i = 0; i < marks.stages.size(); ++i) {
+    const StageInfo& st = marks.stages[i];
+    if (!st.started || st.steps == 0) continue;
+    const float x0 = x_of(st.first_step), x1 = x_of(st.first_step + st.steps);
+    dl->AddRectFilled(ImVec2(x0, a.y), ImVec2(x1, b.y), bands[band++ & 1]);
+    dl->AddLine(ImVec2(x0, a.y), ImVec2(x0, b.y), IM_COL32(200, 205, 215, 255), 1.5f);
+    const std::string label = std::to_string(i + 1);
+    if (x1 - x0 > text_width(label.c_str()) + 6)
+      dl->AddText(ImVec2(x0 + 3, a.y + 0.15f * h), IM_COL32(150, 158, 172, 255), label.c_str());
+  }
+  // Ticks of the chosen events (several per pixel drawn once).
+  float last_x = -1;
+  for (std::uint64_t step : marks.steps) {
+    const float x = std::floor(x_of(step - 1) + 0.5f);  // a step's tick at its start
+    if (x == last_x) continue;
+    last_x = x;
+    dl->AddLine(ImVec2(x, a.y + 0.35f * h), ImVec2(x, b.y), IM_COL32(240, 150, 40, 255), 1.5f);
+  }
+  if (!marks.complete) dl->AddRectFilled(ImVec2(x_of(marks.scanned_to), a.y), b, IM_COL32(30, 30, 34, 200));
+  const float cx = x_of(s.step());
+  dl->AddTriangleFilled(ImVec2(cx - 5 * ui.scale, a.y), ImVec2(cx + 5 * ui.scale, a.y), ImVec2(cx, a.y + 6 * ui.scale),
+                        IM_COL32(255, 255, 255, 255));
+  dl->AddLine(ImVec2(cx, a.y), ImVec2(cx, b.y), IM_COL32(255, 255, 255, 255), 2.0f);
+  ImGui::InvisibleButton("##scrubber", ImVec2(w, h));
+  auto step_at = [&](float mx) {
+    return std::uint64_t(std::llround(double(std::clamp((mx - a.x) / w, 0.0f, 1.0f)) * double(total)));
+  };
+  if (ImGui::IsItemActive()) {
+    const std::uint64_t to = step_at(ImGui::GetIO().MousePos.x);
+    if (to != s.step()) s.seek(to);
+  }
+  if (ImGui::IsItemHovered()) {
+    std::string marked = std::to_string(marks.count) + " " + until_target_noun(target) + (marks.count == 1 ? "" : "s");
+    if (marks.count > marks.steps.size()) marked += " (the first " + std::to_string(marks.steps.size()) + " marked)";
+    if (!marks.complete) marked += ", scanned to step " + std::to_string(marks.scanned_to);
+    ImGui::SetTooltip("step %llu\n%s\nclick or drag: seek", static_cast<unsigned long long>(step_at(ImGui::GetIO().MousePos.x)),
+                      marked.c_str());
+  }
+}
+
 }  // namespace
 
 void draw_timeline_panel(ViewerApp& app) {
   Session& s = app.session();
   UiState& ui = app.ui();
   draw_stage_bar(app, s.position());
+  draw_scrubber(app);
 
   // Transport: reset, back x100/x10/x1, play, step x1/x10/x100, end of stage, run all, speed;
   // wrapped onto a second row when the window is narrow.
@@ -151,6 +256,8 @@ void draw_timeline_panel(ViewerApp& app) {
   const bool ticked = ImGui::Checkbox("max", &max_speed);
   if (slid || ticked) s.set_speed(speed, max_speed);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("as fast as possible: step for %.0f ms each frame", Session::kPlayBudgetSeconds * 1e3);
+
+  draw_until_row(app);
 
   // Seek field (the current step unless it is being typed into), then where we are.
   ImGui::AlignTextToFramePadding();

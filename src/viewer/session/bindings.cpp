@@ -28,6 +28,11 @@ const std::vector<KeyBinding>& key_bindings() {
       {"Tab", {GLFW_KEY_TAB}, false, false, KeyCommand::Presentation, "presentation mode: the panels hidden, the step's caption large"},
       {"F11", {GLFW_KEY_F11}, false, false, KeyCommand::Fullscreen, "full screen / window"},
       {"O", {GLFW_KEY_O}, false, false, KeyCommand::Follow, "follow the current operation: the view frames it at every step (on / off)"},
+      {"1", {GLFW_KEY_1}, false, false, KeyCommand::NextRejection, "run until the next rejected candidate"},
+      {"2", {GLFW_KEY_2}, false, false, KeyCommand::NextFlip, "run until the next recovery flip"},
+      {"3", {GLFW_KEY_3}, false, false, KeyCommand::NextFold, "run until the next folded ring"},
+      {"4", {GLFW_KEY_4}, false, false, KeyCommand::NextRefusal, "run until the next refused smoothing move"},
+      {"5", {GLFW_KEY_5}, false, false, KeyCommand::NextStageStep, "run until the next step of the Timeline's chosen stage"},
   };
   return table;
 }

@@ -11,8 +11,9 @@ namespace hymesh::viewer {
 
 // What a key does (ViewerApp::press_key carries it out).
 enum class KeyCommand { StepForward, StepBack, PlayPause, Reset, RunAll, NextBeatOrStageEnd, PreviousBeat, Fit, Reload,
-                        Palette, ZoomIn, ZoomOut, Dismiss, Help, Presentation, Fullscreen, Follow };
-inline constexpr KeyCommand kLastKeyCommand = KeyCommand::Follow;
+                        Palette, ZoomIn, ZoomOut, Dismiss, Help, Presentation, Fullscreen, Follow,
+                        NextRejection, NextFlip, NextFold, NextRefusal, NextStageStep };
+inline constexpr KeyCommand kLastKeyCommand = KeyCommand::NextStageStep;
 
 struct KeyBinding {
   const char* name;           // as the script writes it and the help shows it: "Right", "PageDown", "F1"

@@ -3,7 +3,11 @@
 #include "viewer/session/inspector.hpp"
 
 #include "stages/assemble.hpp"
+#include "stages/delaunay_stage.hpp"
+#include "stages/front_stage.hpp"
 #include "mesh/quality.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -169,6 +173,145 @@ std::string MeshInspector::describe(ElementRef e) const {
                   zone.c_str(), t[0], t[1], t[2], tri_min_angle_[size_t(e.index)], tri_radius_ratio_[size_t(e.index)]);
   }
   return buf;
+}
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) { return point_segment_distance(p, a, b); }
+
+}  // namespace
+
+std::vector<StepItem> step_items(const PipelineState& state) {
+  std::vector<StepItem> out;
+  if (state.events.empty() || state.last_step_stage < 0) return out;
+  const std::string& stage = state.stages[size_t(state.last_step_stage)].name;
+  // The points the stage's indices refer to: the advancing front's, the Delaunay front's, the
+  // Bowyer-Watson triangulation's (also recovery's); empty when released.
+  const std::vector<Vec2>* points = nullptr;
+  if (stage == "front") {
+    if (const FrontState* f = state.find<FrontState>(); f && f->front) points = &f->front->points();
+  } else if (stage == "delaunay" || stage == "recover") {
+    if (const TriangulationState* t = state.find<TriangulationState>()) {
+      if (t->delaunay_front) points = &t->delaunay_front->points();
+      else if (!t->triangulation.points().empty()) points = &t->triangulation.points();
+    }
+  }
+  auto point = [&](std::int64_t i, std::optional<Vec2>& at) {
+    at.reset();
+    if (points && i >= 0 && std::size_t(i) < points->size()) at = (*points)[std::size_t(i)];
+    return at.has_value();
+  };
+  auto add_point = [&](std::string label, Vec2 at) { out.push_back({StepItem::Kind::Point, std::move(label), {at}}); };
+  auto add_indexed = [&](std::string label, const std::vector<std::int64_t>& ids) {
+    StepItem item{ids.size() == 1 ? StepItem::Kind::Point : ids.size() == 2 ? StepItem::Kind::Edge : StepItem::Kind::Triangle,
+                  std::move(label), {}};
+    for (std::int64_t i : ids) {
+      std::optional<Vec2> at;
+      if (!point(i, at)) return;
+      item.at.push_back(*at);
+    }
+    out.push_back(std::move(item));
+  };
+  for (const StepEvent& e : state.events)
+    std::visit(Overloaded{
+                   [&](const event::EdgeTaken& x) {
+      add_indexed(fmt::format("front edge {} ({}-{})", x.id, x.a, x.b), {x.a, x.b});
+                   },
+                   [&](const event::CandidateTested& x) {
+      std::string label = fmt::format("candidate ({:.4g}, {:.4g})", x.at.x, x.at.y);
+      if (x.outcome == CandidateOutcome::Accepted) label += ": accepted";
+      else label += fmt::format(": rejected, {}", candidate_outcome_name(x.outcome));
+      if (x.blocker >= 0) label += fmt::format(" {}", x.blocker);
+      add_point(std::move(label), x.at);
+                   },
+                   [&](const event::PointAccepted& x) {
+      add_point(fmt::format("point {} (accepted)", x.point), x.at);
+                   },
+                   [&](const event::EdgeClosed& x) {
+      if (x.point >= 0) add_indexed(fmt::format("point {} (closes the edge)", x.point), {x.point});
+                   },
+                   [&](const event::Located& x) {
+      add_point(fmt::format("point {} ({:.6g}, {:.6g})", x.point, x.at.x, x.at.y), x.at);
+      if (x.triangle[2] >= 0)
+        add_indexed(fmt::format("triangle ({}, {}, {}), where point {} lies", x.triangle[0], x.triangle[1], x.triangle[2],
+                                x.point),
+                    {x.triangle[0], x.triangle[1], x.triangle[2]});
+      else if (x.triangle[0] >= 0 && x.triangle[1] >= 0)
+        add_indexed(fmt::format("hull edge ({}, {}), point {} outside it", x.triangle[0], x.triangle[1], x.point),
+                    {x.triangle[0], x.triangle[1]});
+                   },
+                   [&](const event::PointSkipped& x) {
+      add_point(fmt::format("point {} (skipped: coincides with point {})", x.point, x.duplicate_of), x.at);
+                   },
+                   [&](const event::PointDeferred& x) {
+      add_point(fmt::format("point {} (deferred)", x.point), x.at);
+                   },
+                   [&](const event::DelaunayCandidate& x) {
+      add_indexed(fmt::format("candidate point {}: {}", x.point, delaunay_front_outcome_name(x.outcome)), {x.point});
+                   },
+                   [&](const event::TriangleMade& x) {
+      add_indexed(fmt::format("triangle ({}, {}, {}) made", x.v[0], x.v[1], x.v[2]), {x.v[0], x.v[1], x.v[2]});
+                   },
+                   [&](const event::SegmentPresent& x) {
+      add_indexed(fmt::format("boundary segment {} ({}-{}), present", x.segment, x.a, x.b), {x.a, x.b});
+                   },
+                   [&](const event::SegmentMissing& x) {
+      add_indexed(fmt::format("boundary segment {} ({}-{}), missing", x.segment, x.a, x.b), {x.a, x.b});
+                   },
+                   [&](const event::EdgeFlipped& x) {
+      add_indexed(fmt::format("diagonal ({}, {}) added by the flip", x.added[0], x.added[1]), {x.added[0], x.added[1]});
+      add_indexed(fmt::format("diagonal ({}, {}) removed by the flip", x.removed[0], x.removed[1]),
+                  {x.removed[0], x.removed[1]});
+                   },
+                   [&](const event::NodeMoved& x) {
+      add_point(fmt::format("node {} (moved from ({:.6g}, {:.6g}))", x.node, x.from.x, x.from.y), x.to);
+                   },
+                   [&](const event::MoveRefused& x) {
+      add_point(fmt::format("node {} (move refused: {})", x.node, refusal_name(x.why)), x.from);
+                   },
+                   [&](const event::StarOptimised& x) {
+      add_point(fmt::format("node {} (star optimised)", x.node), x.to);
+                   },
+                   [&](const event::PointPlaced& x) {
+      add_point(fmt::format("point {} of loop {}", x.point, x.loop), x.at);
+                   },
+                   [&](const event::NodeMapped& x) {
+      add_point(fmt::format("node (i={}, j={}) of zone {}", x.i, x.j, x.zone), x.at);
+                   },
+                   [](const auto&) {}},
+               e);
+  return out;
+}
+
+std::optional<std::size_t> step_item_at(const std::vector<StepItem>& items, Vec2 p, double tolerance) {
+  // Points first, then edges (nearest within tolerance), then triangles (holding p, else near).
+  for (StepItem::Kind kind : {StepItem::Kind::Point, StepItem::Kind::Edge, StepItem::Kind::Triangle}) {
+    std::optional<std::size_t> best;
+    double best_d = tolerance;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const StepItem& it = items[i];
+      if (it.kind != kind || it.at.empty()) continue;
+      double d = 0;
+      if (kind == StepItem::Kind::Point) {
+        d = std::hypot(p.x - it.at[0].x, p.y - it.at[0].y);
+      } else if (kind == StepItem::Kind::Edge) {
+        d = segment_distance(p, it.at[0], it.at[1]);
+      } else if (!polygon_holds(it.at, p)) {
+        d = std::min({segment_distance(p, it.at[0], it.at[1]), segment_distance(p, it.at[1], it.at[2]),
+                      segment_distance(p, it.at[2], it.at[0])});
+      }
+      if (d <= best_d && (!best || d < best_d)) best = i, best_d = d;
+    }
+    if (best) return best;
+  }
+  return std::nullopt;
 }
 
 }  // namespace hymesh::viewer

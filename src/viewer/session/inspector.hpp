@@ -3,7 +3,11 @@
 // minimum angle; quadrilateral scaled Jacobian, the min over corners of cross(e1, e2)/(|e1||e2|)),
 // the elements of a histogram bar (to highlight them) and the element under a world point (for
 // hover and pin), found through a uniform grid of element boxes. Built once per pipeline step.
-// No paper equation of its own.
+// While a stage is at work the assembled mesh may still be empty (mid-Delaunay there is no
+// element yet): the items of the current step (step_items: the point being inserted, the
+// triangle it was located in, the front edge, the candidates, the flipped diagonals, the moved
+// node), read from the step's typed events with the indices the narration uses, are what a
+// click pins then. No paper equation of its own.
 #pragma once
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/pipeline_state.hpp"
@@ -27,6 +31,21 @@ struct QualityHistogram : Histogram {
   std::string name;   // script name: "min-angle", "jacobian"
   std::string title;  // "Triangle minimum angle (degrees)"
 };
+
+// One thing the current step works on, labelled as the narration names it: "point 2001",
+// "triangle (2044, 1902, 2079)", "front edge 17 (3-4)", "candidate (0.41, 0.2): too close to point
+// 12". at: its place (1 point), its ends (2) or its corners (3).
+struct StepItem {
+  enum class Kind { Point, Edge, Triangle };
+  Kind kind = Kind::Point;
+  std::string label;
+  std::vector<Vec2> at;
+};
+// The items of the last step of `state` (none before the first step, or with narration off).
+std::vector<StepItem> step_items(const PipelineState& state);
+// The item under p: a point or an edge within `tolerance` (world units; points first, then
+// edges), else a triangle holding p (or within tolerance of it); nullopt when none.
+std::optional<std::size_t> step_item_at(const std::vector<StepItem>& items, Vec2 p, double tolerance);
 
 class MeshInspector {
  public:

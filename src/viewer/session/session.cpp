@@ -521,8 +521,11 @@ void Session::select_histogram_bin(int which, int bin) {
   changed();
 }
 
-void Session::pin(std::optional<Vec2> world) {
+void Session::pin(std::optional<Vec2> world) { pin(world, 0); }
+
+void Session::pin(std::optional<Vec2> world, double tolerance) {
   pinned_ = world;
+  pin_tolerance_ = tolerance;
   changed();
 }
 
@@ -564,6 +567,7 @@ std::string Session::summary() const {
     out += buf;
     if (pipeline_ && inspected_serial_ == pipeline_serial_ && inspected_step_ == pipeline_->step_count())
       if (auto e = inspector_.element_at(*pinned_)) out += " in " + inspector_.describe(*e);
+    if (auto item = pinned_step_item()) out += " on " + item->label;
   }
   if (lesson_) out += "; beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size());
   if (selected_histogram_ >= 0)

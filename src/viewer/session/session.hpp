@@ -9,6 +9,7 @@
 #pragma once
 #include "io/lesson.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/run_until.hpp"
 #include "viewer/session/inspector.hpp"
 #include "viewer/session/parameters.hpp"
 
@@ -126,6 +127,27 @@ class Session {
   void advance_play();
   static constexpr double kPlayBudgetSeconds = 0.012;
 
+  // ---- run until the next event (stages/run_until.hpp; session_events.cpp)
+  // Steps to the next step that is such an event (narration is always on in the viewer) and
+  // stops playing; true when found. Not found: back where it was, and status() says so ("no
+  // recovery flip after step 12 (the pipeline ends at step 900)").
+  bool run_until(const UntilTarget& target);
+  // The steps that are events of a kind, over the whole pipeline, for the timeline's marks:
+  // found once per pipeline and kind by a copy of it run with narration, for at most
+  // kMarkScanSteps steps (scanned_to says how far, complete whether to the end) and, interactive,
+  // about kMarkScanSeconds; the first kMaxMarks steps are kept, count is all that were found.
+  struct EventMarks {
+    UntilTarget target;
+    std::vector<std::uint64_t> steps;
+    std::uint64_t count = 0, scanned_to = 0;
+    bool complete = false;
+    std::vector<StageInfo> stages;  // the copy's, after the scan: where each stage began
+  };
+  static constexpr std::uint64_t kMarkScanSteps = 2'000'000;
+  static constexpr double kMarkScanSeconds = 1.5;
+  static constexpr std::size_t kMaxMarks = 2000;
+  const EventMarks& event_marks(const UntilTarget& target);
+
   // ---- the pipeline's state
   bool loaded() const { return pipeline_ != nullptr; }
   const Pipeline* pipeline() const { return pipeline_.get(); }
@@ -175,6 +197,12 @@ class Session {
   int selected_bin() const { return selected_bin_; }
   const std::vector<ElementRef>& selected_elements() const { return selected_elements_; }
   void pin(std::optional<Vec2> world);
+  // A click's pin: an item of the current step within tolerance (world units) is pinned too.
+  void pin(std::optional<Vec2> world, double tolerance);
+  // The items of the current step (inspector.hpp step_items), and the one the pin is on: the
+  // in-progress state the assembled mesh does not hold yet (mid-Delaunay it has no element).
+  std::vector<StepItem> step_items() const;
+  std::optional<StepItem> pinned_step_item() const;
   const std::optional<Vec2>& pinned() const { return pinned_; }
   std::optional<ElementRef> pinned_element();
   // Writes the assembled mesh as .msh or .vtu (as `hymesh mesh`); false with the reason in
@@ -260,6 +288,9 @@ class Session {
   int selected_histogram_ = -1, selected_bin_ = -1;
   std::vector<ElementRef> selected_elements_;
   std::optional<Vec2> pinned_;
+  double pin_tolerance_ = 0;
+  std::optional<EventMarks> marks_;
+  std::uint64_t marks_serial_ = ~0ull;
 
   mutable std::unique_ptr<StageCount> stage_count_;  // of the pipeline of stage_count_serial_
   mutable std::uint64_t stage_count_serial_ = ~0ull;
