@@ -27,7 +27,11 @@ void draw_element_panel(ViewerApp& app) {
   if (!items.empty()) {
     ImGui::TextDisabled("current step:");
     constexpr std::size_t kShown = 12;
-    for (std::size_t i = 0; i < std::min(items.size(), kShown); ++i) ImGui::BulletText("%s", items[i].label.c_str());
+    for (std::size_t i = 0; i < std::min(items.size(), kShown); ++i) {
+      ImGui::Bullet();  // BulletText would not wrap
+      ImGui::SameLine();
+      ImGui::TextUnformatted(items[i].label.c_str());
+    }
     if (items.size() > kShown) ImGui::TextDisabled("... and %zu more", items.size() - kShown);
   }
   ImGui::PopTextWrapPos();
