@@ -96,9 +96,9 @@ frac=$($py "$out/png.py" diff "$out/view120.png" "$out/cli120.png")
 $py -c "import sys; sys.exit(0 if float('$frac') < 0.005 else 1)" \
   || fail "viewer export and hymesh render differ in a fraction $frac of the pixels"
 
-# (3) A click on the first segment of the timeline bar (bottom panel at y >= 650 in a 1400x900
+# (3) A click on the first segment of the timeline bar (bottom panel at y >= 590 in a 1400x900
 # window, left panel 330 wide) goes back to the first stage's first step.
-printf 'seek 300\nclick 420 672\n' > "$out/timeline.txt"
+printf 'seek 300\nclick 420 612\n' > "$out/timeline.txt"
 log=$(run "$src/lessons/domains/naca0012.json" --size 1400x900 --script "$out/timeline.txt"); rc=$?
 [[ $rc -eq 0 && "$log" == *"step 0, sample"* ]] || fail "timeline click: exit $rc, $log"
 

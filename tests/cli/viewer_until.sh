@@ -46,7 +46,7 @@ total=$("$hymesh" steps "$domain" | tail -n1 | awk '{print $1}')
 printf 'marks rejection\nseek %s\nframes 2\n' "$first" > "$out/bar.txt"
 log=$(run "$domain" --size 1024x768 --script "$out/bar.txt" --screenshot "$out/bar.png"); rc=$?
 [[ $rc -eq 0 && -s "$out/bar.png" ]] || fail "bar screenshot: exit $rc: $log"
-printf 'click %s %s\nreport\n' 636 499 > "$out/click.txt"
+printf 'click %s %s\nreport\n' 695 525 > "$out/click.txt"
 log=$(run "$domain" --size 1024x768 --script "$out/click.txt"); rc=$?
 step=$(grep "report:" <<<"$log" | sed 's/.*, step //')
 [[ $rc -eq 0 && -n "$step" ]] || fail "bar click: exit $rc: $log"

@@ -115,15 +115,12 @@ void draw_stage_bar(ViewerApp& app, const PipelinePosition& at) {
   if (!target.empty()) s.run_to_stage(target);  // after the loop: moving changes the stage table
 }
 
-// The buttons of "run until the next event" (keys 1-5), the stage of the last one, and the kind
-// of event the scrubber marks.
+// The buttons of "run until the next event" (keys 1-5) and the stage of the last one.
 void draw_until_row(ViewerApp& app) {
   Session& s = app.session();
   UiState& ui = app.ui();
   const std::vector<std::string>& stages = Pipeline::stage_names();
-  const std::vector<std::string>& kinds = until_target_names();
   ui.until_stage = std::clamp(ui.until_stage, 0, int(stages.size()) - 1);
-  ui.marks_kind = std::clamp(ui.marks_kind, 0, int(kinds.size()) - 1);
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("Next:");
   const struct {
@@ -150,27 +147,28 @@ void draw_until_row(ViewerApp& app) {
       if (ImGui::Selectable(stages[size_t(i)].c_str(), i == ui.until_stage)) ui.until_stage = i;
     ImGui::EndCombo();
   }
-  same_line_if_fits(text_width("Marks:") + combo_w + 2 * ImGui::GetStyle().ItemSpacing.x);
-  ImGui::TextUnformatted("Marks:");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(combo_w);
+}
+
+// The scrubber: the kind of event to mark (a combo at its left), then one bar over every step,
+// the stages as bands with their boundaries, the steps of that kind as ticks, the current step as
+// a marker; click or drag to seek.
+void draw_scrubber(ViewerApp& app) {
+  Session& s = app.session();
+  UiState& ui = app.ui();
+  const std::vector<std::string>& kinds = until_target_names();
+  ui.marks_kind = std::clamp(ui.marks_kind, 0, int(kinds.size()) - 1);
+  ImGui::SetNextItemWidth(110.0f * ui.scale);
   if (ImGui::BeginCombo("##marks_kind", kinds[size_t(ui.marks_kind)].c_str())) {
     for (int i = 0; i < int(kinds.size()); ++i)
       if (ImGui::Selectable(kinds[size_t(i)].c_str(), i == ui.marks_kind)) ui.marks_kind = i;
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the kind of event marked on the step bar below");
-}
-
-// The scrubber: one bar over every step, the stages as bands with their boundaries, the steps of
-// the chosen kind of event as ticks, the current step as a marker; click or drag to seek.
-void draw_scrubber(ViewerApp& app) {
-  Session& s = app.session();
-  UiState& ui = app.ui();
-  const UntilTarget target = *parse_until_target(until_target_names()[size_t(ui.marks_kind)]);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the kind of event marked on the step bar");
+  ImGui::SameLine();
+  const UntilTarget target = *parse_until_target(kinds[size_t(ui.marks_kind)]);
   const Session::EventMarks& marks = s.event_marks(target);
   const std::uint64_t total = std::max<std::uint64_t>({marks.scanned_to, s.step(), 1});
-  const float w = ImGui::GetContentRegionAvail().x, h = 1.3f * ImGui::GetTextLineHeight();
+  const float w = ImGui::GetContentRegionAvail().x, h = ImGui::GetFrameHeight();
   const ImVec2 a = ImGui::GetCursorScreenPos(), b(a.x + w, a.y + h);
   auto x_of = [&](std::uint64_t step) { return a.x + float(double(step) / double(total)) * w; };
   ImDrawList* dl = ImGui::GetWindowDrawList();
