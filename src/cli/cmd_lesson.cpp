@@ -57,6 +57,9 @@ const char* kIndexStyle =
     "figcaption{font-size:85%;color:#666}\n"
     "code{font-family:monospace;background:#f3f3f3;padding:0 .2em}\n"
     "sub,sup{line-height:0}\n"
+    "p.exercise{border-left:4px solid #0072b2;padding-left:.6em}\n"
+    "details.answer summary{cursor:pointer;color:#0072b2;font-weight:bold}\n"
+    "details.answer figure{margin-top:.6em}\n"
     "@media (max-width:800px){section.beat{grid-template-columns:1fr}}\n";
 
 struct LessonArgs {
@@ -95,6 +98,15 @@ int run_lesson(const LessonArgs& args) {
     steps.push_back(resolve_position(lesson.beats[k].at, p->stages(), p->step_count(), p->failed(),
                                      lesson.file + ": beats[" + std::to_string(k) + "].at"));
   }
+  // Exercise beats: the truth of the step after each one's position (an error when that step is
+  // not of the beat's kind), checked before anything is written.
+  std::map<size_t, ExerciseBeatFigures> exercises;
+  for (size_t k = 0; k < lesson.beats.size(); ++k) {
+    if (!lesson.beats[k].exercise) continue;
+    Pipeline& p = *pipelines[lesson.beats[k].domain.get()];
+    p.seek(steps[k]);
+    exercises.emplace(k, exercise_beat_figures(p, lesson, k, size.width, size.height));
+  }
   if (check_only) {
     std::printf("%s: %zu beats, %zu domain%s: ok\n", file.c_str(), lesson.beats.size(), pipelines.size(),
                 pipelines.size() == 1 ? "" : "s");
@@ -112,7 +124,8 @@ int run_lesson(const LessonArgs& args) {
       const LessonBeat& beat = lesson.beats[k];
       Pipeline& p = *pipelines[beat.domain.get()];
       p.seek(steps[k]);
-      const Scene scene = beat_scene(p, beat, size.width, size.height);
+      const auto exercise = exercises.find(k);
+      const Scene scene = exercise != exercises.end() ? exercise->second.question : beat_scene(p, beat, size.width, size.height);
       char number[24];
       std::snprintf(number, sizeof number, "%02zu", k + 1);
       const std::string stem = std::string(number) + "-" + slug(beat.title);
@@ -125,10 +138,25 @@ int run_lesson(const LessonArgs& args) {
       caption_options.stage_start = is_stage_start(beat.at);  // as beat_scene draws it
       std::string caption = p.caption(caption_options);
       for (const std::string& o : beat.overrides) caption += " · " + o;
+      // An exercise beat: the question's figure, then the revealed step behind "Show the answer"
+      // (a <details> element: static HTML, no script), framed as the question.
+      std::string answer;
+      if (exercise != exercises.end()) {
+        const ExerciseBeatFigures& f = exercise->second;
+        const std::string answer_png = stem + "-answer.png";
+        headless::render_scene_to_file(f.answer, out_dir.file(answer_png), size.width, size.height, palette, view);
+        if (args.svg)
+          headless::render_scene_to_file(f.answer, out_dir.file(stem + "-answer.svg"), size.width, size.height, palette, view);
+        answer = "<p class=\"exercise\"><strong>Exercise (" + std::string(exercise_kind_name(f.truth.kind)) + "):</strong> " +
+                 xml_escaped(exercise_prompt(f.truth.kind)) + "</p>\n<details class=\"answer\">\n<summary>Show the answer</summary>\n"
+                 "<figure><img src=\"" + answer_png + "\" alt=\"" + xml_escaped(beat.title) + ": the answer\"><figcaption>" +
+                 xml_escaped("step " + std::to_string(f.truth.question_step + 1)) + "</figcaption></figure>\n<p>" +
+                 xml_escaped(describe_truth(f.truth)) + "</p>\n</details>\n";
+      }
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +
               "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +
-              xml_escaped(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + "</div>\n</section>\n";
+              xml_escaped(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + answer + "</div>\n</section>\n";
       std::printf("%s: %s\n", (target / png).string().c_str(), caption.c_str());
     }
     html += "</body>\n</html>\n";

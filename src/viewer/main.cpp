@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -195,6 +196,20 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
     case ScriptOp::UiScale: app.ui().user_scale = app.ui().scale_field = float(c.a); return 2;
     case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
+    case ScriptOp::Exercise:
+      if (!s.start_exercise(*hymesh::exercise_kind_from_name(c.text)))
+        throw std::runtime_error("line " + std::to_string(c.line) + ": " + s.status());
+      return 1;
+    case ScriptOp::Guess:
+      if (!s.exercise_click({c.a, c.b}, std::numeric_limits<double>::infinity()))
+        throw std::runtime_error("line " + std::to_string(c.line) + ": guess: no exercise asking, or nothing there to pick");
+      return 1;
+    case ScriptOp::Reveal:
+      if (!s.reveal_exercise()) throw std::runtime_error("line " + std::to_string(c.line) + ": reveal: no exercise asking");
+      return 1;
+    case ScriptOp::ExportScores:
+      if (!s.export_scores(c.text)) throw std::runtime_error("line " + std::to_string(c.line) + ": " + s.status());
+      return 1;
   }
   return 1;
 }

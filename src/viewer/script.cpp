@@ -4,6 +4,7 @@
 #include "viewer/script.hpp"
 #include "viewer/session/inspector.hpp"
 #include "viewer/session/layers.hpp"
+#include "stages/exercise.hpp"
 #include "stages/pipeline.hpp"
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
@@ -134,6 +135,24 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     } else if (op == "next" || op == "prev") {
       want_args(0, 0, op.c_str());
       c.op = op == "next" ? ScriptOp::NextBeat : ScriptOp::PreviousBeat;
+    } else if (op == "exercise") {
+      want_args(1, 1, "exercise next-point|cavity|flip");
+      c.op = ScriptOp::Exercise;
+      c.text = w[1];
+      if (!exercise_kind_from_name(c.text))
+        throw fail("exercise: expected one of " + std::string(exercise_kind_names()) + ", got '" + c.text + "'");
+    } else if (op == "guess") {
+      want_args(2, 2, "guess X Y");
+      c.op = ScriptOp::Guess;
+      if (!parse_number(w[1], c.a) || !parse_number(w[2], c.b)) throw fail("guess: expected two numbers");
+    } else if (op == "reveal") {
+      want_args(0, 0, "reveal");
+      c.op = ScriptOp::Reveal;
+    } else if (op == "export-scores") {
+      want_args(1, 1, "export-scores OUT.csv");
+      c.op = ScriptOp::ExportScores;
+      c.text = w[1];
+      if (!c.text.ends_with(".csv")) throw fail("export-scores: the file must end in .csv, got '" + c.text + "'");
     } else if (op == "report") {
       want_args(0, 0, "report");
       c.op = ScriptOp::Report;

@@ -22,6 +22,11 @@
 //   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
 //   ui-scale F                      the UI scale, as --ui-scale and the View panel's slider
 //   report                          print one line of the window's state (ViewerApp::report)
+//   exercise next-point|cavity|flip ask the next step of that kind (predict the next step)
+//   guess X Y                       a guess at world coordinates X Y, as a click in the view makes
+//                                   (cavity: toggles the triangle there; flip: the nearest edge)
+//   reveal                          score the guess and show the step
+//   export-scores OUT.csv           the session's scores as CSV (the Exercise panel's button)
 // No paper equation.
 #pragma once
 #include "viewer/session/bindings.hpp"
@@ -37,7 +42,8 @@ struct ScriptError : std::runtime_error {
 };
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
-                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report };
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report,
+                      Exercise, Guess, Reveal, ExportScores };
 
 struct ScriptCommand {
   int line = 0;

@@ -146,9 +146,14 @@ void ViewerApp::handle_view_mouse() {
   } else if (ImGui::IsMouseClicked(0)) {
     dragging_ = true;
   }
-  // A click without a drag pins the point under the cursor (shown as a highlight).
-  if (session_.loaded() && ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9.0f)
-    session_.pin(camera.to_world(px));
+  // A click without a drag pins the point under the cursor (shown as a highlight), or, while an
+  // exercise asks, is the guess (an edge is picked within 8 pixels).
+  if (session_.loaded() && ImGui::IsMouseReleased(0) && io.MouseDragMaxDistanceSqr[0] < 9.0f) {
+    if (session_.exercise_asking())
+      session_.exercise_click(camera.to_world(px), dist(camera.to_world(px), camera.to_world(px + Vec2{8.0 * fb_sx_, 0})));
+    else
+      session_.pin(camera.to_world(px));
+  }
   ui_.hover_world = camera.to_world(px);
   if (session_.loaded()) {
     const MeshInspector& mi = session_.inspector();

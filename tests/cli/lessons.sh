@@ -15,8 +15,9 @@ if ! timeout 60 "$hymesh" lesson "$lesson" --out "$tmp/out" --svg --size 400x300
   fail "lesson render: $(cat "$tmp/log")"
 fi
 beats=$(grep -c '"at"' "$lesson")
-pngs=$(ls "$tmp/out"/[0-9][0-9]-*.png 2>/dev/null | wc -l)
-svgs=$(ls "$tmp/out"/[0-9][0-9]-*.svg 2>/dev/null | wc -l)
+# An exercise beat adds its answer's figure (NN-slug-answer.png, lesson_exercise.sh checks it).
+pngs=$(ls "$tmp/out"/[0-9][0-9]-*.png 2>/dev/null | grep -vc -- '-answer\.png$')
+svgs=$(ls "$tmp/out"/[0-9][0-9]-*.svg 2>/dev/null | grep -vc -- '-answer\.svg$')
 [[ $pngs -eq $beats && $svgs -eq $beats ]] || fail "expected $beats PNGs and SVGs, got $pngs and $svgs"
 for f in "$tmp/out"/*.png; do
   [[ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" == "89504e470d0a1a0a" ]] || fail "$f is not a PNG"

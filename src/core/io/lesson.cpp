@@ -141,7 +141,7 @@ class LessonParser {
 
   LessonBeat beat(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure"});
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure", "exercise"});
     LessonBeat b;
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
@@ -183,6 +183,13 @@ class LessonParser {
                                      quality_measure_names() + ", got '" + f + "'");
         b.labels = true;
       }
+    }
+    if (j.contains("exercise")) {
+      const std::string e = string(j["exercise"], path + ".exercise");
+      b.exercise = exercise_kind_from_name(e);
+      if (!b.exercise) fail(path + ".exercise", "expected one of " + std::string(exercise_kind_names()) + ", got '" + e + "'");
+      if (b.histogram) fail(path + ".exercise", "an exercise beat shows the mesh, not a chart (drop \"figure\")");
+      if (b.at.end) fail(path + ".exercise", "an exercise asks about the next step: give the beat a \"step\", not \"end\"");
     }
     return b;
   }
@@ -306,6 +313,32 @@ Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width, in
     return filter_scene(f.scene, beat.hidden);
   }
   return filter_scene(pipeline.draw(options), beat.hidden);
+}
+
+ExerciseBeatFigures exercise_beat_figures(Pipeline& pipeline, const Lesson& lesson, std::size_t k, int width, int height) {
+  const LessonBeat& beat = lesson.beats[k];
+  const std::string where = lesson.file + ": beats[" + std::to_string(k) + "].exercise";
+  if (!beat.exercise) throw InputError(where + ": the beat is not an exercise");
+  const ExerciseKind kind = *beat.exercise;
+  std::optional<ExerciseTruth> truth = next_step_truth(pipeline, kind);
+  if (!truth) {
+    const char* what = kind == ExerciseKind::NextPoint ? "accepts no point"
+                       : kind == ExerciseKind::Cavity  ? "inserts no point"
+                                                       : "flips no edge";
+    std::string why = where + ": the step after this position (step " + std::to_string(pipeline.step_count() + 1) + ") " + what;
+    if (std::optional<std::uint64_t> next = find_next_question(pipeline, kind))
+      why += "; the next one that does is step " + std::to_string(*next + 1) + " (the position " +
+             std::to_string(*next - pipeline.step_count()) + (*next - pipeline.step_count() == 1 ? " step" : " steps") + " later)";
+    throw InputError(why);
+  }
+  ExerciseBeatFigures f;
+  f.truth = *truth;
+  f.question = exercise_question_scene(beat_scene(pipeline, beat, width, height), f.truth, nullptr);
+  pipeline.step();
+  f.answer = exercise_answer_scene(beat_scene(pipeline, beat, width, height), f.truth, nullptr, nullptr);
+  f.answer.focus = f.question.focus;
+  pipeline.seek(f.truth.question_step);
+  return f;
 }
 
 }  // namespace hymesh

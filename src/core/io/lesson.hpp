@@ -15,6 +15,7 @@
 #include "io/stage_position.hpp"
 #include "mesh/hybrid_mesh.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/exercise.hpp"
 #include <nlohmann/json.hpp>
 #include <cstdint>
 #include <memory>
@@ -46,6 +47,9 @@ struct LessonBeat {
   // the same overrides share one Domain object, so a player can keep one Pipeline per domain.
   std::vector<std::string> overrides;
   std::shared_ptr<const Domain> domain;
+  // "exercise": "next-point" | "cavity" | "flip": the beat asks the student to predict the step
+  // after its position (stages/exercise.hpp); its figure is the question, the answer is hidden.
+  std::optional<ExerciseKind> exercise;
 };
 
 struct Lesson {
@@ -84,5 +88,16 @@ Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width = k
 // A histogram beat's view is its chart's (the width x height image it is laid out for).
 std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene, int width = kLessonFigureWidth,
                               int height = kLessonFigureHeight);
+
+// An exercise beat's question and answer. pipeline: of the beat's domain, recording events, at
+// the beat's step (it is stepped once and sought back). The truth is the next step's; throws
+// InputError naming "FILE: beats[K].exercise" when that step is not of the beat's kind (and
+// which later step would be). The answer is drawn without a guess and framed as the question.
+struct ExerciseBeatFigures {
+  ExerciseTruth truth;
+  Scene question, answer;
+};
+ExerciseBeatFigures exercise_beat_figures(Pipeline& pipeline, const Lesson& lesson, std::size_t beat,
+                                          int width = kLessonFigureWidth, int height = kLessonFigureHeight);
 
 }  // namespace hymesh

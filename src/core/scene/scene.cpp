@@ -40,6 +40,8 @@ const char* role_name(Role r) {
     case Role::Bar: return "bar";
     case Role::Knot: return "knot";
     case Role::OuterCurve: return "outer_curve";
+    case Role::Guess: return "guess";
+    case Role::Answer: return "answer";
     case Role::Count: break;
   }
   return "unknown";
@@ -314,6 +316,10 @@ const PaletteRow kPaletteTable[] = {
      {kNone, kOrange, 1.5f, 7, Marker::Ring}},
     {Role::OuterCurve, {kNone, with_alpha(kReddishPurple, 0.9f), 1.5f, 0, Marker::Disc},
      {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
+    {Role::Guess, {with_alpha(kBlue, 0.30f), kBlue, 2.5f, 14, Marker::Cross},
+     {with_alpha(kSkyBlue, 0.30f), kSkyBlue, 2.5f, 14, Marker::Cross}},
+    {Role::Answer, {kNone, kBluishGreen, 3.0f, 15, Marker::Ring},
+     {kNone, kBluishGreen, 3.0f, 15, Marker::Ring}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

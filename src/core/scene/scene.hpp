@@ -40,6 +40,8 @@ enum class Role : std::uint8_t {
   Bar,             // a histogram bar with no quality class
   Knot,            // a B-spline's knot, marked on the curve at the knot's parameter
   OuterCurve,      // the outer curve s'(u) of a structured ring (paper eqs. 6-12)
+  Guess,           // a student's guess of the next step (stages/exercise.hpp), and its score label
+  Answer,          // the truth it is scored against, drawn beside the guess at the reveal
   Count
 };
 const char* role_name(Role r);

@@ -32,6 +32,7 @@ void draw_timeline_panel(ViewerApp& app);
 void draw_narration_panel(ViewerApp& app);
 // Sections of the right window.
 void draw_lesson_panel(ViewerApp& app);  // in a lesson
+void draw_exercise_panel(ViewerApp& app);  // predict the next step
 void draw_quality_panel(ViewerApp& app);
 void draw_element_panel(ViewerApp& app);
 void draw_events_panel(ViewerApp& app);

@@ -71,6 +71,7 @@ void draw_right_window(ViewerApp& app) {
   ImGui::Begin("Inspector", nullptr, kFixed);
   if (app.session().in_lesson()) draw_lesson_panel(app);
   if (app.session().loaded()) {
+    draw_exercise_panel(app);
     draw_quality_panel(app);
     draw_element_panel(app);
     draw_events_panel(app);

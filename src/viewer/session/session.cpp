@@ -468,7 +468,7 @@ Scene Session::draw(bool labels) const {
   if (at_chart_beat()) return beat_scene();
   Pipeline::DrawOptions opt;
   opt.labels = labels;
-  return pipeline_->draw(opt);
+  return with_exercise(pipeline_->draw(opt));
 }
 
 std::string Session::stage_error() const {
@@ -566,6 +566,9 @@ std::string Session::summary() const {
       if (auto e = inspector_.element_at(*pinned_)) out += " in " + inspector_.describe(*e);
   }
   if (lesson_) out += "; beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size());
+  if (const Exercise* e = exercise())
+    out += "; exercise " + std::string(exercise_kind_name(e->truth.kind)) +
+           (e->revealed ? narrate(" revealed, score {:.3f}", e->result.score) : std::string(" asking"));
   if (selected_histogram_ >= 0)
     out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
            inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);

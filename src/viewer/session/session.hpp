@@ -9,6 +9,7 @@
 #pragma once
 #include "io/lesson.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/exercise.hpp"
 #include "viewer/session/inspector.hpp"
 #include "viewer/session/parameters.hpp"
 
@@ -181,6 +182,32 @@ class Session {
   // status().
   bool export_mesh(const std::string& path);
 
+  // ---- exercises: predict the next step (stages/exercise.hpp; session_exercise.cpp)
+  struct Exercise {
+    ExerciseTruth truth;
+    ExerciseGuess guess;
+    bool revealed = false;
+    ExerciseResult result;
+    int beat = 0;  // the lesson beat (from 1) that asks it, 0 for one started by hand
+  };
+  // Asks the next step of this kind: at the current step when its next step is one, else at the
+  // next question of the kind ahead (seeking there). False, with the reason in status(), when
+  // there is none before the kind's stage ends. A lesson's exercise beat starts its own.
+  bool start_exercise(ExerciseKind kind);
+  // A click at a world point while asking: next-point puts the guess there, cavity toggles the
+  // triangle under it, flip takes the edge nearest it within pick_distance. False: not taken.
+  bool exercise_click(Vec2 world, double pick_distance);
+  // Scores the guess, shows the step (seeks to the answer) with the guess beside the truth and
+  // adds the score to the session's list. False when there is nothing to reveal.
+  bool reveal_exercise();
+  void end_exercise();
+  // The exercise of the current pipeline (nullptr: none); asking: not revealed and at its step.
+  const Exercise* exercise() const;
+  bool exercise_asking() const;
+  const std::vector<ExerciseRecord>& exercise_scores() const { return scores_; }
+  // Writes the scores as CSV (exercise_scores_csv); false with the reason in status().
+  bool export_scores(const std::string& path);
+
   // One line for scripts and logs: "step N, STAGE" or "step N, finished", the pinned point, the
   // beat, the highlighted bar, the number of warnings and any error.
   std::string summary() const;
@@ -201,6 +228,7 @@ class Session {
   void after_move(std::uint64_t from);
   template <class Pred> void step_while(Pred keep_going);
   void changed() { ++revision_; }
+  Scene with_exercise(Scene drawn) const;  // the exercise's question or reveal, at its steps
   const std::vector<std::uint64_t>* stage_totals() const;
 
   // Counts every stage's steps by running a copy of the pipeline to its end on its own thread
@@ -260,6 +288,10 @@ class Session {
   int selected_histogram_ = -1, selected_bin_ = -1;
   std::vector<ElementRef> selected_elements_;
   std::optional<Vec2> pinned_;
+
+  std::optional<Exercise> exercise_;
+  std::uint64_t exercise_serial_ = ~0ull;  // the pipeline it was asked on
+  std::vector<ExerciseRecord> scores_;
 
   mutable std::unique_ptr<StageCount> stage_count_;  // of the pipeline of stage_count_serial_
   mutable std::uint64_t stage_count_serial_ = ~0ull;

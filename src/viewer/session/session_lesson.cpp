@@ -85,6 +85,8 @@ void Session::go_to_beat(int index) {
   }
   seek(beat_steps_[size_t(beat_)]);
   playing_ = false;
+  end_exercise();
+  if (beat.exercise) start_exercise(*beat.exercise);  // at the beat's step (the lesson was checked)
   changed();
   if (on_beat) on_beat();
 }
@@ -96,7 +98,7 @@ std::optional<BBox> Session::beat_view() const {
 
 Scene Session::beat_scene() const {
   if (!pipeline_ || !lesson_) return Scene{};
-  return hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)], figure_w_, figure_h_);
+  return with_exercise(hymesh::beat_scene(*pipeline_, lesson_->beats[size_t(beat_)], figure_w_, figure_h_));
 }
 
 bool Session::at_chart_beat() const {
