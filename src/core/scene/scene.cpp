@@ -318,8 +318,8 @@ const PaletteRow kPaletteTable[] = {
      {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
     {Role::Guess, {with_alpha(kBlue, 0.30f), kBlue, 2.5f, 14, Marker::Cross},
      {with_alpha(kSkyBlue, 0.30f), kSkyBlue, 2.5f, 14, Marker::Cross}},
-    {Role::Answer, {kNone, kBluishGreen, 3.0f, 15, Marker::Ring},
-     {kNone, kBluishGreen, 3.0f, 15, Marker::Ring}},
+    {Role::Answer, {kNone, kInkLight, 3.0f, 15, Marker::Ring},
+     {kNone, kYellow, 3.0f, 15, Marker::Ring}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

@@ -53,7 +53,10 @@ const char* stage_of(ExerciseKind k) {
 bool has_answer_event(const std::vector<StepEvent>& events, ExerciseKind k) {
   switch (k) {
     case ExerciseKind::NextPoint: return find_event<event::PointAccepted>(events) != nullptr;
-    case ExerciseKind::Cavity: return find_event<event::CavityFound>(events) != nullptr;
+    case ExerciseKind::Cavity: {  // the first insertions (into nothing yet) destroy no triangle: no question
+      const auto* c = find_event<event::CavityFound>(events);
+      return c && c->triangles > 0;
+    }
     case ExerciseKind::Flip: return find_event<event::EdgeFlipped>(events) != nullptr;
   }
   return false;

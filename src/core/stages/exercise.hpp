@@ -71,7 +71,7 @@ struct ExerciseResult {
 };
 
 // The truth of the step after the pipeline's current position, or nullopt when that step does
-// not accept a point (insert a point, flip an edge). The pipeline must record events (narrate);
+// not accept a point (insert a point destroying at least one triangle, flip an edge). The pipeline must record events (narrate);
 // it is stepped once and sought back, so it is where it was on return.
 std::optional<ExerciseTruth> next_step_truth(Pipeline& pipeline, ExerciseKind kind);
 // The next question of this kind from the current position on: the step before the first step

@@ -27,6 +27,15 @@ void draw_lesson_panel(ViewerApp& app) {
       if (c != '*') plain += c;
     math_text(plain, true);
   }
+  // An exercise beat: its question and Reveal here, beside the text (the Exercise panel below
+  // has the rest).
+  if (const Session::Exercise* e = s.exercise(); e && e->beat == beat + 1) {
+    ImGui::PushStyleColor(ImGuiCol_Text, accent);
+    if (s.exercise_asking()) ImGui::TextWrapped("%s", exercise_prompt(e->truth.kind));
+    else if (e->revealed) ImGui::TextWrapped("score %.2f: %s", e->result.score, e->result.details.c_str());
+    ImGui::PopStyleColor();
+    if (s.exercise_asking() && ImGui::Button("Reveal the answer")) s.reveal_exercise();
+  }
   ImGui::BeginDisabled(beat == 0);
   if (ImGui::Button("< Previous (PgUp)")) s.previous_beat();
   ImGui::EndDisabled();
