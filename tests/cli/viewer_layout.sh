@@ -2,7 +2,7 @@
 # hymesh-view's layout at the window sizes of a lecture hall, under Xvfb with --check-layout
 # (ImGui's own record of each window's content extent, and the text the stage bar had to cut):
 # at 1024x768 (a common projector), 1280x720, 1920x1080 and 3840x2160, stepping through every
-# stage of NACA0012 with 8 layers, a parameter change, a bad value, and a lesson's beats, nothing
+# stage of NACA0012 with 8 layers, a parameter change, a bad value, and a lesson's beats (the last an exercise), nothing
 # is clipped (exit 0, no "clipped:" line) and the screenshot has the window's size; a window too
 # small for the panels (640x480) is reported, one line per clipped panel, with exit 3. The help
 # overlay (F1) fits too, and presentation mode (Tab) gives the view the whole window (its PNG
@@ -42,6 +42,7 @@ export viewer_layout.out/presentation.png
 key Tab
 next
 next
+next
 S
 for size in 1024x768 1280x720 1920x1080 3840x2160; do
   log=$(run "$src/lessons/domains/naca0012-8-layers.json" --size "$size" --script "$out/domain.txt" --check-layout \
@@ -50,7 +51,7 @@ for size in 1024x768 1280x720 1920x1080 3840x2160; do
   [[ "$(size_of "$out/domain-$size.png")" == "$size" ]] || fail "$size: the screenshot is $(size_of "$out/domain-$size.png")"
   log=$(run --lesson "$src/lessons/06-advancing-front.json" --size "$size" --script "$out/lesson.txt" --check-layout \
         --screenshot "$out/lesson-$size.png" 2>&1); rc=$?
-  [[ $rc -eq 0 && "$log" != *"clipped:"* && "$log" == *"beat 5/5"* ]] || fail "$size, lesson: exit $rc: $log"
+  [[ $rc -eq 0 && "$log" != *"clipped:"* && "$log" == *"beat 6/6; exercise next-point asking"* ]] || fail "$size, lesson: exit $rc: $log"
   [[ "$(size_of "$out/presentation.png")" == "$size" ]] || fail "$size: presentation mode's view is $(size_of "$out/presentation.png")"
   [[ "$(size_of "$out/lesson-$size.png")" == "$size" ]] || fail "$size: the lesson screenshot is $(size_of "$out/lesson-$size.png")"
   rm -f "$out/presentation.png"
