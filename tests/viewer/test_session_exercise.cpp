@@ -81,7 +81,7 @@ TEST_CASE("session: a lesson's exercise beat, guessed, revealed, scored and expo
   CHECK(header == "lesson,beat,kind,step,score,details");
   CHECK(row1.rfind(lesson + "," + std::to_string(last + 1) + ",next-point," + std::to_string(q + 1) + ",1.000,", 0) == 0);
   CHECK(row2.rfind(",,cavity,", 0) == 0);
-  CHECK(row2.find(",0.000,0 of the ") != std::string::npos);
+  CHECK(row2.find(",0.000,\"0 of the ") != std::string::npos);  // quoted: the details hold commas
   CHECK_FALSE(std::getline(lines, extra));
 
   // A parameter change makes a new pipeline: the exercise is gone, the scores stay.

@@ -336,6 +336,18 @@ Scene exercise_answer_scene(Scene drawn, const ExerciseTruth& truth, const Exerc
       if (guess && guess->edge) label_at = 0.5 * (guess->edge->at[0] + guess->edge->at[1]);
       break;
   }
+  // The score below what it speaks of, not over the guess and the truth.
+  if (truth.kind == ExerciseKind::NextPoint) {
+    label_at = truth.point - Vec2{0, 1.25 * truth.h};
+  } else if (truth.kind == ExerciseKind::Cavity) {
+    BBox b;
+    for (const PickedTriangle& t : truth.cavity)
+      for (Vec2 v : t.at) b.add(v);
+    if (guess)
+      for (const PickedTriangle& t : guess->triangles)
+        for (Vec2 v : t.at) b.add(v);
+    if (!b.empty()) label_at = Vec2{0.5 * (b.lo.x + b.hi.x), b.lo.y - 0.25 * std::max(b.size().x, b.size().y)};
+  }
   if (result) s.labels.push_back({label_at, narrate("score {:.2f}", result->score), Role::Guess});
   s.focus = truth.focus;
   if (truth.kind == ExerciseKind::NextPoint) s.focus.add(truth.point);
