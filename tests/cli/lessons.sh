@@ -52,7 +52,7 @@ for l in "$src"/lessons/[0-9][0-9]-*.json; do
   timeout 60 "$hymesh" lesson "$l" --check >"$tmp/log" 2>&1 || fail "check $(basename "$l"): $(cat "$tmp/log")"
   out="$tmp/all/$(basename "$l" .json)"
   timeout 120 "$hymesh" lesson "$l" --out "$out" --size 160x120 >"$tmp/log" 2>&1 || fail "render $(basename "$l"): $(cat "$tmp/log")"
-  want=$(grep -c '"at"' "$l"); got=$(ls "$out"/[0-9][0-9]-*.png 2>/dev/null | wc -l)
+  want=$(grep -c '"at"' "$l"); got=$(ls "$out"/[0-9][0-9]-*.png 2>/dev/null | grep -vc -- '-answer\.png$')
   [[ $want -eq $got ]] || fail "$(basename "$l"): $got figures for $want beats"
 done
 [[ $n -eq 10 ]] || fail "expected 10 lessons, found $n"

@@ -473,7 +473,10 @@ TEST_CASE("every beat of every shipped lesson shows in the session the Scene its
       CHECK(s.error().empty());
       CHECK(s.step() == steps[k]);
       CHECK(s.beat_overrides() == lesson.beats[k].overrides);
-      CHECK(to_text(s.beat_scene()) == to_text(beat_scene(page, lesson.beats[k])));
+      // An exercise beat's page shows its question (the answer hidden): so does the viewer.
+      const Scene shown = lesson.beats[k].exercise ? exercise_beat_figures(page, lesson, k).question
+                                                   : beat_scene(page, lesson.beats[k]);
+      CHECK(to_text(s.beat_scene()) == to_text(shown));
       beats_with_overrides += !lesson.beats[k].overrides.empty();
     }
     // And back again: leaving a beat with overrides restores the lesson's own domain.
