@@ -15,8 +15,9 @@ if ! timeout 60 "$hymesh" lesson "$lesson" --out "$tmp/out" --svg --size 400x300
   fail "lesson render: $(cat "$tmp/log")"
 fi
 beats=$(grep -c '"at"' "$lesson")
-pngs=$(ls "$tmp/out"/[0-9][0-9]-*.png 2>/dev/null | wc -l)
-svgs=$(ls "$tmp/out"/[0-9][0-9]-*.svg 2>/dev/null | wc -l)
+# An exercise beat adds its answer's figure (NN-slug-answer.png, lesson_exercise.sh checks it).
+pngs=$(ls "$tmp/out"/[0-9][0-9]-*.png 2>/dev/null | grep -vc -- '-answer\.png$')
+svgs=$(ls "$tmp/out"/[0-9][0-9]-*.svg 2>/dev/null | grep -vc -- '-answer\.svg$')
 [[ $pngs -eq $beats && $svgs -eq $beats ]] || fail "expected $beats PNGs and SVGs, got $pngs and $svgs"
 for f in "$tmp/out"/*.png; do
   [[ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" == "89504e470d0a1a0a" ]] || fail "$f is not a PNG"
@@ -51,7 +52,7 @@ for l in "$src"/lessons/[0-9][0-9]-*.json; do
   timeout 60 "$hymesh" lesson "$l" --check >"$tmp/log" 2>&1 || fail "check $(basename "$l"): $(cat "$tmp/log")"
   out="$tmp/all/$(basename "$l" .json)"
   timeout 120 "$hymesh" lesson "$l" --out "$out" --size 160x120 >"$tmp/log" 2>&1 || fail "render $(basename "$l"): $(cat "$tmp/log")"
-  want=$(grep -c '"at"' "$l"); got=$(ls "$out"/[0-9][0-9]-*.png 2>/dev/null | wc -l)
+  want=$(grep -c '"at"' "$l"); got=$(ls "$out"/[0-9][0-9]-*.png 2>/dev/null | grep -vc -- '-answer\.png$')
   [[ $want -eq $got ]] || fail "$(basename "$l"): $got figures for $want beats"
 done
 [[ $n -eq 10 ]] || fail "expected 10 lessons, found $n"

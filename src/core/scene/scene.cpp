@@ -42,6 +42,8 @@ const char* role_name(Role r) {
     case Role::Knot: return "knot";
     case Role::OuterCurve: return "outer_curve";
     case Role::Density: return "density";
+    case Role::Guess: return "guess";
+    case Role::Answer: return "answer";
     case Role::Count: break;
   }
   return "unknown";
@@ -377,6 +379,10 @@ const PaletteRow kPaletteTable[] = {
     // The field's colours come from its colour map; this is its legend's frame and ticks.
     {Role::Density, {kNone, kInkLight, 1.0f, 0, Marker::Disc},
      {kNone, kInkDark, 1.0f, 0, Marker::Disc}},
+    {Role::Guess, {with_alpha(kBlue, 0.30f), kBlue, 2.5f, 14, Marker::Cross},
+     {with_alpha(kSkyBlue, 0.30f), kSkyBlue, 2.5f, 14, Marker::Cross}},
+    {Role::Answer, {kNone, kInkLight, 3.0f, 15, Marker::Ring},
+     {kNone, kYellow, 3.0f, 15, Marker::Ring}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

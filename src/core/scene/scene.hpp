@@ -41,6 +41,8 @@ enum class Role : std::uint8_t {
   Knot,            // a B-spline's knot, marked on the curve at the knot's parameter
   OuterCurve,      // the outer curve s'(u) of a structured ring (paper eqs. 6-12)
   Density,         // a colour-mapped field (SceneField: the density h(x, y)) and its legend
+  Guess,           // a student's guess of the next step (stages/exercise.hpp), and its score label
+  Answer,          // the truth it is scored against, drawn beside the guess at the reveal
   Count
 };
 const char* role_name(Role r);
