@@ -287,7 +287,7 @@ Renderer::Renderer() {
     throw;
   }
   for (FillLayer* l : {&triangles_, &quads_}) setup_fill_vao(l->vao, l->vbo);
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) setup_shape_vao(l->vao, l->vbo);
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) setup_shape_vao(l->vao, l->vbo);
   setup_text_vao(text_.vao, text_.vbo);
   glGenTextures(1, &atlas_texture_);
   glBindTexture(GL_TEXTURE_2D, atlas_texture_);
@@ -307,7 +307,7 @@ Renderer::~Renderer() {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
   }
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) {
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
   }
@@ -392,7 +392,7 @@ void Renderer::draw_text() {
 
 void Renderer::clear_layers() {
   for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) l->data.clear();
   text_.data.clear();
   text_fits_ = true;
 }
@@ -452,7 +452,7 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
   for (const SceneSegment& s : scene.segments) {
     Vec2 a = map(s.a), b = map(s.b);
     if (!clip_segment(a, b, map, kCullPadPx)) continue;
-    push_shape(segments_.data, a, b, 0, pack(s.role, kCapsule));
+    push_shape((figure::drawn_over_points(s.role) ? top_segments_ : segments_).data, a, b, 0, pack(s.role, kCapsule));
   }
   for (const SceneArrow& ar : scene.arrows) {
     const Vec2 px[2] = {map(ar.from), map(ar.to)};
@@ -487,6 +487,7 @@ void Renderer::submit() {
   draw_shapes(segments_);
   draw_shapes(arrows_);
   draw_shapes(points_);
+  draw_shapes(top_segments_);
   draw_text();
 }
 
@@ -534,8 +535,9 @@ void Renderer::draw_inset(const SceneInset& inset, const figure::InsetFrame& fra
   glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& palette) {
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& base_palette) {
   stats_ = {};
+  const Palette palette = figure::spaced_markers(base_palette, scene.point_spacing, camera.pixels_per_unit);
   const float text_px = figure::text_height(palette.style(Role::Label), figure::image_scale(camera.width, camera.height));
   const figure::FigureFrame frame =
       figure::figure_frame(scene, camera.width, camera.height, text_px, options_.draw_title);

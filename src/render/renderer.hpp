@@ -107,6 +107,7 @@ class Renderer {
   unsigned atlas_texture_ = 0;
   int atlas_texture_height_ = 0;
   ShapeLayer circles_, segments_, arrows_, points_;
+  ShapeLayer top_segments_;  // segments drawn over the points (figure::drawn_over_points)
   RenderOptions options_;
   DrawStats stats_;
 };

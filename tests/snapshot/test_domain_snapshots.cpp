@@ -7,6 +7,9 @@
 #include "scene/label_layout.hpp"
 #include "snapshot_check.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/step_events.hpp"
+#include "scene/camera.hpp"
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 using namespace hymesh;
@@ -112,4 +115,75 @@ TEST_CASE("Delaunay stage with every boundary point numbered: labels apart, move
     CHECK(stats.labels_dropped > 0);
     CHECK(stats.labels_moved > 0);
   }
+}
+
+// The operations a student must see (issue 15): on slot-plate (lesson 8) a missing segment with
+// the edges crossing it, a flip with its old diagonal (dashed) and its new one, the triangles
+// about to be removed; a smoothing sweep's displacements, refusals and optimised stars; the front
+// with a rejected candidate, its proximity circle and the reason, its edges over its points.
+static std::size_t count_role(const Scene& s, Role r) {
+  std::size_t n = 0;
+  for (const auto& t : s.triangles) n += t.role == r;
+  for (const auto& g : s.segments) n += g.role == r;
+  for (const auto& a : s.arrows) n += a.role == r;
+  for (const auto& p : s.points) n += p.role == r;
+  for (const auto& l : s.labels) n += l.role == r;
+  return n;
+}
+
+TEST_CASE("recovery on slot-plate: the missing segment, the crossing edges, each flip, the removal marks",
+          "[snapshot][recover]") {
+  Pipeline p(shipped("slot-plate"));
+  p.run_to_stage("recover");
+  const std::uint64_t start = p.step_count();
+  p.seek(start + 76);  // segment 65 missing, two edges cross it (lesson 8 beat 2)
+  Scene missing = p.draw();
+  CHECK(count_role(missing, Role::Highlight) == 2);
+  CHECK(count_role(missing, Role::Annotation) == 1);
+  snapshot::check_snapshot("recover-slot-missing", missing, 640, 480, light_palette(), follow_view(missing.focus, missing.bounds()));
+  p.seek(start + 77);  // the first flip: the segment still crossed once
+  Scene flip = p.draw();
+  CHECK(count_role(flip, Role::FlipRemoved) == 5);  // the old diagonal's dashes
+  CHECK(count_role(flip, Role::FlipAdded) == 1);
+  snapshot::check_snapshot("recover-slot-flip", flip, 640, 480, light_palette(), follow_view(flip.focus, flip.bounds()));
+  // The segment is drawn over the boundary's line: segments come after the curves in every
+  // consumer, and this stage draws the boundary before its operation.
+  p.seek(start + 93);  // Lawson done: the next step removes the outside
+  Scene marks = p.draw();
+  CHECK(count_role(marks, Role::Removed) > 0);
+  snapshot::check_snapshot("recover-slot-removal-marks", marks, 640, 480, light_palette(), box(0.5, 0.6, 4.7, 2.4));
+  p.run_to_stage_end("recover");
+  CHECK(count_role(p.draw(), Role::Removed) == 0);  // removed now: beats 5 and 6 differ
+}
+
+TEST_CASE("smoothing sweep: displacement arrows, refused moves with their reason, optimised stars", "[snapshot][smooth]") {
+  Pipeline p(shipped("slot-plate"));
+  p.run_to_stage("smooth");
+  p.seek(p.step_count() + 2);  // the set-up, then the first sweep
+  const Scene sweep = p.draw();
+  CHECK(count_role(sweep, Role::Displacement) > 0);
+  snapshot::check_snapshot("smooth-slot-sweep", sweep, 640, 480, light_palette(), box(2.4, 0.7, 3.4, 1.3));
+}
+
+TEST_CASE("front: a rejected candidate with its proximity circle and reason; markers follow the zoom",
+          "[snapshot][front]") {
+  Pipeline p(shipped("square-hole"));
+  p.run_to_stage("front");
+  const std::uint64_t start = p.step_count();
+  // The first step from the start of the front whose candidates include a rejection.
+  std::uint64_t n = 1;
+  for (;; ++n) {
+    p.seek(start + n);
+    const auto& ev = p.events();
+    if (std::any_of(ev.begin(), ev.end(), [](const StepEvent& e) {
+          const auto* c = std::get_if<event::CandidateTested>(&e);
+          return c && c->outcome != CandidateOutcome::Accepted;
+        }))
+      break;
+  }
+  const Scene s = p.draw();
+  CHECK(s.point_spacing > 0);
+  CHECK(count_role(s, Role::Annotation) >= 1);
+  snapshot::check_snapshot("front-rejection", s, 640, 480, light_palette(), follow_view(s.focus, s.bounds()));
+  snapshot::check_snapshot("front-fit-view-markers", s, 640, 480, light_palette());
 }

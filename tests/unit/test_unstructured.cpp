@@ -9,6 +9,7 @@
 #include "stages/pipeline.hpp"
 #include "stages/sample_boundary.hpp"
 #include "stages/structured_zones.hpp"
+#include "stages/step_events.hpp"
 #include "stages/unstructured.hpp"
 #include <catch2/catch.hpp>
 
@@ -16,7 +17,8 @@ using namespace hymesh;
 
 static const std::string kSrc = HYMESH_SOURCE_DIR;
 static const char* kDomains[] = {"square-hole", "annulus", "naca0012", "naca0012-8-layers", "binaca0012",
-                                 "binaca0012-2-2", "binaca0012-5-2", "e211", "naca0012-zone-loop", "naca0012-density"};
+                                 "binaca0012-2-2", "binaca0012-5-2", "e211", "naca0012-zone-loop", "naca0012-density",
+                                 "slot-plate"};
 
 // Area enclosed by the sampled loops that bound the mesh: the outer loop's polygon minus every
 // hole's (a ring's inner row is its hole's sampled polygon).
@@ -103,6 +105,27 @@ TEST_CASE("smoothing moves only interior nodes and keeps every triangle positive
   CHECK(s.conforming);
   CHECK(s.min_angle_deg >= 30);
   CHECK(s.mean_radius_ratio > 0.97);
+}
+
+TEST_CASE("slot-plate: Bowyer-Watson misses boundary segments of the slot and Sloan's flips recover them", "[unstructured][recover]") {
+  // Lesson 8's domain: the only shipped one where recovery flips at all.
+  auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/lessons/domains/slot-plate.json"));
+  Pipeline p(d);
+  p.run_to_stage("recover");
+  std::size_t missing = 0, flips = 0, two_flip_segments = 0;
+  while (!p.finished() && p.current_stage() && p.current_stage()->name() == "recover") {
+    p.step();
+    if (const auto* m = find_event<event::SegmentMissing>(p.events())) {
+      ++missing;
+      two_flip_segments += m->crossing >= 2;
+    }
+    flips += count_events<event::EdgeFlipped>(p.events());
+  }
+  REQUIRE_FALSE(p.failed());
+  CHECK(missing > 5);
+  CHECK(flips >= missing);
+  CHECK(two_flip_segments >= 1);  // lesson 8 beat 3 flips twice for one segment
+  CHECK(p.state().get<RecoveryState>().flips == int(flips));
 }
 
 TEST_CASE("the unstructured stages step, seek and batch to identical states", "[unstructured][pipeline]") {

@@ -7,7 +7,8 @@ Scene filter_scene(const Scene& scene, const std::set<Role>& hidden) {
   Scene out;
   out.title = scene.title;
   out.caption = scene.caption;
-  out.focus = scene.focus;  // hiding a highlight does not move the operation
+  out.focus = scene.focus;
+  out.point_spacing = scene.point_spacing;  // hiding a highlight does not move the operation
   out.insets = scene.insets;  // a panel of its own, its caption always shown (scene.hpp)
   auto keep = [&](const auto& from, auto& to) {
     for (const auto& item : from)

@@ -246,7 +246,11 @@ void emit_items(std::string& out, std::set<GlyphKey>& glyphs, const Scene& scene
     out += d;
     out += "\"/>\n";
   }, "</g>\n");
-  runs(out, scene.segments, open_line_group, [&](const SceneSegment& s) {
+  // Segments in two passes, as the GL renderer draws them: those of figure::drawn_over_points
+  // roles after the points.
+  std::vector<SceneSegment> under_points, over_points;
+  for (const SceneSegment& g : scene.segments) (figure::drawn_over_points(g.role) ? over_points : under_points).push_back(g);
+  auto emit_segment = [&](const SceneSegment& s) {
     const Vec2 px[2] = {cam.to_pixel(s.a), cam.to_pixel(s.b)};
     if (view.outside(px, 2)) return;
     out += "<path d=\"M";
@@ -254,7 +258,8 @@ void emit_items(std::string& out, std::set<GlyphKey>& glyphs, const Scene& scene
     out += 'L';
     xy(out, px[1]);
     out += "\"/>\n";
-  }, "</g>\n");
+  };
+  runs(out, under_points, open_line_group, emit_segment, "</g>\n");
 
   runs(out, scene.arrows, open_line_group, [&](const SceneArrow& a) {
     const Vec2 p0 = cam.to_pixel(a.from), p1 = cam.to_pixel(a.to);
@@ -337,6 +342,8 @@ void emit_items(std::string& out, std::set<GlyphKey>& glyphs, const Scene& scene
     out += "/>\n";
   }, "</g>\n");
 
+  runs(out, over_points, open_line_group, emit_segment, "</g>\n");
+
   // Labels where the placement pass puts them (scene/label_layout.hpp), as the GL renderer does;
   // a moved label's leader first, under its text.
   const figure::LabelLayout placed = figure::layout_labels(scene.labels, cam, palette, obstacles);
@@ -396,7 +403,8 @@ void emit_inset(std::string& out, std::set<GlyphKey>& glyphs, const SceneInset& 
 }
 
 }  // namespace
-std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& palette) {
+std::string scene_to_svg(const Scene& scene, const Camera& cam, const Palette& base_palette) {
+  const Palette palette = figure::spaced_markers(base_palette, scene.point_spacing, cam.pixels_per_unit);
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" + std::to_string(cam.width) +

@@ -144,6 +144,9 @@ class Triangulation {
   // containing any of `hole_seeds`, and everything connected to those without crossing a
   // constrained edge; compacts the storage. Returns the number of finite triangles removed.
   int remove_outside(const std::vector<Vec2>& hole_seeds = {});
+  // What remove_outside(hole_seeds) would delete, without deleting it: 1 per raw_triangles()
+  // entry that is outside (ghosts included), so a figure can mark them before they vanish.
+  std::vector<uint8_t> outside_marks(const std::vector<Vec2>& hole_seeds = {}) const;
 
   // "" when the structure is valid, otherwise the first problem found.
   std::string check_topology() const;

@@ -281,7 +281,7 @@ int Triangulation::restore_delaunay_except_constraints(const std::function<void(
   return flips;
 }
 
-int Triangulation::remove_outside(const std::vector<Vec2>& hole_seeds) {
+std::vector<uint8_t> Triangulation::outside_marks(const std::vector<Vec2>& hole_seeds) const {
   std::vector<uint8_t> dead(tris_.size(), 0);
   std::vector<int> queue;
   for (int t = 0; t < static_cast<int>(tris_.size()); ++t) {
@@ -311,6 +311,11 @@ int Triangulation::remove_outside(const std::vector<Vec2>& hole_seeds) {
       queue.push_back(n);
     }
   }
+  return dead;
+}
+
+int Triangulation::remove_outside(const std::vector<Vec2>& hole_seeds) {
+  const std::vector<uint8_t> dead = outside_marks(hole_seeds);
   std::vector<int> new_id(tris_.size(), -1);
   int alive = 0, removed_finite = 0;
   for (size_t t = 0; t < tris_.size(); ++t) {

@@ -54,4 +54,32 @@ inline double arrow_head_length(double line_px) { return kArrowHeadPerLine * lin
 constexpr double kSquareHalfSide = 0.8862;
 constexpr double kCrossArm = 0.7071;
 
+// The crowd's markers (boundary samples, curve ends, accepted front points) shrink when the
+// points are close on screen, so that at a fit view they do not bury the lines between them: in
+// a Scene with point_spacing > 0 they are at most kCrowdMarkerFraction of that spacing in pixels,
+// and never below kMinCrowdMarkerPx. The other markers (the candidate, the new point) keep their
+// size: they are what the figure is about.
+constexpr double kCrowdMarkerFraction = 0.4;
+constexpr float kMinCrowdMarkerPx = 2.5f;
+inline bool crowd_marker(Role r) { return r == Role::Sample || r == Role::Corner || r == Role::Accepted; }
+inline Palette spaced_markers(const Palette& palette, double point_spacing, double pixels_per_unit) {
+  Palette p = palette;
+  if (point_spacing <= 0) return p;
+  const double cap = std::max(double(kMinCrowdMarkerPx), kCrowdMarkerFraction * point_spacing * pixels_per_unit);
+  for (int r = 0; r < static_cast<int>(Role::Count); ++r)
+    if (crowd_marker(Role(r))) {
+      RoleStyle& s = p.styles[static_cast<std::size_t>(r)];
+      s.point_px = std::min(s.point_px, static_cast<float>(cap));
+      s.line_px = std::min(s.line_px, 0.25f * s.point_px);  // the outline of a small disc stays thin
+    }
+  return p;
+}
+
+// Segments of these roles are drawn after the points, not before them: the advancing front's
+// edges over the accepted points on them, so the front stays readable among its points; a
+// flip's diagonals over the segment at work (in this order within the roles' segments).
+inline bool drawn_over_points(Role r) {
+  return r == Role::FrontEdge || r == Role::ActiveEdge || r == Role::FlipRemoved || r == Role::FlipAdded;
+}
+
 }  // namespace hymesh::figure

@@ -40,6 +40,13 @@ const char* role_name(Role r) {
     case Role::Bar: return "bar";
     case Role::Knot: return "knot";
     case Role::OuterCurve: return "outer_curve";
+    case Role::FlipRemoved: return "flip_removed";
+    case Role::FlipAdded: return "flip_added";
+    case Role::Removed: return "removed";
+    case Role::Displacement: return "displacement";
+    case Role::Refused: return "refused";
+    case Role::Star: return "star";
+    case Role::Annotation: return "annotation";
     case Role::Count: break;
   }
   return "unknown";
@@ -219,6 +226,11 @@ std::string to_text(const Scene& s) {
     append_quoted(out, s.caption);
     out += '\n';
   }
+  if (s.point_spacing > 0) {
+    out += "point_spacing ";
+    append_number(out, s.point_spacing);
+    out += '\n';
+  }
   append_items(out, s, "");
   for (const SceneInset& inset : s.insets) {
     out += "inset ";
@@ -314,6 +326,20 @@ const PaletteRow kPaletteTable[] = {
      {kNone, kOrange, 1.5f, 7, Marker::Ring}},
     {Role::OuterCurve, {kNone, with_alpha(kReddishPurple, 0.9f), 1.5f, 0, Marker::Disc},
      {kNone, kReddishPurple, 1.5f, 0, Marker::Disc}},
+    {Role::FlipRemoved, {kNone, kVermillion, 3.0f, 0, Marker::Disc},
+     {kNone, kVermillion, 3.0f, 0, Marker::Disc}},
+    {Role::FlipAdded, {kNone, kBluishGreen, 4.0f, 0, Marker::Disc},
+     {kNone, kBluishGreen, 4.0f, 0, Marker::Disc}},
+    {Role::Removed, {rgb(110, 110, 110, 0.55f), rgb(60, 60, 60), 1.0f, 0, Marker::Disc},
+     {rgb(150, 150, 150, 0.45f), rgb(200, 200, 200), 1.0f, 0, Marker::Disc}},
+    {Role::Displacement, {kNone, kBlue, 1.5f, 0, Marker::Disc},
+     {kNone, kSkyBlue, 1.5f, 0, Marker::Disc}},
+    {Role::Refused, {kNone, kVermillion, 2.0f, 9, Marker::Cross},
+     {kNone, kVermillion, 2.0f, 9, Marker::Cross}},
+    {Role::Star, {with_alpha(kSkyBlue, 0.40f), kBlue, 1.5f, 0, Marker::Disc},
+     {with_alpha(kSkyBlue, 0.35f), kSkyBlue, 1.5f, 0, Marker::Disc}},
+    {Role::Annotation, {kNone, kVermillion, 1.0f, 14, Marker::Disc},
+     {kNone, kVermillion, 1.0f, 14, Marker::Disc}},
 };
 
 Palette palette_from_table(const char* name, Rgba background, RoleStyle PaletteRow::*column) {

@@ -40,6 +40,13 @@ enum class Role : std::uint8_t {
   Bar,             // a histogram bar with no quality class
   Knot,            // a B-spline's knot, marked on the curve at the knot's parameter
   OuterCurve,      // the outer curve s'(u) of a structured ring (paper eqs. 6-12)
+  FlipRemoved,     // the diagonal a flip takes out (recovery; drawn dashed, as world-space dashes)
+  FlipAdded,       // the diagonal the flip puts in
+  Removed,         // triangles outside the zone, marked before hole and ring removal deletes them
+  Displacement,    // a smoothing move, an arrow from the node's old to its new position
+  Refused,         // a refused smoothing move: arrow to where the mean was, and a cross there
+  Star,            // the triangles round a node (its star) in the max-min angle search
+  Annotation,      // the reason for an operation's outcome ("too close to point 12"), shown with it
   Count
 };
 const char* role_name(Role r);
@@ -74,6 +81,9 @@ struct Scene {
   // candidates, the cavity, the segment recovered): what a "follow" camera frames (camera.hpp
   // follow_view). Empty when the step has none. Not part of to_text: it is framing, not drawing.
   BBox focus;
+  // The typical distance between neighbouring points (world units), for the crowd's markers
+  // (figure_geometry.hpp spaced_markers): 0 draws every marker at its palette size. In to_text.
+  double point_spacing = 0;
   // Small figures drawn in a corner panel of their own over the picture (the (u, v) unit square of
   // the H mapping), each with its own fit camera: not in bounds() or focus, not moved by the main
   // camera's zoom, and not filtered by the layer toggles (io/scene_filter.hpp keeps them whole).
@@ -124,6 +134,7 @@ class SceneBuilder {
   void focus(Vec2 p) { scene_.focus.add(p); }
   void focus(Vec2 a, Vec2 b) { scene_.focus.add(a), scene_.focus.add(b); }
   void inset(SceneInset i) { scene_.insets.push_back(std::move(i)); }
+  void point_spacing(double d) { scene_.point_spacing = d; }
   const Scene& peek() const { return scene_; }
   Scene build() && { return std::move(scene_); }
 

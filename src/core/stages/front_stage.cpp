@@ -3,6 +3,7 @@
 #include "stages/sample_boundary.hpp"
 #include "stages/narrow_gaps.hpp"
 #include "stages/structured_zones.hpp"
+#include <algorithm>
 
 namespace hymesh {
 
@@ -159,6 +160,20 @@ double FrontStage::progress(const PipelineState& state) const {
   return fs.cursor.done ? 1.0 : fs.front ? fs.front->progress() : 0.0;
 }
 
+namespace {
+
+// Why a candidate was rejected, with what rejected it: "too close to point 52".
+std::string rejection_text(const event::CandidateTested& c) {
+  switch (c.outcome) {
+    case CandidateOutcome::TooCloseToPoint: return narrate("x{:.1f}: too close to point {}", c.height_factor, c.blocker);
+    case CandidateOutcome::TooCloseToBoundary:
+      return narrate("x{:.1f}: too close to boundary segment {}", c.height_factor, c.blocker);
+    default: return narrate("x{:.1f}: {}", c.height_factor, candidate_outcome_name(c.outcome));
+  }
+}
+
+}  // namespace
+
 void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const FrontState& fs = own(state);
   draw_boundary(state, out);
@@ -169,6 +184,16 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
   }
   const AdvancingFront& f = *fs.front;
   const auto& pts = f.points();
+  // The crowd's markers follow the zoom (figure_geometry.hpp spaced_markers): the typical spacing
+  // is the median length of the zone's boundary segments, fixed for the whole stage.
+  std::vector<double> lengths;
+  for (const auto& loop : fs.boundary.zone.loops)
+    for (size_t k = 0; k < loop.size(); ++k) lengths.push_back(dist(loop[k], loop[(k + 1) % loop.size()]));
+  if (!lengths.empty()) {
+    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+    out.point_spacing(lengths[lengths.size() / 2]);
+  }
+  // Front edges are drawn over the points (figure::drawn_over_points), whatever the order here.
   for (const FrontEdge& e : f.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
   for (size_t i = 0; i < pts.size(); ++i) out.point(pts[i], i < f.boundary_point_count() ? Role::Sample : Role::Accepted);
   const auto* edge = find_event<event::EdgeTaken>(state.events);
@@ -181,6 +206,7 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
       if (const auto* c = std::get_if<event::CandidateTested>(&e)) {
         out.point(c->at, c->outcome == CandidateOutcome::Accepted ? Role::NewPoint : Role::Rejected);
         out.focus(c->at);
+        if (c->outcome != CandidateOutcome::Accepted) out.label(c->at, rejection_text(*c), Role::Annotation);
         last = c->at;
       }
     if (r.circle_radius > 0) {

@@ -160,27 +160,73 @@ double RecoveryStage::progress(const PipelineState& state) const {
   return r.delaunay_restored ? 0.95 : 0.9;
 }
 
+namespace {
+
+// A segment as world-space dashes (pieces 0, 2, 4, ... of 2 * dashes - 1 equal pieces): the
+// Scene has no dashed line style, and an edge a flip removed is short enough to dash this way.
+void dashed_segment(Vec2 a, Vec2 b, Role role, SceneBuilder& out, int dashes = 5) {
+  const int pieces = 2 * dashes - 1;
+  for (int k = 0; k < pieces; k += 2)
+    out.segment(a + (b - a) * (double(k) / pieces), a + (b - a) * (double(k + 1) / pieces), role);
+}
+
+}  // namespace
+
 void RecoveryStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const RecoveryState& r = own(state);
   const Triangulation& t = state.get<TriangulationState>().triangulation;
   draw_rings(state, out);
-  draw_triangulation(t, out, Role::Triangle);
   const auto& pts = t.points();
+  if (r.delaunay_restored && !r.cursor.done) {
+    // The next step removes what lies outside the zone: those triangles are marked first.
+    const std::vector<uint8_t> outside = t.outside_marks();
+    const std::vector<Tri>& tris = t.raw_triangles();
+    for (size_t i = 0; i < tris.size(); ++i)
+      if (!tris[i].is_ghost())
+        out.triangle(pts[size_t(tris[i].v[0])], pts[size_t(tris[i].v[1])], pts[size_t(tris[i].v[2])],
+                     outside[i] ? Role::Removed : Role::Triangle);
+  } else {
+    draw_triangulation(t, out, Role::Triangle);
+  }
+  // The boundary first: the segment at work is drawn over its line, never under it.
+  draw_boundary(state, out);
+  const auto* flip = r.cursor.done ? nullptr : find_event<event::EdgeFlipped>(state.events);
+  // A note on the segment, beside it on its right (outside the zone), clear of the crossing edges.
+  auto beside = [&](int a, int b) {
+    const Vec2 p = pts[size_t(a)], q = pts[size_t(b)];
+    return 0.5 * (p + q) - 0.6 * perp_left(q - p);
+  };
   if (r.active) {
     auto [a, b] = r.segments[r.segments_done];
+    for (const auto& e : r.active->crossing()) {
+      out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
+      out.focus(pts[size_t(e[0])], pts[size_t(e[1])]);
+    }
     out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
     out.focus(pts[size_t(a)], pts[size_t(b)]);
-    for (const auto& e : r.active->crossing()) out.segment(pts[size_t(e[0])], pts[size_t(e[1])], Role::Highlight);
+    if (find_event<event::SegmentMissing>(state.events))
+      out.label(beside(a, b),
+                narrate("segment {} missing: {} edge{} cross{} it", r.segments_done, r.active->crossing().size(),
+                        r.active->crossing().size() == 1 ? "" : "s", r.active->crossing().size() == 1 ? "es" : ""),
+                Role::Annotation);
   } else if (const auto* present = find_event<event::SegmentPresent>(state.events)) {
     // The segment just checked, found to be an edge already: the common case is shown too.
     out.segment(pts[size_t(present->a)], pts[size_t(present->b)], Role::ActiveEdge);
     out.focus(pts[size_t(present->a)], pts[size_t(present->b)]);
+  } else if (flip) {
+    // The flip that recovered the segment: the segment is an edge now.
+    auto [a, b] = r.segments[flip->segment];
+    out.segment(pts[size_t(a)], pts[size_t(b)], Role::ActiveEdge);
+    out.focus(pts[size_t(a)], pts[size_t(b)]);
+    out.label(beside(a, b), narrate("segment {} recovered", flip->segment), Role::Annotation);
   }
-  if (const auto* flip = find_event<event::EdgeFlipped>(state.events); flip && flip->added[0] >= 0 && !r.cursor.done) {
-    out.segment(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])], Role::NewTriangle);
+  if (flip && flip->added[0] >= 0) {
+    const Vec2 p = pts[size_t(flip->removed[0])], q = pts[size_t(flip->removed[1])];
+    dashed_segment(p, q, Role::FlipRemoved, out);
+    out.segment(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])], Role::FlipAdded);
+    out.focus(p, q);
     out.focus(pts[size_t(flip->added[0])], pts[size_t(flip->added[1])]);
   }
-  draw_boundary(state, out);
 }
 
 }  // namespace hymesh

@@ -109,6 +109,35 @@ void SmoothStage::draw(const PipelineState& state, SceneBuilder& out) const {
   draw_rings(state, out);
   draw_unstructured(state, out);
   draw_boundary(state, out);
+  if (!find_event<event::SweepDone>(state.events)) return;
+  // The sweep just done: each node's move as an arrow from its old position to the mean of its
+  // neighbours, each refused move to where the mean was (a cross there, and why), and for each
+  // node the max-min angle search moved, its star (the triangles round it, as they are now)
+  // with its position before the search and after.
+  const ZoneMesh& m = own(state).mesh;
+  std::vector<int> optimised;
+  for (const StepEvent& e : state.events)
+    if (const auto* o = std::get_if<event::StarOptimised>(&e)) optimised.push_back(o->node);
+  std::sort(optimised.begin(), optimised.end());
+  for (const auto& t : m.triangles)
+    if (std::any_of(t.begin(), t.end(), [&](int v) { return std::binary_search(optimised.begin(), optimised.end(), v); }))
+      out.triangle(m.points[size_t(t[0])], m.points[size_t(t[1])], m.points[size_t(t[2])], Role::Star);
+  for (const StepEvent& e : state.events) {
+    if (const auto* mv = std::get_if<event::NodeMoved>(&e)) {
+      out.arrow(mv->from, mv->to, Role::Displacement);
+    } else if (const auto* rf = std::get_if<event::MoveRefused>(&e)) {
+      out.arrow(rf->from, rf->to, Role::Refused);
+      out.point(rf->to, Role::Refused);
+      out.label(rf->to, rf->why == event::Refusal::Inverted ? "refused: inverts" : "refused: < 30°",
+                Role::Annotation);
+      out.focus(rf->from, rf->to);
+    } else if (const auto* o = std::get_if<event::StarOptimised>(&e)) {
+      out.arrow(o->from, o->to, Role::Displacement);
+      out.point(o->from, Role::Candidate);
+      out.point(o->to, Role::NewPoint);
+      out.focus(o->from, o->to);
+    }
+  }
 }
 
 }  // namespace hymesh
