@@ -157,12 +157,15 @@ TEST_CASE("recovery on slot-plate: the missing segment, the crossing edges, each
 }
 
 TEST_CASE("smoothing sweep: displacement arrows, refused moves with their reason, optimised stars", "[snapshot][smooth]") {
-  Pipeline p(shipped("slot-plate"));
+  Pipeline p(shipped("naca0012"));
   p.run_to_stage("smooth");
-  p.seek(p.step_count() + 2);  // the set-up, then the first sweep
+  p.seek(p.step_count() + 2);  // the set-up, then the first sweep (lesson 9 beat 2)
   const Scene sweep = p.draw();
   CHECK(count_role(sweep, Role::Displacement) > 0);
-  snapshot::check_snapshot("smooth-slot-sweep", sweep, 640, 480, light_palette(), box(2.4, 0.7, 3.4, 1.3));
+  CHECK(count_role(sweep, Role::Refused) > 0);
+  CHECK(count_role(sweep, Role::Annotation) == count_events<event::MoveRefused>(p.events()));
+  CHECK(count_role(sweep, Role::Star) > 0);
+  snapshot::check_snapshot("smooth-naca0012-sweep", sweep, 640, 480, light_palette(), box(0.3, 0.0, 0.75, 0.25));
 }
 
 TEST_CASE("front: a rejected candidate with its proximity circle and reason; markers follow the zoom",

@@ -257,16 +257,16 @@ TEST_CASE("a beat with no camera follows its operation; at a stage's end or with
   CHECK(beat_view(beat, scene)->size().x == Approx(kFollowMinimumFraction * 100));
 }
 
-TEST_CASE("lesson 9 beat 3 'What the histograms say' shows the quality histogram, not the mesh", "[lesson]") {
+TEST_CASE("lesson 9 beat 4 'What the histograms say' shows the quality histogram, not the mesh", "[lesson]") {
   const Lesson lesson = read_lesson_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/09-smoothing-and-quality.json");
-  REQUIRE(lesson.beats.size() >= 3);
-  const LessonBeat& beat = lesson.beats[2];
+  REQUIRE(lesson.beats.size() >= 4);
+  const LessonBeat& beat = lesson.beats[3];
   REQUIRE(beat.title == "What the histograms say");
   REQUIRE(beat.histogram != nullptr);
   CHECK(std::string(beat.histogram->name) == "min-angle");
   const std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
   Pipeline p(beat.domain);
-  p.seek(steps[2]);
+  p.seek(steps[3]);
   const Scene scene = beat_scene(p, beat);
   auto has = [&](Role r) {
     return std::any_of(scene.quads.begin(), scene.quads.end(), [&](const SceneQuad& q) { return q.role == r; }) ||

@@ -406,11 +406,11 @@ TEST_CASE("the viewer's layer filter keeps the H mapping's unit-square inset, la
   CHECK(to_text(shown.insets[0].content) == to_text(s.draw(false).insets[0].content));
 }
 
-TEST_CASE("lesson 9 beat 3 draws its quality histogram in the viewer, as its page does", "[session][lesson]") {
+TEST_CASE("lesson 9 beat 4 draws its quality histogram in the viewer, as its page does", "[session][lesson]") {
   Session s;
   s.open_lesson(kSrc + "/lessons/09-smoothing-and-quality.json");
   REQUIRE(s.error().empty());
-  s.go_to_beat(2);
+  s.go_to_beat(3);
   const Scene drawn = s.draw(true);
   CHECK(to_text(drawn) == to_text(s.beat_scene()));
   CHECK(std::any_of(drawn.segments.begin(), drawn.segments.end(), [](const SceneSegment& g) { return g.role == Role::Axis; }));
@@ -423,7 +423,7 @@ TEST_CASE("lesson 9 beat 3 draws its quality histogram in the viewer, as its pag
   const std::optional<BBox> small = s.beat_view();
   REQUIRE(small);
   CHECK(small->size().x / small->size().y == Approx(514.0 / 486.0));  // 720 / 480 before
-  CHECK(to_text(s.draw(true)) == to_text(beat_scene(*s.pipeline(), s.lesson()->beats[2], 514, 486)));
+  CHECK(to_text(s.draw(true)) == to_text(beat_scene(*s.pipeline(), s.lesson()->beats[3], 514, 486)));
   s.go_to_beat(1);  // the mesh again
   CHECK_FALSE(s.at_chart_beat());
   CHECK_FALSE(s.draw(false).triangles.empty());

@@ -59,7 +59,7 @@ constexpr double kCrossArm = 0.7071;
 // a Scene with point_spacing > 0 they are at most kCrowdMarkerFraction of that spacing in pixels,
 // and never below kMinCrowdMarkerPx. The other markers (the candidate, the new point) keep their
 // size: they are what the figure is about.
-constexpr double kCrowdMarkerFraction = 0.4;
+constexpr double kCrowdMarkerFraction = 0.3;
 constexpr float kMinCrowdMarkerPx = 2.5f;
 inline bool crowd_marker(Role r) { return r == Role::Sample || r == Role::Corner || r == Role::Accepted; }
 inline Palette spaced_markers(const Palette& palette, double point_spacing, double pixels_per_unit) {

@@ -207,6 +207,10 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
         out.point(c->at, c->outcome == CandidateOutcome::Accepted ? Role::NewPoint : Role::Rejected);
         out.focus(c->at);
         if (c->outcome != CandidateOutcome::Accepted) out.label(c->at, rejection_text(*c), Role::Annotation);
+        if (c->outcome == CandidateOutcome::TooCloseToPoint && c->blocker >= 0 && size_t(c->blocker) < pts.size()) {
+          out.point(pts[size_t(c->blocker)], Role::Highlight);  // the point that rejected it
+          out.focus(pts[size_t(c->blocker)]);
+        }
         last = c->at;
       }
     if (r.circle_radius > 0) {
