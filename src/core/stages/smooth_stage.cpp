@@ -130,12 +130,10 @@ void SmoothStage::draw(const PipelineState& state, SceneBuilder& out) const {
       out.point(rf->to, Role::Refused);
       out.label(rf->to, rf->why == event::Refusal::Inverted ? "refused: inverts" : "refused: < 30°",
                 Role::Annotation);
-      out.focus(rf->from, rf->to);
     } else if (const auto* o = std::get_if<event::StarOptimised>(&e)) {
       out.arrow(o->from, o->to, Role::Displacement);
       out.point(o->from, Role::Candidate);
       out.point(o->to, Role::NewPoint);
-      out.focus(o->from, o->to);
     }
   }
 }
