@@ -306,7 +306,7 @@ Renderer::Renderer() {
   }
   setup_field_vao(field_.vao, field_.vbo);
   for (FillLayer* l : {&triangles_, &quads_}) setup_fill_vao(l->vao, l->vbo);
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) setup_shape_vao(l->vao, l->vbo);
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) setup_shape_vao(l->vao, l->vbo);
   setup_text_vao(text_.vao, text_.vbo);
   glGenTextures(1, &atlas_texture_);
   glBindTexture(GL_TEXTURE_2D, atlas_texture_);
@@ -329,7 +329,7 @@ Renderer::~Renderer() {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
   }
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) {
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) {
     glDeleteBuffers(1, &l->vbo);
     glDeleteVertexArrays(1, &l->vao);
   }
@@ -430,7 +430,7 @@ void Renderer::draw_text() {
 void Renderer::clear_layers() {
   field_.data.clear();
   for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_}) l->data.clear();
+  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) l->data.clear();
   text_.data.clear();
   text_fits_ = true;
 }
@@ -499,7 +499,7 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
   for (const SceneSegment& s : scene.segments) {
     Vec2 a = map(s.a), b = map(s.b);
     if (!clip_segment(a, b, map, kCullPadPx)) continue;
-    push_shape(segments_.data, a, b, 0, pack(s.role, kCapsule));
+    push_shape((figure::drawn_over_points(s.role) ? top_segments_ : segments_).data, a, b, 0, pack(s.role, kCapsule));
   }
   for (const SceneArrow& ar : scene.arrows) {
     const Vec2 px[2] = {map(ar.from), map(ar.to)};
@@ -535,6 +535,7 @@ void Renderer::submit() {
   draw_shapes(segments_);
   draw_shapes(arrows_);
   draw_shapes(points_);
+  draw_shapes(top_segments_);
   draw_text();
 }
 
@@ -613,10 +614,11 @@ void Renderer::draw_legend(const SceneField& field, const figure::LegendFrame& f
   glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& given_palette) {
+void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& base_palette) {
   stats_ = {};
+  const Palette spaced = figure::spaced_markers(base_palette, scene.point_spacing, camera.pixels_per_unit);
   // Over a field the element fills are transparent, so its colours show between the edges.
-  const Palette palette = scene.fields.empty() ? given_palette : palette_over_field(given_palette);
+  const Palette palette = scene.fields.empty() ? spaced : palette_over_field(spaced);
   const float text_px = figure::text_height(palette.style(Role::Label), figure::image_scale(camera.width, camera.height));
   const figure::FigureFrame frame =
       figure::figure_frame(scene, camera.width, camera.height, text_px, options_.draw_title);
