@@ -95,6 +95,17 @@ int run_lesson(const LessonArgs& args) {
     steps.push_back(resolve_position(lesson.beats[k].at, p->stages(), p->step_count(), p->failed(),
                                      lesson.file + ": beats[" + std::to_string(k) + "].at"));
   }
+  // A compare beat's second pipeline (B), one per such beat, at the beat's position mapped to it.
+  std::map<size_t, std::unique_ptr<Pipeline>> compared;
+  for (size_t k = 0; k < lesson.beats.size(); ++k) {
+    const LessonBeat& beat = lesson.beats[k];
+    if (beat.compare.empty()) continue;
+    auto b = std::make_unique<Pipeline>(beat.compare_domain, beat_compare_options(beat, PipelineOptions{}));
+    b->run_to_end();
+    print_warnings(*b);
+    b->seek(compare_step(beat.at, *b, lesson.file + ": beats[" + std::to_string(k) + "].compare"));
+    compared[k] = std::move(b);
+  }
   if (check_only) {
     std::printf("%s: %zu beats, %zu domain%s: ok\n", file.c_str(), lesson.beats.size(), pipelines.size(),
                 pipelines.size() == 1 ? "" : "s");
@@ -112,7 +123,8 @@ int run_lesson(const LessonArgs& args) {
       const LessonBeat& beat = lesson.beats[k];
       Pipeline& p = *pipelines[beat.domain.get()];
       p.seek(steps[k]);
-      const Scene scene = beat_scene(p, beat, size.width, size.height);
+      const Scene scene = beat.compare.empty() ? beat_scene(p, beat, size.width, size.height)
+                                               : beat_compare_scene(p, *compared[k], beat, size.width, size.height);
       char number[24];
       std::snprintf(number, sizeof number, "%02zu", k + 1);
       const std::string stem = std::string(number) + "-" + slug(beat.title);
@@ -125,6 +137,9 @@ int run_lesson(const LessonArgs& args) {
       caption_options.stage_start = is_stage_start(beat.at);  // as beat_scene draws it
       std::string caption = p.caption(caption_options);
       for (const std::string& o : beat.overrides) caption += " · " + o;
+      if (!beat.compare.empty())
+        caption = "A: " + beat.compare_label_a + ", " + caption + " | B: " + beat.compare_label_b + ", " +
+                  compared[k]->caption(caption_options);
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +
               "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +

@@ -3,7 +3,10 @@
 #include "cli/report.hpp"
 #include "headless/headless.hpp"
 #include "io/atomic_file.hpp"
+#include "io/compare_run.hpp"
+#include "io/domain_json.hpp"
 #include "io/input_error.hpp"
+#include "scene/compare_figure.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
@@ -48,6 +51,7 @@ struct RenderArgs {
   std::string out, at, stage, histogram;
   std::optional<std::uint64_t> step;
   bool quality = false;
+  std::vector<std::string> compare;
 };
 
 // --at POS, or its older spelling --stage NAME [--step N] (NAME:N) and --step N alone (N).
@@ -63,6 +67,76 @@ std::optional<StagePosition> render_position(const RenderArgs& a) {
   check_stage_arg(a.stage, "--stage");
   if (!a.step) return StagePosition{a.stage, 0, true};
   return StagePosition{a.stage, *a.step, false};
+}
+
+// `render --compare`: pipeline A (the file with its --set) and B (A with the compare overrides)
+// at the same position (io/compare_run.hpp maps it to each), side by side in one figure
+// (scene/compare_figure.hpp); at the end, with their quality histograms overlaid.
+void render_compare(const RenderArgs& a, const std::optional<StagePosition>& at, const QualityMeasureInfo* histogram,
+                    const ImageSize& size, const Palette& palette, const std::optional<BBox>& view) {
+  std::vector<CompareOverride> overrides;
+  for (const std::string& text : a.compare) {
+    try {
+      overrides.push_back(parse_compare_override(text, "--compare"));
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  }
+  const std::shared_ptr<const Domain> da = load_domain(a.domain);
+  std::vector<std::string> sets_b = a.domain.overrides;
+  for (std::string& s : compare_domain_sets(overrides)) sets_b.push_back(std::move(s));
+  const std::shared_ptr<const Domain> db =
+      load_domain(a.domain.file, sets_b, a.domain.max_elements, a.domain.bytes_per_element);
+  nlohmann::json doc = read_json_file(a.domain.file);
+  for (const std::string& o : a.domain.overrides) apply_override(doc, o, a.domain.file);
+  check_output_path(a.out);
+
+  const PipelineOptions oa = pipeline_options(a.pipeline, true), ob = compare_options(oa, overrides);
+  Pipeline pa(da, oa), pb(db, ob);
+  const StagePosition pos = at ? *at : StagePosition{std::nullopt, 0, true};
+  const std::string what = a.at.empty() ? (a.stage.empty() ? (a.step ? "--step" : "--at") : "--stage") : "--at";
+  const bool at_end = !pos.stage && pos.end;
+  std::uint64_t steps[2];
+  Pipeline* ps[2] = {&pa, &pb};
+  for (int k = 0; k < 2; ++k) {
+    ps[k]->run_to_end();
+    steps[k] = compare_step(pos, *ps[k], what + " (pipeline " + (k ? "B" : "A") + ")");
+    ps[k]->seek(steps[k]);
+    print_warnings(*ps[k]);
+  }
+  Pipeline::DrawOptions draw_options;
+  draw_options.labels = a.figure.labels;
+  draw_options.quality = a.quality;
+  draw_options.stage_start = at && is_stage_start(*at);
+  CompareFigureInput in;
+  in.a = {pa.draw(draw_options), compare_label_a(doc, oa, overrides), pa.caption(draw_options), std::nullopt};
+  in.b = {pb.draw(draw_options), compare_label_b(overrides), pb.caption(draw_options), std::nullopt};
+  in.view = view;
+  const bool ends = at_end && pa.finished() && pb.finished() && !pa.failed() && !pb.failed();
+  if (ends) {
+    in.measure = histogram ? histogram : find_quality_measure("min-angle");
+    for (int k = 0; k < 2; ++k) {
+      const HybridMesh mesh = assemble_mesh(ps[k]->state());
+      (k ? in.b : in.a).histogram =
+          make_histogram(quality_values(mesh, in.measure->measure), in.measure->lo, in.measure->hi, in.measure->bins);
+    }
+  }
+  const CaptionChoice caption = a.caption.choice();
+  const std::string title = da->name + ": A vs B at " + (at ? stage_position_text(*at) : std::string("end"));
+  in.title = a.caption.given() ? "" : title;
+  CompareFigure f = compare_figure(std::move(in), size.width, size.height);
+  if (a.caption.given()) apply_caption(f.scene, caption, title);
+  headless::render_scene_to_file(f.scene, a.out, size.width, size.height, palette, f.view);
+  for (Pipeline* p : ps) {
+    throw_if_failed_internally(*p);
+    if (failure_is_input_fault(*p))
+      throw InputError(p->state().error + " (the figure " + a.out + " shows it at step " +
+                       std::to_string(p->step_count()) + ", where pipeline " + (p == &pa ? "A" : "B") + " stopped)");
+  }
+  std::printf("%s: A at step %llu, %s; B at step %llu, %s; %zu elements in A only, %zu in B only\n", a.out.c_str(),
+              static_cast<unsigned long long>(pa.step_count()), current_stage_title(pa).c_str(),
+              static_cast<unsigned long long>(pb.step_count()), current_stage_title(pb).c_str(),
+              f.difference.only_a(), f.difference.only_b());
 }
 
 }  // namespace
@@ -91,6 +165,15 @@ CommandRun setup_render(CLI::App& cmd) {
                  "--view, --labels or --quality")
       ->type_name("NAME");
   add_pipeline_args(cmd, args->pipeline);
+  cmd.add_option("--compare", args->compare,
+                 "draw side by side, at the same position and with one camera, this pipeline (A) and a second one (B) "
+                 "with PATH=VALUE changed: a pipeline option (triangulator=bowyer-watson|delaunay-front or lo, "
+                 "smoothing_sweeps=N, seed=N) or a scalar of the domain file as --set takes it "
+                 "(zones[0].distribution=uniform); repeatable. The elements in one only are highlighted; at the end "
+                 "the two --histogram (default min-angle) charts are overlaid below. STAGE:N is N steps into that "
+                 "stage in each pipeline, clamped to its end in the shorter one; a global N is clamped to each end")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
   return [args] {
     const std::string& out = args->out;
     std::string ext = std::filesystem::path(out).extension().string();
@@ -101,6 +184,11 @@ CommandRun setup_render(CLI::App& cmd) {
     const std::optional<StagePosition> at = render_position(*args);
     const CaptionChoice caption = args->caption.choice();
     const QualityMeasureInfo* histogram = nullptr;
+    if (!args->compare.empty()) {
+      if (!args->histogram.empty()) histogram = &parse_histogram_name(args->histogram);
+      render_compare(*args, at, histogram, size, palette, view);
+      return 0;
+    }
     if (!args->histogram.empty()) {
       histogram = &parse_histogram_name(args->histogram);
       const std::pair<const char*, bool> others[] = {

@@ -2,6 +2,7 @@
 // each beat's position against a finished pipeline (see lesson.hpp and lessons/README.md). No
 // paper equation: this is the teaching layer over the pipeline.
 #include "io/lesson.hpp"
+#include "scene/compare_figure.hpp"
 #include "scene/histogram_figure.hpp"
 #include "stages/assemble.hpp"
 #include "io/domain_json.hpp"
@@ -141,7 +142,7 @@ class LessonParser {
 
   LessonBeat beat(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure"});
+    only_keys(j, path, {"title", "text", "at", "layers", "view", "labels", "overrides", "figure", "compare"});
     LessonBeat b;
     if (!j.contains("title")) fail(path, "missing \"title\"");
     b.title = string(j["title"], path + ".title");
@@ -182,6 +183,20 @@ class LessonParser {
           fail(path + ".figure", "expected \"mesh\", \"histogram\" or \"histogram:NAME\" with NAME one of " +
                                      quality_measure_names() + ", got '" + f + "'");
         b.labels = true;
+      }
+    }
+    if (j.contains("compare")) {
+      const json& c = j["compare"];
+      const std::string cp = path + ".compare";
+      if (!c.is_array() || c.empty()) fail(cp, "expected a non-empty array of \"PATH=VALUE\" overrides");
+      if (b.histogram) fail(cp, "a compare beat draws the meshes (and their histograms at the end): drop \"figure\"");
+      for (size_t k = 0; k < c.size(); ++k) {
+        const std::string ep = cp + "[" + std::to_string(k) + "]";
+        try {
+          b.compare.push_back(parse_compare_override(string(c[k], ep), "compare"));
+        } catch (const InputError& e) {
+          fail(ep, e.what());
+        }
       }
     }
     return b;
@@ -242,6 +257,30 @@ Lesson parse_lesson(const json& doc, const std::string& file_name, const std::st
         variants.emplace_back(beat.overrides, beat.domain);
       }
     }
+    if (!beat.compare.empty()) {
+      json compare_doc = domain_doc;
+      for (const std::string& o : beat.overrides) apply_override(compare_doc, o, lesson.domain_file);
+      PipelineOptions defaults;
+      beat.compare_label_a = compare_label_a(compare_doc, defaults, beat.compare);
+      beat.compare_label_b = compare_label_b(beat.compare);
+      const std::vector<std::string> sets = compare_domain_sets(beat.compare);
+      if (sets.empty()) {
+        beat.compare_domain = beat.domain;
+      } else {
+        if (variants.size() == kMaxDomainVariants)
+          p.fail(path + ".compare", "more than " + std::to_string(kMaxDomainVariants) +
+                                        " different sets of beat overrides (each is a pipeline of its own)");
+        for (size_t i = 0; i < sets.size(); ++i) {
+          try {
+            apply_override(compare_doc, sets[i], lesson.domain_file);
+          } catch (const InputError& e) {
+            p.fail(path + ".compare", e.what());
+          }
+        }
+        beat.compare_domain = std::make_shared<Domain>(parse_domain(compare_doc, lesson.domain_file, domain_base));
+        variants.emplace_back(std::vector<std::string>{"<compare>"}, beat.compare_domain);  // counted, never shared
+      }
+    }
     lesson.beats.push_back(std::move(beat));
   }
   return lesson;
@@ -286,7 +325,7 @@ BBox chart_view(int width, int height) {
 }  // namespace
 
 std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene, int width, int height) {
-  if (beat.histogram) return chart_view(width, height);
+  if (beat.histogram || !beat.compare.empty()) return chart_view(width, height);
   if (beat.view) return beat.view;
   if (beat.view_all || beat.at.end) return std::nullopt;
   return follow_view(scene.focus, scene.bounds());
@@ -306,6 +345,31 @@ Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width, in
     return filter_scene(f.scene, beat.hidden);
   }
   return filter_scene(pipeline.draw(options), beat.hidden);
+}
+
+PipelineOptions beat_compare_options(const LessonBeat& beat, const PipelineOptions& a) {
+  return compare_options(a, beat.compare);
+}
+
+Scene beat_compare_scene(const Pipeline& a, const Pipeline& b, const LessonBeat& beat, int width, int height) {
+  Pipeline::DrawOptions options;
+  options.labels = beat.labels;
+  options.stage_start = is_stage_start(beat.at);
+  CompareFigureInput in;
+  in.a = {filter_scene(a.draw(options), beat.hidden), beat.compare_label_a, a.caption(options), std::nullopt};
+  in.b = {filter_scene(b.draw(options), beat.hidden), beat.compare_label_b, b.caption(options), std::nullopt};
+  in.view = beat.view;
+  if (!beat.at.stage && beat.at.end && a.finished() && b.finished() && !a.failed() && !b.failed()) {
+    in.measure = find_quality_measure("min-angle");
+    const Pipeline* ps[2] = {&a, &b};
+    for (int k = 0; k < 2; ++k) {
+      const HybridMesh mesh = assemble_mesh(ps[k]->state());
+      (k ? in.b : in.a).histogram =
+          make_histogram(quality_values(mesh, in.measure->measure), in.measure->lo, in.measure->hi, in.measure->bins);
+    }
+  }
+  in.title = a.state().domain->name + ": A vs B";
+  return compare_figure(std::move(in), width, height).scene;
 }
 
 }  // namespace hymesh

@@ -10,6 +10,7 @@
 #include "domain/domain.hpp"
 #include "geometry/vec.hpp"
 #include "scene/scene.hpp"
+#include "io/compare_run.hpp"
 #include "io/markdown_lite.hpp"
 #include "io/scene_filter.hpp"
 #include "io/stage_position.hpp"
@@ -46,6 +47,13 @@ struct LessonBeat {
   // the same overrides share one Domain object, so a player can keep one Pipeline per domain.
   std::vector<std::string> overrides;
   std::shared_ptr<const Domain> domain;
+  // "compare": ["PATH=VALUE", ...]: the beat's figure is the side-by-side figure
+  // (scene/compare_figure.hpp) of its pipeline (A) and a second one (B) with these overrides on top
+  // of the beat's (io/compare_run.hpp: options or JSON paths), at the beat's position mapped to
+  // each; compare_domain is B's domain, the labels say what differs.
+  std::vector<CompareOverride> compare;
+  std::shared_ptr<const Domain> compare_domain;
+  std::string compare_label_a, compare_label_b;
 };
 
 struct Lesson {
@@ -77,11 +85,18 @@ inline constexpr int kLessonFigureWidth = 720, kLessonFigureHeight = 480;
 // for a histogram beat its chart, laid out for a width x height image.
 Scene beat_scene(const Pipeline& pipeline, const LessonBeat& beat, int width = kLessonFigureWidth,
                  int height = kLessonFigureHeight);
+// A compare beat's figure: a (the beat's pipeline) and b (made with beat_compare_options on
+// beat.compare_domain, seeked with compare_step) side by side, each panel filtered by the beat's
+// layers, the histograms overlaid at the end, laid out for a width x height image.
+Scene beat_compare_scene(const Pipeline& a, const Pipeline& b, const LessonBeat& beat, int width = kLessonFigureWidth,
+                         int height = kLessonFigureHeight);
+PipelineOptions beat_compare_options(const LessonBeat& beat, const PipelineOptions& a);
+
 // The camera box of a beat (nullopt: the whole scene). Its own "view" if it gives one; the whole
 // scene for "view": "all" and at a stage's end ("end": true, where the figure shows a result);
 // otherwise the current operation and its neighbourhood (scene/camera.hpp follow_view), so the
 // cavity, column or segment the text speaks of is in the picture and large enough to see.
-// A histogram beat's view is its chart's (the width x height image it is laid out for).
+// A histogram or compare beat's view is its chart's (the width x height image it is laid out for).
 std::optional<BBox> beat_view(const LessonBeat& beat, const Scene& scene, int width = kLessonFigureWidth,
                               int height = kLessonFigureHeight);
 

@@ -150,8 +150,48 @@ std::vector<PixelBox> FigureFrame::obstacles() const {
   return out;
 }
 
+namespace {
+
+// A panel at a box of its own (SceneInset::area): the caption above the plot, the axis names
+// below and left of it, the plot filling the rest; the content fitted to the inset's view.
+InsetFrame placed_inset_frame(const SceneInset& inset, const PixelBox& area, int figure_width, int figure_height,
+                              float text_px) {
+  InsetFrame f;
+  const std::array<double, 4>& a = *inset.area;
+  const double half = 0.5 * kInsetMarginPx;
+  f.panel = {std::round(area.x0 + a[0] * area.width() + half), std::round(area.y0 + a[1] * area.height() + half),
+             std::round(area.x0 + a[2] * area.width() - half), std::round(area.y0 + a[3] * area.height() - half)};
+  const TextLayout x_name = layout_text(inset.x_axis, text_px), y_name = layout_text(inset.y_axis, text_px);
+  const double left = inset.y_axis.empty() ? 0 : std::ceil(y_name.width + kInsetGapPx);
+  const double below = inset.x_axis.empty() ? 0 : std::ceil(x_name.height + kInsetGapPx);
+  const std::vector<std::string> caption = wrap_text(inset.caption, text_px, f.panel.width() - 2 * kInsetPadPx);
+  const double advance = line_advance(text_px);
+  const double above = caption.empty() ? 0 : double(caption.size()) * advance;
+  f.plot = {f.panel.x0 + kInsetPadPx + left, f.panel.y0 + kInsetPadPx + above, f.panel.x1 - kInsetPadPx,
+            std::max(f.panel.y0 + kInsetPadPx + above + 1, f.panel.y1 - kInsetPadPx - below)};
+  for (std::size_t k = 0; k < caption.size(); ++k) {
+    const TextLayout l = layout_text(caption[k], text_px);
+    f.texts.push_back({caption[k], std::round(f.panel.x0 + 0.5 * (f.panel.width() - l.width)),
+                       f.panel.y0 + kInsetPadPx + double(k) * advance, l.width, l.height});
+  }
+  if (!inset.x_axis.empty())
+    f.texts.push_back({inset.x_axis, std::round(f.plot.x0 + 0.5 * (f.plot.width() - x_name.width)),
+                       f.plot.y1 + kInsetGapPx, x_name.width, x_name.height});
+  if (!inset.y_axis.empty())
+    f.texts.push_back({inset.y_axis, f.panel.x0 + kInsetPadPx,
+                       std::round(f.plot.y0 + 0.5 * (f.plot.height() - y_name.height)), y_name.width, y_name.height});
+  if (inset.view.empty())
+    f.camera = fit_into(inset.content.bounds(), f.plot, figure_width, figure_height, kInsetContentMargin);
+  else
+    f.camera = fit_into(inset.view, f.plot, figure_width, figure_height, 0.05);
+  return f;
+}
+
+}  // namespace
+
 InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure_width, int figure_height,
                        float text_px) {
+  if (inset.area) return placed_inset_frame(inset, area, figure_width, figure_height, text_px);
   InsetFrame f;
   const double side = std::round(kInsetFraction * std::min(area.width(), area.height()));
   const TextLayout x_name = layout_text(inset.x_axis, text_px), y_name = layout_text(inset.y_axis, text_px);
@@ -182,7 +222,8 @@ InsetFrame inset_frame(const SceneInset& inset, const PixelBox& area, int figure
     f.texts.push_back({inset.y_axis, f.panel.x0 + kInsetPadPx, std::round(f.plot.y0 + 0.5 * (side - y_name.height)),
                        y_name.width, y_name.height});
 
-  f.camera = fit_into(inset.content.bounds(), f.plot, figure_width, figure_height, kInsetContentMargin);
+  f.camera = fit_into(inset.view.empty() ? inset.content.bounds() : inset.view, f.plot, figure_width, figure_height,
+                      inset.view.empty() ? kInsetContentMargin : 0.05);
   return f;
 }
 

@@ -93,11 +93,19 @@ std::vector<QualityClassCount> quality_class_counts(const QualityMeasureInfo& m,
   return out;
 }
 
-HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h, const std::string& title,
-                                 const std::string& where, int width, int height) {
+namespace {
+
+// One histogram of the chart: the first is drawn as bars, a second one as an outline over them.
+struct Series {
+  const Histogram* h;
+  std::string label, where;
+};
+
+HistogramFigure chart(const QualityMeasureInfo& m, const std::vector<Series>& series, const std::string& title,
+                      int width, int height, float scale) {
+  const Histogram& h = *series.front().h;
+  const bool overlay = series.size() > 1;
   const double W = std::max(16, width), H = std::max(16, height);
-  // Text, margins, swatches and ticks grow with the image as the renderer's text does.
-  const float scale = figure::image_scale(static_cast<int>(W), static_cast<int>(H));
   const float text_px = kTextPx * scale;
   auto u = [scale](double v) { return std::round(v * scale); };
   auto measure = [text_px](const std::string& text) {
@@ -127,8 +135,14 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
   const bool classes = !std::isnan(m.poor);
   const int decimals = edge_decimals(h);
   double y = inset + measure(wrapped_title).h + margin;
-  y += text_left(margin, y, wrap(histogram_caption(m, h, where), W - 2 * margin)).h + margin;
-  if (classes) {
+  std::string caption;
+  for (const Series& c : series) {
+    if (!caption.empty()) caption += '\n';
+    if (overlay) caption.append(c.label).append(": ");
+    caption += histogram_caption(m, *c.h, c.where);
+  }
+  y += text_left(margin, y, wrap(caption, W - 2 * margin)).h + margin;
+  if (classes || overlay) {
     // One entry a class: its swatch, its range and its count; then the dashed threshold. An entry
     // that would run off the image goes to the next line.
     const double swatch = u(14), row = std::max(swatch, measure("0").h) + u(6);
@@ -136,25 +150,43 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
     auto room = [&](double w) {
       if (x > margin && x + w > W - margin) x = margin, y += row;
     };
-    for (const QualityClassCount& c : quality_class_counts(m, h)) {
-      std::string text = c.range + ": " + std::to_string(c.count);
-      if (h.total) text += " (" + format("%.1f", 100.0 * double(c.count) / double(h.total)) + "%)";
-      room(swatch + u(6) + measure(text).w);
-      b.quad(px(x, y + swatch), px(x + swatch, y + swatch), px(x + swatch, y), px(x, y), c.role);
-      x += swatch + u(6);
-      x += text_left(x, y, text).w + u(24);
+    if (overlay) {
+      // Which histogram is which: the bars (coloured as the classes below say) and the outline.
+      const std::string bars = "bars: " + series[0].label, outline = "outline: " + series[1].label;
+      room(measure(bars).w);
+      x += text_left(x, y, bars).w + u(24);
+      room(u(40) + measure(outline).w);
+      b.segment(px(x, y + 0.5 * swatch), px(x + u(28), y + 0.5 * swatch), Role::Highlight);
+      x += u(40);
+      x += text_left(x, y, outline).w + u(24);
+      if (classes) x = margin, y += row;
     }
-    room(u(40) + measure("the --quality thresholds").w);
-    for (double d = 0; d < u(28); d += u(13))
-      b.segment(px(x + d, y + 0.5 * swatch), px(x + d + u(8), y + 0.5 * swatch), Role::Threshold);
-    text_left(x + u(40), y, "the --quality thresholds");
+    if (classes) {
+      std::vector<std::vector<QualityClassCount>> counts;
+      for (const Series& c : series) counts.push_back(quality_class_counts(m, *c.h));
+      for (std::size_t k = 0; k < counts[0].size(); ++k) {
+        const QualityClassCount& c = counts[0][k];
+        std::string text = c.range + ": " + std::to_string(c.count);
+        if (overlay) text += " / " + std::to_string(counts[1][k].count);
+        else if (h.total) text += " (" + format("%.1f", 100.0 * double(c.count) / double(h.total)) + "%)";
+        room(swatch + u(6) + measure(text).w);
+        b.quad(px(x, y + swatch), px(x + swatch, y + swatch), px(x + swatch, y), px(x, y), c.role);
+        x += swatch + u(6);
+        x += text_left(x, y, text).w + u(24);
+      }
+      room(u(40) + measure("the --quality thresholds").w);
+      for (double d = 0; d < u(28); d += u(13))
+        b.segment(px(x + d, y + 0.5 * swatch), px(x + d + u(8), y + 0.5 * swatch), Role::Threshold);
+      text_left(x + u(40), y, "the --quality thresholds");
+    }
     y += row;
   }
 
   // Vertical scale: a whole 1-2-5 step, with room above the tallest bar for its count, and the
   // ticks at least two text lines apart.
   std::size_t tallest = 0;
-  for (std::size_t c : h.counts) tallest = std::max(tallest, c);
+  for (const Series& c : series)
+    for (std::size_t n : c.h->counts) tallest = std::max(tallest, n);
   const double line = measure("0").h;
   const double y_title = y + u(8);       // the y axis title ("triangles")
   const double top = std::round(y_title + line + u(16));  // the top of the plot
@@ -188,8 +220,22 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
     const Extent e = measure(count);
     // Narrower than the bar by the room the label placement keeps between two labels side by
     // side (scene/label_layout.hpp), so that no count is moved or dropped.
-    if (e.w <= bar_w - 2 * (figure::kLabelHaloPx + figure::kLabelGapPx))
+    if (!overlay && e.w <= bar_w - 2 * (figure::kLabelHaloPx + figure::kLabelGapPx))
       b.label(px(0.5 * (x0 + x1), y1 - u(4) - 0.5 * e.h), count);
+  }
+  // The second histogram: the outline of its bars, a step line from baseline to baseline.
+  if (overlay) {
+    const Histogram& o = *series[1].h;
+    double previous = bottom;
+    for (int k = 0; k < o.bins(); ++k) {
+      const std::size_t c = o.counts[size_t(k)];
+      const double x0 = left + k * bar_w, x1 = left + (k + 1) * bar_w;
+      const double level = c == 0 ? bottom : std::min(Y(double(c)), bottom - 3);
+      if (level != previous) b.segment(px(x0, previous), px(x0, level), Role::Highlight);
+      if (c != 0) b.segment(px(x0, level), px(x1, level), Role::Highlight);
+      previous = level;
+    }
+    if (previous != bottom) b.segment(px(left + plot_w, previous), px(left + plot_w, bottom), Role::Highlight);
   }
 
   // Thresholds: dashed lines over the whole plot height.
@@ -232,6 +278,23 @@ HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h
   f.view.add({0.05 * W, 0.05 * H});
   f.view.add({0.95 * W, 0.95 * H});
   return f;
+}
+
+}  // namespace
+
+HistogramFigure histogram_figure(const QualityMeasureInfo& m, const Histogram& h, const std::string& title,
+                                 const std::string& where, int width, int height) {
+  // Text, margins, swatches and ticks grow with the image as the renderer's text does.
+  return chart(m, {{&h, "", where}}, title, width, height,
+               figure::image_scale(std::max(16, width), std::max(16, height)));
+}
+
+HistogramFigure histogram_overlay_figure(const QualityMeasureInfo& m, const Histogram& bars, const std::string& bars_label,
+                                         const std::string& bars_where, const Histogram& outline,
+                                         const std::string& outline_label, const std::string& outline_where,
+                                         const std::string& title, int width, int height, float text_scale) {
+  return chart(m, {{&bars, bars_label, bars_where}, {&outline, outline_label, outline_where}}, title, width, height,
+               text_scale);
 }
 
 }  // namespace hymesh

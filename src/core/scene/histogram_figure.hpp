@@ -29,6 +29,18 @@ struct HistogramFigure {
 HistogramFigure histogram_figure(const QualityMeasureInfo& measure, const Histogram& histogram,
                                  const std::string& title, const std::string& where, int width, int height);
 
+// Two histograms of the same measure in one chart (the compare figure, scene/compare_figure.hpp):
+// `bars` drawn as the bars, `outline` as a step line of role Highlight over them, one caption line
+// each ("LABEL: 4294 triangles (WHERE): min ..."), a legend naming which is which and, for a
+// measure with thresholds, each class's counts as "bars / outline"; no counts above the bars.
+// text_scale: the text's scale (figure::image_scale of the image the chart is drawn in, which may
+// be larger than the chart's own width x height when it is a panel of a larger figure).
+HistogramFigure histogram_overlay_figure(const QualityMeasureInfo& measure, const Histogram& bars,
+                                         const std::string& bars_label, const std::string& bars_where,
+                                         const Histogram& outline, const std::string& outline_label,
+                                         const std::string& outline_where, const std::string& title, int width,
+                                         int height, float text_scale);
+
 // "4294 triangles (final mesh, step 8066): min 13.1°, mean 53.7°, max 59.9°" (UTF-8 degrees), or
 // "no triangles yet (step 120, Sample boundary)"; values outside the bars' range are said to be
 // counted in the end bars.

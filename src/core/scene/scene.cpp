@@ -229,6 +229,14 @@ std::string to_text(const Scene& s) {
     append_quoted(out, inset.x_axis);
     out += ' ';
     append_quoted(out, inset.y_axis);
+    if (inset.area) {
+      out += " area";
+      for (double v : *inset.area) out += ' ', append_number(out, v);
+    }
+    if (!inset.view.empty()) {
+      out += " view";
+      for (double v : {inset.view.lo.x, inset.view.lo.y, inset.view.hi.x, inset.view.hi.y}) out += ' ', append_number(out, v);
+    }
     out += " {\n";
     append_items(out, inset.content, "  ");
     out += "}\n";

@@ -7,6 +7,7 @@
 #include "geometry/vec.hpp"
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,11 +98,18 @@ struct SceneInset {
   std::string x_axis, y_axis;
   InsetCorner corner = InsetCorner::BottomRight;
   Scene content;  // its title and insets are ignored
+  // A panel placed at a box of its own instead of a corner (the side-by-side panels of
+  // scene/compare_figure.hpp): x0, y0, x1, y1 as fractions of the picture area from its top-left
+  // corner; corner is then unused.
+  std::optional<std::array<double, 4>> area;
+  // The world box its camera fits, with the figure camera's 5 % margin (two panels given the same
+  // box draw at the same scale); empty: the content's bounds with kInsetContentMargin.
+  BBox view;
 };
 
 // Stable text form: the title, a "caption" line when there is one, then one item per line,
 // coordinates with 9 significant digits, in layer order;
-// then each inset as an "inset CORNER CAPTION X_AXIS Y_AXIS {" line, its items indented by two
+// then each inset as an "inset CORNER CAPTION X_AXIS Y_AXIS [area X0 Y0 X1 Y1] [view X0 Y0 X1 Y1] {" line, its items indented by two
 // spaces, and "}".
 std::string to_text(const Scene& s);
 
