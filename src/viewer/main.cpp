@@ -35,7 +35,8 @@ constexpr const char* kUsage =
     "commands (step N, back N, seek N, play FRAMES, speed S|max, stage NAME, layer NAME on|off,\n"
     "zoom F, pan DX DY, click X Y, key NAME, frames N, open PATH, reload, palette dark|light,\n"
     "export OUT.png|.svg|.msh|.vtu, set NAME VALUE, reset-parameters, histogram min-angle|jacobian\n"
-    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev, ui-scale F, report), saves the window\n"
+    "BIN|off, click-bar min-angle|jacobian BIN, beat N, next, prev, ui-scale F, compare PATH=VALUE...|off,\n"
+    "report), saves the window\n"
     "to --screenshot and exits.\n"
     "--size: the window in screen pixels (times the screen's content scale, never beyond its work area).\n"
     "--ui-scale F (0.5 to 4, default 1): panels, fonts and the canvas' lines, markers and labels F times\n"
@@ -195,6 +196,7 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
     case ScriptOp::UiScale: app.ui().user_scale = app.ui().scale_field = float(c.a); return 2;
     case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
+    case ScriptOp::Compare: s.set_compare(c.text); return 2;
   }
   return 1;
 }

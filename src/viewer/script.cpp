@@ -134,6 +134,15 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
     } else if (op == "next" || op == "prev") {
       want_args(0, 0, op.c_str());
       c.op = op == "next" ? ScriptOp::NextBeat : ScriptOp::PreviousBeat;
+    } else if (op == "compare") {
+      want_args(1, 64, "compare PATH=VALUE... | off");
+      c.op = ScriptOp::Compare;
+      if (!(w.size() == 2 && w[1] == "off"))
+        for (size_t k = 1; k < w.size(); ++k) {
+          if (w[k].find('=') == std::string::npos || w[k].front() == '=')
+            throw fail("compare: expected PATH=VALUE or off, got '" + w[k] + "'");
+          c.text += (c.text.empty() ? "" : " ") + w[k];
+        }
     } else if (op == "report") {
       want_args(0, 0, "report");
       c.op = ScriptOp::Report;

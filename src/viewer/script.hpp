@@ -21,6 +21,8 @@
 //   click-bar min-angle|jacobian BIN   a real click on that bar of the Quality panel
 //   beat N | next | prev            lesson mode: go to beat N (from 1), the next or previous one
 //   ui-scale F                      the UI scale, as --ui-scale and the View panel's slider
+//   compare PATH=VALUE... | off     compare mode: a second pipeline with these overrides beside
+//                                   this one (as the Parameters panel's Compare field), or none
 //   report                          print one line of the window's state (ViewerApp::report)
 // No paper equation.
 #pragma once
@@ -37,7 +39,7 @@ struct ScriptError : std::runtime_error {
 };
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
-                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report };
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report, Compare };
 
 struct ScriptCommand {
   int line = 0;

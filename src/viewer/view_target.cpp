@@ -181,7 +181,15 @@ void ViewTarget::rebuild_scene() {
       if (auto e = mi.element_at(*pinned)) highlight(*e);
   }
   if (pinned) shown_.points.push_back({*pinned, Role::Highlight});
-  if (follow_ && camera_.width > 1)
+  // A chart or the compare figure fills the canvas: it is framed whatever the camera was.
+  if (session_.comparing() && camera_.width > 1)
+    if (const std::optional<BBox> box = session_.beat_view()) {
+      camera_ = Camera::fit(*box, camera_.width, camera_.height, 0.05);
+      need_fit_ = false;
+      fitted_ = true;
+      fitted_box_ = box;
+    }
+  if (follow_ && camera_.width > 1 && !session_.comparing())
     if (const std::optional<BBox> box = follow_view(scene_.focus, scene_.bounds())) {
       camera_ = Camera::fit(*box, camera_.width, camera_.height, 0.0);
       need_fit_ = false;

@@ -119,9 +119,12 @@ std::string compare_label_b(const std::vector<CompareOverride>& overrides) {
 }
 
 std::uint64_t compare_step(const StagePosition& at, const Pipeline& p, const std::string& what) {
-  const std::uint64_t total = p.step_count();
+  return compare_step(at, p.stages(), p.step_count(), what);
+}
+
+std::uint64_t compare_step(const StagePosition& at, const std::vector<StageInfo>& stages, std::uint64_t total,
+                           const std::string& what) {
   if (!at.stage) return at.end ? total : std::min(at.step, total);
-  const std::vector<StageInfo>& stages = p.stages();
   const auto it = std::find_if(stages.begin(), stages.end(), [&](const StageInfo& s) { return s.name == *at.stage; });
   if (it == stages.end()) throw InputError(what + ": unknown stage '" + *at.stage + "' (stages: " + stage_name_list() + ")");
   if (!it->started) throw InputError(what + ": the pipeline never reaches stage '" + *at.stage + "'");

@@ -40,5 +40,8 @@ std::string compare_label_b(const std::vector<CompareOverride>& overrides);
 // The global step of `at` in p, which has run to its end (see above); throws InputError "WHAT: ..."
 // for a stage that p never reaches.
 std::uint64_t compare_step(const StagePosition& at, const Pipeline& p, const std::string& what);
+// The same from a pipeline's stage table and step count at its end (kept when it has moved since).
+std::uint64_t compare_step(const StagePosition& at, const std::vector<StageInfo>& stages, std::uint64_t total,
+                           const std::string& what);
 
 }  // namespace hymesh

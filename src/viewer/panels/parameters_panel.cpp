@@ -1,6 +1,7 @@
 // The Parameters panel: every density term's and zone's editable value and the pipeline options,
 // grouped; a changed value (Enter, leaving the field, a -/+ button or a choice) re-runs the
-// pipeline to the same step through the session. Reset goes back to the file's values. No
+// pipeline to the same step through the session. Reset goes back to the file's values. Below
+// them the compare mode: a checkbox and the overrides of the second pipeline (Enter applies). No
 // paper equation.
 #include "viewer/panels/panels.hpp"
 #include "viewer/viewer_app.hpp"
@@ -71,6 +72,24 @@ void draw_parameters_panel(ViewerApp& app) {
     ImGui::TextDisabled("%s", changed);
   }
   if (change) s.set_parameter(change->first, change->second);
+
+  // Compare mode: a second pipeline with these overrides, drawn beside this one, stepped with it.
+  ImGui::Separator();
+  static char overrides[256] = "";
+  static bool seeded = false;
+  if (!seeded || (!ImGui::IsAnyItemActive() && s.comparing() && s.compare_text() != overrides)) {
+    std::snprintf(overrides, sizeof overrides, "%s", s.compare_text().c_str());
+    seeded = true;
+  }
+  bool on = s.comparing();
+  if (ImGui::Checkbox("Compare with", &on)) s.set_compare(on ? std::string(overrides) : std::string());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("side by side: this pipeline (A) and one with the overrides (B), one camera, stepped together;\n"
+                      "the elements in one only are highlighted, the histograms overlaid at the end");
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputTextWithHint("##compare", "triangulator=lo  zones[0].distribution=uniform", overrides,
+                               sizeof overrides, ImGuiInputTextFlags_EnterReturnsTrue))
+    s.set_compare(overrides);
 }
 
 }  // namespace hymesh::viewer

@@ -464,6 +464,7 @@ const std::vector<StageInfo>& Session::stages() const {
 
 Scene Session::draw(bool labels) const {
   if (!pipeline_) return Scene{};
+  if (compare_) return compare_scene(labels);
   // A lesson beat whose figure is not the mesh (a quality histogram) shows it while at its step.
   if (at_chart_beat()) return beat_scene();
   Pipeline::DrawOptions opt;
@@ -566,6 +567,9 @@ std::string Session::summary() const {
       if (auto e = inspector_.element_at(*pinned_)) out += " in " + inspector_.describe(*e);
   }
   if (lesson_) out += "; beat " + std::to_string(beat_ + 1) + "/" + std::to_string(lesson_->beats.size());
+  if (const Pipeline* b = compare_pipeline())
+    out += "; compare " + compare_label_b(compare_overrides_) + " at step " + std::to_string(b->step_count()) + ", " +
+           (b->finished() ? std::string(b->failed() ? "stopped" : "finished") : b->stages()[size_t(b->current_stage_index())].name);
   if (selected_histogram_ >= 0)
     out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
            inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);

@@ -7,6 +7,7 @@
 // read and command it, and unit tests drive it without a window. Presentation only; no paper
 // equation.
 #pragma once
+#include "io/compare_run.hpp"
 #include "io/lesson.hpp"
 #include "stages/pipeline.hpp"
 #include "viewer/session/inspector.hpp"
@@ -108,6 +109,19 @@ class Session {
   std::vector<Parameter> parameters() const;
   bool has_domain_parameters() const { return !parameters_.empty(); }
   std::size_t changed_parameter_count() const { return overrides_.size(); }
+
+  // ---- compare mode (session_compare.cpp): a second pipeline B, this one with the overrides of
+  // `text` ("PATH=VALUE PATH=VALUE", io/compare_run.hpp: triangulator=lo, smoothing_sweeps=0,
+  // zones[0].distribution=uniform, ...), kept at the same stage position as this one whatever
+  // moves it (step, back, seek, play, a beat), and drawn beside it: draw() is then the compare
+  // figure (scene/compare_figure.hpp) laid out for the canvas, at_chart_beat() is true and
+  // beat_view() its box. An empty text ends it. A bad override sets error() and changes nothing.
+  // A lesson beat with "compare" turns it on with the beat's overrides, and off when left.
+  bool set_compare(const std::string& text);
+  bool comparing() const { return compare_ != nullptr; }
+  const std::string& compare_text() const { return compare_text_; }
+  // B, moved to A's position (nullptr when not comparing).
+  const Pipeline* compare_pipeline() const;
 
   // ---- stepping and playing
   void step_forward(std::uint64_t n);
@@ -260,6 +274,19 @@ class Session {
   int selected_histogram_ = -1, selected_bin_ = -1;
   std::vector<ElementRef> selected_elements_;
   std::optional<Vec2> pinned_;
+
+  // Compare mode: B, its stage table at its end, the overrides, the labels, and the position of
+  // A (serial, step) it was last moved to; rebuilt when A's pipeline is replaced.
+  void build_compare(const std::vector<CompareOverride>& overrides) const;
+  void sync_compare() const;
+  Scene compare_scene(bool labels) const;
+  mutable std::unique_ptr<Pipeline> compare_;
+  mutable std::vector<StageInfo> compare_stages_;
+  mutable std::uint64_t compare_total_ = 0, compare_serial_ = ~0ull, compare_synced_ = ~0ull;
+  mutable std::string compare_label_a_;
+  std::vector<CompareOverride> compare_overrides_;
+  std::string compare_text_;
+  bool compare_from_beat_ = false;
 
   mutable std::unique_ptr<StageCount> stage_count_;  // of the pipeline of stage_count_serial_
   mutable std::uint64_t stage_count_serial_ = ~0ull;

@@ -83,6 +83,14 @@ void Session::go_to_beat(int index) {
       return;
     }
   }
+  // A compare beat compares with its own overrides; leaving it ends the comparison it began.
+  if (!beat.compare.empty()) {
+    std::string text;
+    for (const CompareOverride& o : beat.compare) text += (text.empty() ? "" : " ") + o.text();
+    if (set_compare(text)) compare_from_beat_ = true;
+  } else if (compare_from_beat_) {
+    set_compare("");
+  }
   seek(beat_steps_[size_t(beat_)]);
   playing_ = false;
   changed();
@@ -90,6 +98,12 @@ void Session::go_to_beat(int index) {
 }
 
 std::optional<BBox> Session::beat_view() const {
+  if (pipeline_ && compare_) {  // the compare figure fills the canvas at one unit a pixel
+    BBox b;
+    b.add({0.05 * figure_w_, 0.05 * figure_h_});
+    b.add({0.95 * figure_w_, 0.95 * figure_h_});
+    return b;
+  }
   if (!pipeline_ || !lesson_) return std::nullopt;
   return hymesh::beat_view(lesson_->beats[size_t(beat_)], beat_scene(), figure_w_, figure_h_);
 }
@@ -100,6 +114,7 @@ Scene Session::beat_scene() const {
 }
 
 bool Session::at_chart_beat() const {
+  if (pipeline_ && compare_) return true;
   return pipeline_ && lesson_ && lesson_->beats[size_t(beat_)].histogram && pipeline_->step_count() == beat_step();
 }
 
