@@ -101,6 +101,11 @@ void ViewTarget::pan(double dx, double dy) {
 
 void ViewTarget::fit() {
   if (stale()) rebuild_scene();
+  if (session_.comparing()) {  // the compare figure is always fitted (rebuild_scene)
+    need_fit_ = false;
+    scene_dirty_ = true;
+    return;
+  }
   camera_ = Camera::fit(scene_.bounds(), camera_.width, camera_.height, 0.05);
   need_fit_ = false;
   fitted_ = true;

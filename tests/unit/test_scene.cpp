@@ -203,7 +203,7 @@ TEST_CASE("wrap_text keeps every line within the width and loses no word", "[sce
 }
 
 TEST_CASE("an inset sits in its corner panel with its own camera, its texts inside the figure", "[scene][layout]") {
-  SceneInset inset{"the unit square: H(u,v) = r'(u)(1-v) + s'(u)v", "u", "v", InsetCorner::BottomRight, {}};
+  SceneInset inset{"the unit square: H(u,v) = r'(u)(1-v) + s'(u)v", "u", "v", InsetCorner::BottomRight, {}, std::nullopt, BBox{}};
   SceneBuilder content;
   content.polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, Role::Boundary, true);
   inset.content = std::move(content).build();

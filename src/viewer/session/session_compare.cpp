@@ -66,7 +66,8 @@ void Session::sync_compare() const {
     try {
       build_compare(compare_overrides_);
     } catch (const std::exception&) {
-      compare_serial_ = pipeline_serial_;  // B stays as it was; set_compare reports bad overrides
+      compare_.reset();  // the overrides do not apply to the new document (another file): off
+      return;
     }
   }
   const std::uint64_t step = pipeline_->step_count();
