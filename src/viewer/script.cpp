@@ -141,7 +141,8 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
         for (size_t k = 1; k < w.size(); ++k) {
           if (w[k].find('=') == std::string::npos || w[k].front() == '=')
             throw fail("compare: expected PATH=VALUE or off, got '" + w[k] + "'");
-          c.text += (c.text.empty() ? "" : " ") + w[k];
+          if (!c.text.empty()) c.text += ' ';
+          c.text += w[k];
         }
     } else if (op == "report") {
       want_args(0, 0, "report");

@@ -86,7 +86,10 @@ void Session::go_to_beat(int index) {
   // A compare beat compares with its own overrides; leaving it ends the comparison it began.
   if (!beat.compare.empty()) {
     std::string text;
-    for (const CompareOverride& o : beat.compare) text += (text.empty() ? "" : " ") + o.text();
+    for (const CompareOverride& o : beat.compare) {
+      if (!text.empty()) text += ' ';
+      text += o.text();
+    }
     if (set_compare(text)) compare_from_beat_ = true;
   } else if (compare_from_beat_) {
     set_compare("");
