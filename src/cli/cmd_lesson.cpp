@@ -107,6 +107,17 @@ int run_lesson(const LessonArgs& args) {
     p.seek(steps[k]);
     exercises.emplace(k, exercise_beat_figures(p, lesson, k, size.width, size.height));
   }
+  // A compare beat's second pipeline (B), one per such beat, at the beat's position mapped to it.
+  std::map<size_t, std::unique_ptr<Pipeline>> compared;
+  for (size_t k = 0; k < lesson.beats.size(); ++k) {
+    const LessonBeat& beat = lesson.beats[k];
+    if (beat.compare.empty()) continue;
+    auto b = std::make_unique<Pipeline>(beat.compare_domain, beat_compare_options(beat, PipelineOptions{}));
+    b->run_to_end();
+    print_warnings(*b);
+    b->seek(compare_step(beat.at, *b, lesson.file + ": beats[" + std::to_string(k) + "].compare"));
+    compared[k] = std::move(b);
+  }
   if (check_only) {
     std::printf("%s: %zu beats, %zu domain%s: ok\n", file.c_str(), lesson.beats.size(), pipelines.size(),
                 pipelines.size() == 1 ? "" : "s");
@@ -125,7 +136,9 @@ int run_lesson(const LessonArgs& args) {
       Pipeline& p = *pipelines[beat.domain.get()];
       p.seek(steps[k]);
       const auto exercise = exercises.find(k);
-      const Scene scene = exercise != exercises.end() ? exercise->second.question : beat_scene(p, beat, size.width, size.height);
+      const Scene scene = exercise != exercises.end() ? exercise->second.question
+                          : beat.compare.empty()      ? beat_scene(p, beat, size.width, size.height)
+                                                      : beat_compare_scene(p, *compared[k], beat, size.width, size.height);
       char number[24];
       std::snprintf(number, sizeof number, "%02zu", k + 1);
       const std::string stem = std::string(number) + "-" + slug(beat.title);
@@ -153,6 +166,9 @@ int run_lesson(const LessonArgs& args) {
                  xml_escaped("step " + std::to_string(f.truth.question_step + 1)) + "</figcaption></figure>\n<p>" +
                  xml_escaped(describe_truth(f.truth)) + "</p>\n</details>\n";
       }
+      if (!beat.compare.empty())
+        caption = "A: " + beat.compare_label_a + ", " + caption + " | B: " + beat.compare_label_b + ", " +
+                  compared[k]->caption(caption_options);
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +
               "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +

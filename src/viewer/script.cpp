@@ -159,6 +159,16 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       c.op = ScriptOp::ExportScores;
       c.text = w[1];
       if (!c.text.ends_with(".csv")) throw fail("export-scores: the file must end in .csv, got '" + c.text + "'");
+    } else if (op == "compare") {
+      want_args(1, 64, "compare PATH=VALUE... | off");
+      c.op = ScriptOp::Compare;
+      if (!(w.size() == 2 && w[1] == "off"))
+        for (size_t k = 1; k < w.size(); ++k) {
+          if (w[k].find('=') == std::string::npos || w[k].front() == '=')
+            throw fail("compare: expected PATH=VALUE or off, got '" + w[k] + "'");
+          if (!c.text.empty()) c.text += ' ';
+          c.text += w[k];
+        }
     } else if (op == "report") {
       want_args(0, 0, "report");
       c.op = ScriptOp::Report;

@@ -24,6 +24,8 @@
 //   until EVENT                     run until the next event: rejection, flip, fold, refusal or a
 //                                   stage name (its next step), as keys 1-5 and the Timeline's buttons
 //   marks EVENT                     the kind of event marked on the Timeline's step bar
+//   compare PATH=VALUE... | off     compare mode: a second pipeline with these overrides beside
+//                                   this one (as the Parameters panel's Compare field), or none
 //   report                          print one line of the window's state (ViewerApp::report)
 //   exercise next-point|cavity|flip ask the next step of that kind (predict the next step)
 //   guess X Y                       a guess at world coordinates X Y, as a click in the view makes
@@ -46,7 +48,7 @@ struct ScriptError : std::runtime_error {
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
                       Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report,
-                      Until, Marks, Exercise, Guess, Reveal, ExportScores };
+                      Until, Marks, Exercise, Guess, Reveal, ExportScores, Compare };
 
 struct ScriptCommand {
   int line = 0;

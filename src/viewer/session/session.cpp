@@ -464,6 +464,7 @@ const std::vector<StageInfo>& Session::stages() const {
 
 Scene Session::draw(bool labels) const {
   if (!pipeline_) return Scene{};
+  if (compare_) return compare_scene(labels);
   // A lesson beat whose figure is not the mesh (a quality histogram) shows it while at its step.
   if (at_chart_beat()) return beat_scene();
   Pipeline::DrawOptions opt;
@@ -573,6 +574,9 @@ std::string Session::summary() const {
   if (const Exercise* e = exercise())
     out += "; exercise " + std::string(exercise_kind_name(e->truth.kind)) +
            (e->revealed ? narrate(" revealed, score {:.3f}", e->result.score) : std::string(" asking"));
+  if (const Pipeline* b = compare_pipeline())
+    out += "; compare " + compare_label_b(compare_overrides_) + " at step " + std::to_string(b->step_count()) + ", " +
+           (b->finished() ? std::string(b->failed() ? "stopped" : "finished") : b->stages()[size_t(b->current_stage_index())].name);
   if (selected_histogram_ >= 0)
     out += "; highlighted " + std::to_string(selected_elements_.size()) + " elements of " +
            inspector_.histogram(selected_histogram_).name + " bar " + std::to_string(selected_bin_);
