@@ -124,6 +124,8 @@ int run_animate(const AnimateArgs& args) {
   if (ext != ".gif" && ext != ".mp4") throw UsageError("-o must end in .gif or .mp4, got '" + out + "'");
   const StagePosition from = parse_position_arg(args.from, "--from");
   const StagePosition to = parse_position_arg(args.to, "--to");
+  for (const auto& [at, what] : {std::pair{from, "--from"}, std::pair{to, "--to"}})
+    if (at.sub) throw UsageError(std::string(what) + ": an animation runs by whole steps (no N.K sub-step position)");
   const long fps = args.fps;
   const auto [w, h] = args.figure.image(ext == ".mp4");
   const Palette palette = parse_palette(args.figure.palette);

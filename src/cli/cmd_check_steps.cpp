@@ -56,6 +56,7 @@ struct StepsArgs {
   PipelineArgs pipeline;
   std::string stage, from;
   long count = -1;
+  bool sub_steps = false;
 };
 
 }  // namespace
@@ -72,10 +73,14 @@ CommandRun setup_steps(CLI::App& cmd) {
                              "stage's first step); ") + kPositionHelp)
       ->type_name("POS");
   cmd.add_option("--count", args->count, "print at most K lines")->type_name("K")->check(CLI::NonNegativeNumber);
+  cmd.add_flag("--sub-steps", args->sub_steps,
+               "also print each step's sub-steps before it, numbered N.K (a Bowyer-Watson walk, each in-circle test, "
+               "the cavity; each candidate of a front edge); --count counts the steps");
   add_pipeline_args(cmd, args->pipeline);
   return [args] {
     if (!args->stage.empty()) check_stage_arg(args->stage, "--stage");
     const StagePosition from = args->from.empty() ? StagePosition{} : parse_position_arg(args->from, "--from");
+    if (from.sub) throw UsageError("--from: give a whole step (N or STAGE:N); --sub-steps lists each step's sub-steps");
     auto d = load_domain(args->domain);
     Pipeline p(d, pipeline_options(args->pipeline, true));
     if (!args->from.empty()) p.seek(std::max<std::uint64_t>(1, resolve_position(p, from, "--from")) - 1);
@@ -83,10 +88,18 @@ CommandRun setup_steps(CLI::App& cmd) {
     std::uint64_t printed = 0;
     while (printed < count && !p.finished()) {
       const std::string name = current_stage(p)->name;
-      p.step();
+      if (args->sub_steps) {  // the step's sub-steps, then (the last sub-step) the step itself
+        const std::uint64_t n = p.step_count() + 1;
+        while (p.sub_step_forward() && p.sub_step() > 0)
+          if (args->stage.empty() || name == args->stage)
+            std::printf("%8llu.%-3zu %-10s %s\n", static_cast<unsigned long long>(n), p.sub_step(), name.c_str(),
+                        p.sub_step_narration().c_str());
+      } else {
+        p.step();
+      }
       if (!args->stage.empty() && name != args->stage) continue;
-      std::printf("%8llu %-10s %s\n", static_cast<unsigned long long>(p.step_count()), name.c_str(),
-                  p.narration().c_str());
+      std::printf(args->sub_steps ? "%8llu     %-10s %s\n" : "%8llu %-10s %s\n",
+                  static_cast<unsigned long long>(p.step_count()), name.c_str(), p.narration().c_str());
       ++printed;
     }
     if (!args->stage.empty() && printed == 0 && p.finished() && !p.failed())

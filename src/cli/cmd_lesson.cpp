@@ -95,6 +95,10 @@ int run_lesson(const LessonArgs& args) {
     steps.push_back(resolve_position(lesson.beats[k].at, p->stages(), p->step_count(), p->failed(),
                                      lesson.file + ": beats[" + std::to_string(k) + "].at"));
   }
+  for (size_t k = 0; k < lesson.beats.size(); ++k)  // a sub-step exists (checked before anything is written)
+    if (lesson.beats[k].at.sub)
+      seek_resolved(*pipelines[lesson.beats[k].domain.get()], steps[k], lesson.beats[k].at,
+                    lesson.file + ": beats[" + std::to_string(k) + "].at");
   if (check_only) {
     std::printf("%s: %zu beats, %zu domain%s: ok\n", file.c_str(), lesson.beats.size(), pipelines.size(),
                 pipelines.size() == 1 ? "" : "s");
@@ -111,7 +115,7 @@ int run_lesson(const LessonArgs& args) {
     for (size_t k = 0; k < lesson.beats.size(); ++k) {
       const LessonBeat& beat = lesson.beats[k];
       Pipeline& p = *pipelines[beat.domain.get()];
-      p.seek(steps[k]);
+      seek_resolved(p, steps[k], beat.at, lesson.file + ": beats[" + std::to_string(k) + "].at");
       const Scene scene = beat_scene(p, beat, size.width, size.height);
       char number[24];
       std::snprintf(number, sizeof number, "%02zu", k + 1);

@@ -134,8 +134,12 @@ CommandRun setup_render(CLI::App& cmd) {
     if (failure_is_input_fault(p))
       throw InputError(p.state().error + " (the figure " + out + " shows it at step " +
                        std::to_string(p.step_count()) + ", where the pipeline stopped)");
-    std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),
-                current_stage_title(p).c_str());
+    if (p.sub_step())
+      std::printf("%s: step %llu, sub-step %zu of %zu, %s\n", out.c_str(), static_cast<unsigned long long>(p.shown_step()),
+                  p.sub_step(), p.sub_step_count(), current_stage_title(p).c_str());
+    else
+      std::printf("%s: step %llu, %s\n", out.c_str(), static_cast<unsigned long long>(p.step_count()),
+                  current_stage_title(p).c_str());
     return 0;
   };
 }

@@ -171,7 +171,8 @@ void apply_caption(Scene& scene, const CaptionChoice& choice, const std::string&
 }
 
 const char* const kPositionHelp =
-    "a position: STAGE (its end), STAGE:N (after N steps of it, 0 its start), N (after N global steps) or end; "
+    "a position: STAGE (its end), STAGE:N (after N steps of it, 0 its start), N (after N global steps) or end, "
+    "and STAGE:N.K or N.K for K sub-steps into step N; "
     "stages: sample, structured, front, delaunay, recover, smooth";
 
 StagePosition parse_position_arg(const std::string& text, const std::string& what) {

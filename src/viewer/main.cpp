@@ -194,6 +194,7 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
     case ScriptOp::NextBeat: s.next_beat(); return 1;
     case ScriptOp::PreviousBeat: s.previous_beat(); return 1;
     case ScriptOp::UiScale: app.ui().user_scale = app.ui().scale_field = float(c.a); return 2;
+    case ScriptOp::Granularity: s.set_sub_steps(c.on); return 1;
     case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
   }
   return 1;

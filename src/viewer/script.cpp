@@ -142,6 +142,12 @@ std::vector<ScriptCommand> parse_script(const std::string& text, const std::stri
       c.op = ScriptOp::UiScale;
       if (!parse_number(w[1], c.a) || c.a < kMinScriptUiScale || c.a > kMaxScriptUiScale)
         throw fail("ui-scale: expected a number from 0.5 to 4, got '" + w[1] + "'");
+    } else if (op == "granularity") {
+      want_args(1, 1, "granularity operation|sub-step");
+      c.op = ScriptOp::Granularity;
+      if (w[1] != "operation" && w[1] != "sub-step")
+        throw fail("granularity: expected operation or sub-step, got '" + w[1] + "'");
+      c.on = w[1] == "sub-step";
     } else if (op == "reload") {
       want_args(0, 0, "reload");
       c.op = ScriptOp::Reload;

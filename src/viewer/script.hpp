@@ -5,6 +5,7 @@
 //   play FRAMES                     play at the current speed for FRAMES frames, then pause
 //   speed STEPS_PER_SECOND|max      play speed (one frame is 1/60 s of script time)
 //   stage NAME                      run to the start of that stage
+//   granularity operation|sub-step  what step/back (and the Step/Back buttons and keys) move by
 //   layer NAME on|off               toggle a layer group
 //   zoom FACTOR | pan DX DY         camera about the view centre / by pixels
 //   click X Y                       a left click at window coordinates (through ImGui)
@@ -37,7 +38,7 @@ struct ScriptError : std::runtime_error {
 };
 
 enum class ScriptOp { Step, Back, Seek, Play, Speed, Stage, Layer, Zoom, Pan, Click, Key, Frames, Open, Reload, Palette, Export,
-                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report };
+                      Set, ResetParameters, Histogram, ClickBar, Beat, NextBeat, PreviousBeat, UiScale, Report, Granularity };
 
 struct ScriptCommand {
   int line = 0;

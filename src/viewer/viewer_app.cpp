@@ -179,10 +179,12 @@ std::string ViewerApp::report() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "window %dx%d, framebuffer %dx%d, monitor %dx%d, fullscreen %s, ui-scale %.3g, canvas-scale %.3g, follow %s, "
-                "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu",
+                "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu, granularity %s, sub-step %zu",
                 ww, wh, fw, fh, mw, mh, glfwGetWindowMonitor(window_) ? "on" : "off", double(ui_.scale),
                 double(view_->canvas_scale()), view_->follow() ? "on" : "off", v.lo.x, v.lo.y, v.hi.x, v.hi.y,
-                static_cast<unsigned long long>(ui_.seek_field), static_cast<unsigned long long>(session_.step()));
+                static_cast<unsigned long long>(ui_.seek_field), static_cast<unsigned long long>(session_.step()),
+                session_.sub_steps() ? "sub-step" : "operation",
+                session_.pipeline() ? session_.pipeline()->sub_step() : std::size_t{0});
   return buf;
 }
 

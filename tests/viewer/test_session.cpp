@@ -561,3 +561,30 @@ TEST_CASE("the window title names the file or the lesson, the beat and the step"
   CHECK(s.window_title() == "hymesh-view - " + l.title + " - beat 2/" + std::to_string(l.beats.size()) + " " + l.beats[1].title +
                                 " - step " + std::to_string(s.step()));
 }
+
+TEST_CASE("sub-step granularity: step and back move by sub-steps, drawn as the pipeline draws them", "[session][substeps]") {
+  Session s;
+  s.open(kSquare);
+  s.run_to_stage("delaunay");
+  s.step_forward(120);
+  const std::uint64_t at = s.step();
+  s.set_sub_steps(true);
+  CHECK(s.sub_steps());
+  s.step_forward(2);
+  CHECK(s.step() == at);  // the mesh is still that of the whole step
+  REQUIRE(s.pipeline()->sub_step() == 2);
+  CHECK(s.sub_step_text().rfind("step " + std::to_string(at + 1) + ", sub-step 2 of ", 0) == 0);
+  Pipeline fresh(std::make_shared<Domain>(read_domain_file(kSquare)));
+  fresh.seek_sub_step(at + 1, 2);
+  CHECK(to_text(s.pipeline()->draw()) == to_text(fresh.draw()));
+  s.step_back(2);
+  CHECK(s.pipeline()->sub_step() == 0);
+  CHECK(s.step() == at);
+  CHECK(s.sub_step_text().empty());
+  s.step_forward(1);
+  s.set_sub_steps(false);  // back to the whole step under the sub-step
+  CHECK(s.pipeline()->sub_step() == 0);
+  CHECK(s.step() == at);
+  s.step_forward(1);
+  CHECK(s.step() == at + 1);
+}

@@ -86,7 +86,7 @@ class LessonParser {
 
   LessonPosition position(const json& j, const std::string& path) const {
     object(j, path);
-    only_keys(j, path, {"stage", "step", "end"});
+    only_keys(j, path, {"stage", "step", "end", "sub"});
     LessonPosition at;
     if (j.contains("stage")) {
       std::string name = string(j["stage"], path + ".stage");
@@ -101,6 +101,11 @@ class LessonParser {
     }
     if (has_step && at.end) fail(path, "give either \"step\" or \"end\", not both");
     if (!has_step && !at.end) fail(path, "give \"step\" (a number) or \"end\": true");
+    if (j.contains("sub")) {  // K sub-steps into the step (STAGE:N.K)
+      at.sub = count(j["sub"], path + ".sub");
+      if (!has_step || at.step == 0 || at.sub == 0)
+        fail(path + ".sub", "a sub-step (from 1) of a step (from 1): give \"step\" >= 1 and \"sub\" >= 1");
+    }
     return at;
   }
 

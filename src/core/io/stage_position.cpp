@@ -61,8 +61,19 @@ void check_stage_name(const std::string& name, const std::string& what) {
     throw InputError(what + ": unknown stage '" + name + "' (stages: " + stage_name_list() + ")");
 }
 
-StagePosition parse_stage_position(const std::string& text, const std::string& what) {
+StagePosition parse_stage_position(const std::string& text_in, const std::string& what) {
   StagePosition at;
+  std::string text = text_in;
+  if (const auto dot = text.rfind('.'); dot != std::string::npos) {
+    const auto k = whole_number(text.substr(dot + 1));
+    const auto colon = text.find(':');
+    const auto n = whole_number(colon != std::string::npos && colon < dot ? text.substr(colon + 1, dot - colon - 1)
+                                                                          : text.substr(0, dot));
+    if (!k || !n || *k == 0 || *n == 0)
+      throw InputError(what + ": a sub-step is N.K with N and K >= 1 (STAGE:N.K or N.K), got '" + text_in + "'");
+    at.sub = *k;
+    text.erase(dot);
+  }
   if (text == "end") {
     at.end = true;
     return at;
@@ -87,8 +98,10 @@ StagePosition parse_stage_position(const std::string& text, const std::string& w
 }
 
 std::string stage_position_text(const StagePosition& at) {
-  if (!at.stage) return at.end ? "end" : std::to_string(at.step);
-  return at.end ? *at.stage : *at.stage + ":" + std::to_string(at.step);
+  std::string sub;  // appended, not "." + to_string(): GCC 12's -Wrestrict misfires on that
+  if (at.sub) sub.append(".").append(std::to_string(at.sub));
+  if (!at.stage) return at.end ? "end" : std::to_string(at.step) + sub;
+  return at.end ? *at.stage : *at.stage + ":" + std::to_string(at.step) + sub;
 }
 
 std::uint64_t resolve_position(const StagePosition& at, const std::vector<StageInfo>& stages,
@@ -109,7 +122,17 @@ std::uint64_t resolve_position(Pipeline& p, const StagePosition& at, const std::
 }
 
 void seek_position(Pipeline& p, const StagePosition& at, const std::string& what) {
-  p.seek(resolve_position(p, at, what));
+  seek_resolved(p, resolve_position(p, at, what), at, what);
+}
+
+void seek_resolved(Pipeline& p, std::uint64_t step, const StagePosition& at, const std::string& what) {
+  if (!at.sub) return p.seek(step);
+  const std::size_t count = p.seek_sub_step(step, at.sub);
+  if (at.sub < count) return;
+  const std::string has = count <= 1 ? "no sub-steps" : "sub-steps 1 to " + std::to_string(count - 1) + " (" +
+                                                             std::to_string(count) + " is the whole step)";
+  throw InputError(what + ": step " + std::to_string(step) + " has no sub-step " + std::to_string(at.sub) + " (it has " +
+                   has + (p.state().options.narrate ? "" : "; batch mode records none") + ")");
 }
 
 }  // namespace hymesh

@@ -60,6 +60,15 @@ enum class InsertStatus {
   Deferred,   // all points so far are collinear: kept until a point off their line arrives
 };
 
+// One in-circle test of the cavity search: a triangle (v[2] == kGhostVertex: a ghost, whose
+// "circle" is the half-plane outside its hull edge; circle is then unset) and whether the point
+// lies strictly inside its circumcircle (it then joins the cavity).
+struct ConflictTest {
+  std::array<int, 3> v{-1, -1, -1};
+  bool in_conflict = false;
+  Circle circle;
+};
+
 // What one insertion did, for a teaching viewer (empty vectors in batch mode). Only finite
 // triangles are listed; ghost triangles have no drawable shape (outside_hull tells that the
 // cavity reached the outside of the convex hull).
@@ -72,6 +81,11 @@ struct InsertResult {
   std::vector<std::array<int, 3>> cavity;  // triangles destroyed (circumcircle contains the point)
   std::vector<Circle> cavity_circles;      // their circumcircles (floating point, for drawing)
   std::vector<std::array<int, 3>> created; // triangles connecting the cavity boundary to the point
+  // The sub-steps (the viewer's "sub-step" granularity): the triangles the walk passed through
+  // before reaching `located`, in order, and every in-circle test of the cavity search in the
+  // order made (the located triangle, and the other side of an edge p lies on, join untested).
+  std::vector<std::array<int, 3>> walk;
+  std::vector<ConflictTest> tests;
 };
 
 enum class RecoverStatus {
@@ -181,13 +195,15 @@ class Triangulation {
   void stitch(int point_index, const SplitEdge& split, InsertResult& result);
   void build_initial(int apex);
   int locate(Vec2 p) const;
-  int walk(Vec2 p, int* on_edge) const;
+  // trace (narrate mode only; nullptr in batch mode): receives the triangles passed through.
+  int walk(Vec2 p, int* on_edge, std::vector<std::array<int, 3>>* trace = nullptr) const;
   int locate_by_scan(Vec2 p) const;
   bool in_conflict(int t, Vec2 p) const;
   uint32_t new_stamp();
-  void grow_cavity(size_t from, Vec2 p);
-  void collect_cavity_delaunay(Vec2 p);
-  void collect_cavity_general(Vec2 p, int located, int split_other);
+  // tests (nullptr in batch mode): receives every in-circle test, in the order made.
+  void grow_cavity(size_t from, Vec2 p, std::vector<ConflictTest>* tests);
+  void collect_cavity_delaunay(Vec2 p, std::vector<ConflictTest>* tests);
+  void collect_cavity_general(Vec2 p, int located, int split_other, std::vector<ConflictTest>* tests);
   int find_directed_edge(int a, int b, int* slot) const;
   void set_edge_flags(int t, int k, uint8_t flags_here, uint8_t flags_there);
   bool flip_is_convex(int t, int k) const;

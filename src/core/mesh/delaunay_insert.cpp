@@ -158,7 +158,7 @@ int Triangulation::locate(Vec2 p) const { return walk(p, nullptr); }
 // inside that one (it was strictly outside of it seen from the other side), so no test is
 // repeated; only a triangle entered through two edges at once (not in a valid triangulation) or
 // the scan fallback test the edges again.
-int Triangulation::walk(Vec2 p, int* on_edge) const {
+int Triangulation::walk(Vec2 p, int* on_edge, std::vector<std::array<int, 3>>* trace) const {
   const Tri* tris = tris_.data();
   const Vec2* pts = points_.data();
   const int n_tris = static_cast<int>(tris_.size());
@@ -204,6 +204,7 @@ int Triangulation::walk(Vec2 p, int* on_edge) const {
       if (on_edge) *on_edge = skipped > 1 ? last_zero_edge(t) : zero;
       return t;
     }
+    if (trace) trace->push_back(tri.v);
     came_from = t;
     t = next;
   }
@@ -255,14 +256,16 @@ uint32_t Triangulation::new_stamp() {
 }
 
 // Breadth-first growth of the cavity from cavity_[from..] through unconstrained edges.
-void Triangulation::grow_cavity(size_t from, Vec2 p) {
+void Triangulation::grow_cavity(size_t from, Vec2 p, std::vector<ConflictTest>* tests) {
   const uint32_t in = stamp_, out = stamp_ + 1;
   for (size_t i = from; i < cavity_.size(); ++i) {
     const Tri& tri = tris_[cavity_[i]];
     for (int k = 0; k < 3; ++k) {
       const int n = tri.nb[k];
       if (mark_[n] == in || mark_[n] == out || (tri.edge[k] & kEdgeConstrained)) continue;
-      if (in_conflict(n, p)) {
+      const bool conflict = in_conflict(n, p);
+      if (tests) tests->push_back({tris_[n].v, conflict, {}});
+      if (conflict) {
         mark_[n] = in;
         cavity_.push_back(n);
       } else {
@@ -281,7 +284,7 @@ void Triangulation::grow_cavity(size_t from, Vec2 p) {
 // circle(t') lies strictly on t's side of the edge, because on t''s side circle(t) lies inside
 // circle(t') and on the edge's line both circles only meet the edge's endpoints (the ghost
 // conflict rule keeps this true at the hull).
-void Triangulation::collect_cavity_delaunay(Vec2 p) {
+void Triangulation::collect_cavity_delaunay(Vec2 p, std::vector<ConflictTest>* tests) {
   uint32_t in = 0, out = 0;  // the stamps, once mark_ is in use
   // Which neighbours are known to be in or out: while the cavity is small (nearly always: 4 to
   // 8 triangles) by scanning the lists of them, which are in cache; reading mark_ instead cost a
@@ -310,7 +313,9 @@ void Triangulation::collect_cavity_delaunay(Vec2 p) {
         known_out = std::find(rejected_.begin(), rejected_.end(), n) != rejected_.end();
       }
       if (!known_out) {
-        if (in_conflict(n, p)) {
+        const bool conflict = in_conflict(n, p);
+        if (tests) tests->push_back({tris[n].v, conflict, {}});
+        if (conflict) {
           cavity_.push_back(n);
           prefetch_neighbours(tris[n]);
           if (use_marks) mark[n] = in;
@@ -333,9 +338,9 @@ void Triangulation::collect_cavity_delaunay(Vec2 p) {
 }
 
 // The general cavity search (constrained edges, or flips that may have left non-Delaunay edges).
-void Triangulation::collect_cavity_general(Vec2 p, int located, int split_other) {
+void Triangulation::collect_cavity_general(Vec2 p, int located, int split_other, std::vector<ConflictTest>* tests) {
   const uint32_t in = stamp_;
-  grow_cavity(0, p);
+  grow_cavity(0, p, tests);
   // Collect the cavity boundary; every finite boundary edge must see p strictly on its inner
   // side (the cavity is then star-shaped from p). With exact predicates this holds for a
   // (constrained) Delaunay triangulation; the loop is a safeguard that enlarges the cavity.
@@ -367,7 +372,7 @@ void Triangulation::collect_cavity_general(Vec2 p, int located, int split_other)
     mark_[invisible] = in;
     const size_t from = cavity_.size();
     cavity_.push_back(invisible);
-    grow_cavity(from, p);
+    grow_cavity(from, p, tests);
   }
 }
 
@@ -397,7 +402,7 @@ InsertResult Triangulation::insert(int index) {
 // slot opposite the open edge p lies on (-1 if none). Returns -1, with result set, when p
 // coincides with a vertex.
 int Triangulation::locate_for_insert(int index, Vec2 p, int* split_slot, InsertResult& result) {
-  const int located = walk(p, split_slot);
+  const int located = walk(p, split_slot, batch_ ? nullptr : &result.walk);
   const Tri& loc = tris_[located];
   if (!loc.is_ghost()) {
     for (int k = 0; k < 3; ++k) {
@@ -438,16 +443,18 @@ Triangulation::SplitEdge Triangulation::collect_cavity(Vec2 p, int located, int 
     }
   }
   if (plain_delaunay_) {
-    collect_cavity_delaunay(p);
+    collect_cavity_delaunay(p, batch_ ? nullptr : &result.tests);
   } else {
     const uint32_t in = new_stamp();
     for (int t : cavity_) mark_[static_cast<size_t>(t)] = in;
-    collect_cavity_general(p, located, split.other);
+    collect_cavity_general(p, located, split.other, batch_ ? nullptr : &result.tests);
   }
   if (boundary_.size() != cavity_.size() + 2)
     throw std::logic_error("Triangulation::insert: cavity is not a topological disc");
 
   if (!batch_) {
+    for (ConflictTest& test : result.tests)
+      if (test.v[2] != kGhostVertex) test.circle = circumcircle(Tri{test.v, {}, {}});
     for (int t : cavity_) {
       if (tris_[t].is_ghost()) {
         result.outside_hull = true;

@@ -74,7 +74,9 @@ void DelaunayStage::advance(PipelineState& state) const {
   } else if (r.status == InsertStatus::Deferred) {
     state.record(event::PointDeferred{k, p});
   } else {
+    for (const auto& tri : r.walk) state.record(event::WalkVisited{k, tri});
     state.record(event::Located{k, p, r.located});
+    for (const ConflictTest& c : r.tests) state.record(event::InCircleTested{k, c.v, c.in_conflict, c.circle});
     state.record(event::CavityFound{r.cavity.size(), r.outside_hull});
     state.record(event::PointInserted{k, r.created.size()});
   }
@@ -189,6 +191,128 @@ void DelaunayStage::draw(const PipelineState& state, SceneBuilder& out) const {
   }
   for (size_t i = t.inserted; i < t.insert_order.size(); ++i) out.point(pts[size_t(t.insert_order[i])], Role::Candidate);
   draw_boundary(state, out);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sub-steps (Stage::sub_step_count): the events of one step, drawn one more at a time over the
+// state before it. The step itself is never divided: its events were recorded when it was taken
+// (on a copy of the state, Pipeline::look_ahead), so the mesh is the same at either granularity.
+
+std::size_t DelaunayStage::sub_step_count(const PipelineState& after) const {
+  const bool divided = find_event<event::PointInserted>(after.events) || find_event<event::TriangleMade>(after.events);
+  return divided ? after.events.size() : 1;
+}
+
+namespace {
+
+Vec2 centroid(const std::array<Vec2, 3>& v) { return (v[0] + v[1] + v[2]) / 3.0; }
+
+}  // namespace
+
+void DelaunayStage::draw_sub_step(const PipelineState& before, const PipelineState& after, std::size_t k,
+                                  SceneBuilder& out) const {
+  const TriangulationState& t = own(before);
+  const std::vector<StepEvent>& events = after.events;
+  k = std::min(k, events.size());
+  draw_rings(before, out);
+  if (t.delaunay_front) {  // Lo's front: the edge, then one candidate's in-circle test at a time
+    const DelaunayFront& df = *t.delaunay_front;
+    const auto& pts = df.points();
+    for (const auto& tri : df.triangles()) out.triangle(pts[tri[0]], pts[tri[1]], pts[tri[2]], Role::Triangle);
+    for (const DelaunayFrontEdge& e : df.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
+    const auto* edge = find_event<event::EdgeTaken>(events);
+    if (edge) {
+      const Vec2 a = pts[edge->a], b = pts[edge->b];
+      out.segment(a, b, Role::ActiveEdge);
+      out.focus(a, b);
+      for (std::size_t i = 0; i < k; ++i) {
+        const auto* c = std::get_if<event::DelaunayCandidate>(&events[i]);
+        if (!c) continue;
+        const bool last = i + 1 == k;
+        const Vec2 q = pts[c->point];
+        out.focus(q);
+        if (!last) {  // an earlier candidate: its verdict only
+          out.point(q, c->outcome == DelaunayFrontOutcome::Chosen ? Role::Accepted : Role::Rejected);
+          continue;
+        }
+        out.point(q, Role::Candidate);
+        if (c->outcome != DelaunayFrontOutcome::NotLeft) {  // the circle through a, b and the candidate
+          const Vec2 u = b - a, w = q - a;
+          const double d = 2.0 * cross(u, w);
+          if (d != 0) {
+            const double u2 = dot2(u, u), w2 = dot2(w, w);
+            const Vec2 offset{(w.y * u2 - u.y * w2) / d, (u.x * w2 - w.x * u2) / d};
+            out.circle(a + offset, norm(offset), Role::Circumcircle);
+          }
+        }
+        out.segment(a, q, Role::Candidate);
+        out.segment(b, q, Role::Candidate);
+        out.label(q, narrate("point {}: {}", c->point, delaunay_front_outcome_name(c->outcome)));
+      }
+    }
+    draw_boundary(before, out);
+    return;
+  }
+  const auto& pts = t.triangulation.points();
+  auto corners = [&](const std::array<int, 3>& v) {
+    return std::array<Vec2, 3>{pts[size_t(v[0])], pts[size_t(v[1])], pts[size_t(v[2])]};
+  };
+  auto triangle = [&](const std::array<int, 3>& v, Role role) {
+    const auto c = corners(v);
+    out.triangle(c[0], c[1], c[2], role);
+    for (const Vec2& p : c) out.focus(p);
+  };
+  draw_triangulation(t.triangulation, out, Role::Triangle);
+  const auto* located = find_event<event::Located>(events);
+  std::vector<std::array<int, 3>> cavity;  // so far (finite triangles)
+  std::optional<Vec2> walk_from;
+  // The walk is drawn while it is the sub-step shown (once the cavity search starts, the cavity is).
+  const bool walking = k > 0 && (std::holds_alternative<event::WalkVisited>(events[k - 1]) ||
+                                 std::holds_alternative<event::Located>(events[k - 1]));
+  for (std::size_t i = 0; i < k; ++i) {
+    const StepEvent& e = events[i];
+    const bool last = i + 1 == k;
+    if (const auto* w = std::get_if<event::WalkVisited>(&e)) {  // the walk so far, with its path
+      if (w->triangle[2] < 0 || !walking) continue;
+      triangle(w->triangle, last ? Role::Located : Role::Highlight);
+      const Vec2 c = centroid(corners(w->triangle));
+      if (walk_from) out.arrow(*walk_from, c, Role::Candidate);
+      walk_from = c;
+    } else if (const auto* l = std::get_if<event::Located>(&e)) {
+      if (l->triangle[2] < 0) continue;  // outside the hull: the cavity starts at a ghost
+      if (last) {
+        triangle(l->triangle, Role::Located);
+        if (walk_from) out.arrow(*walk_from, centroid(corners(l->triangle)), Role::Candidate);
+        out.label(centroid(corners(l->triangle)), narrate("point {} is in this triangle", l->point));
+      } else {
+        cavity.push_back(l->triangle);  // the located triangle is the cavity's first
+      }
+    } else if (const auto* c = std::get_if<event::InCircleTested>(&e)) {
+      const bool ghost = c->triangle[2] < 0;
+      if (c->inside && !ghost && !last) cavity.push_back(c->triangle);
+      if (!last) continue;
+      for (const auto& v : cavity) triangle(v, Role::Cavity);
+      if (ghost) {
+        const Vec2 a = pts[size_t(c->triangle[0])], b = pts[size_t(c->triangle[1])];
+        out.segment(a, b, c->inside ? Role::ActiveEdge : Role::FrontEdge);
+        out.focus(a, b);
+        out.label((a + b) / 2.0, c->inside ? "beyond this hull edge: the outside joins" : "not beyond this hull edge");
+        continue;
+      }
+      triangle(c->triangle, c->inside ? Role::Cavity : Role::Highlight);
+      out.circle(c->circle.center, c->circle.radius, Role::Circumcircle);
+      out.label(centroid(corners(c->triangle)), c->inside ? "inside the circle: joins the cavity" : "outside the circle: stays");
+    } else if (std::holds_alternative<event::CavityFound>(e)) {  // the hole the new triangles fill
+      const InsertResult& r = own(after).last_insert;
+      for (const auto& v : r.cavity) triangle(v, Role::Cavity);
+      for (const Circle& circle : r.cavity_circles) out.circle(circle.center, circle.radius, Role::Circumcircle);
+      for (const auto& v : r.created)  // the cavity's boundary: each new triangle's edge opposite the point
+        out.segment(pts[size_t(v[0])], pts[size_t(v[1])], Role::ActiveEdge);
+    }
+  }
+  if (located) out.point(located->at, Role::NewPoint), out.focus(located->at);
+  for (size_t i = t.inserted + 1; i < t.insert_order.size(); ++i) out.point(pts[size_t(t.insert_order[i])], Role::Candidate);
+  draw_boundary(before, out);
 }
 
 }  // namespace hymesh

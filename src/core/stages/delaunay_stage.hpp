@@ -54,6 +54,11 @@ class DelaunayStage final : public StageWithState<TriangulationState> {
   bool applies(const PipelineState& state) const override;
   double progress(const PipelineState& state) const override;
   void draw(const PipelineState& state, SceneBuilder& out) const override;
+  // Bowyer-Watson: each triangle the walk passes, the located one, each in-circle test, the
+  // cavity, the new triangles. Lo's front: the active edge, each candidate's test, the triangle.
+  std::size_t sub_step_count(const PipelineState& after) const override;
+  void draw_sub_step(const PipelineState& before, const PipelineState& after, std::size_t k,
+                     SceneBuilder& out) const override;
 
  protected:
   void set_up(PipelineState& state) const override;

@@ -191,4 +191,51 @@ void FrontStage::draw(const PipelineState& state, SceneBuilder& out) const {
   }
 }
 
+// Sub-steps (Stage::sub_step_count): the edge taken, then one candidate's tests at a time (its
+// proximity circle and verdict), over the front as it was before the step; the decision is the
+// step itself.
+std::size_t FrontStage::sub_step_count(const PipelineState& after) const {
+  return find_event<event::EdgeTaken>(after.events) ? after.events.size() : 1;
+}
+
+void FrontStage::draw_sub_step(const PipelineState& before, const PipelineState& after, std::size_t k,
+                               SceneBuilder& out) const {
+  const FrontState& fs = own(before);
+  draw_boundary(before, out);
+  draw_rings(before, out);
+  if (!fs.front) return draw_sample_points(before, out);
+  const AdvancingFront& f = *fs.front;
+  const auto& pts = f.points();
+  for (const FrontEdge& e : f.front_edges()) out.segment(pts[e.a], pts[e.b], Role::FrontEdge);
+  for (size_t i = 0; i < pts.size(); ++i) out.point(pts[i], i < f.boundary_point_count() ? Role::Sample : Role::Accepted);
+  const auto* edge = find_event<event::EdgeTaken>(after.events);
+  if (!edge) return;
+  const FrontStepRecord& r = own(after).front->last_step();
+  out.segment(pts[edge->a], pts[edge->b], Role::ActiveEdge);
+  out.focus(pts[edge->a], pts[edge->b]);
+  std::size_t candidate = 0;
+  for (std::size_t i = 0; i < std::min(k, after.events.size()); ++i) {
+    const auto* c = std::get_if<event::CandidateTested>(&after.events[i]);
+    if (!c) continue;
+    const bool last = i + 1 == k;
+    const bool accepted = c->outcome == CandidateOutcome::Accepted;
+    out.focus(c->at);
+    if (last) {
+      out.arrow(r.midpoint, c->at, Role::Candidate);
+      out.point(c->at, accepted ? Role::NewPoint : Role::Rejected);
+      if (candidate < r.candidates.size() && r.candidates[candidate].h > 0) {
+        const double radius = f.params().alpha * r.candidates[candidate].h;
+        out.circle(c->at, radius, Role::ProximityCircle);
+        out.focus(c->at - Vec2{radius, radius}, c->at + Vec2{radius, radius});
+      }
+      std::string verdict = accepted ? "passes every test" : candidate_outcome_name(c->outcome);
+      if (c->blocker >= 0) verdict += narrate(" {}", c->blocker);
+      out.label(c->at, narrate("x{:.1f}: {}", c->height_factor, verdict));
+    } else {
+      out.point(c->at, accepted ? Role::Accepted : Role::Rejected);
+    }
+    ++candidate;
+  }
+}
+
 }  // namespace hymesh

@@ -47,6 +47,10 @@ class FrontStage final : public StageWithState<FrontState> {
   bool applies(const PipelineState& state) const override;
   double progress(const PipelineState& state) const override;
   void draw(const PipelineState& state, SceneBuilder& out) const override;
+  // One front edge as sub-steps: the edge taken, each candidate tested, the decision.
+  std::size_t sub_step_count(const PipelineState& after) const override;
+  void draw_sub_step(const PipelineState& before, const PipelineState& after, std::size_t k,
+                     SceneBuilder& out) const override;
 
  protected:
   void set_up(PipelineState& state) const override;

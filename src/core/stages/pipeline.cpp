@@ -55,6 +55,7 @@ void Pipeline::enter_stage(int index) {
 }
 
 bool Pipeline::step() {
+  leave_sub_step();
   if (finished()) return false;
   const Stage& stage = *stages_[size_t(state_.stage)];
   state_.events.clear();
@@ -124,6 +125,7 @@ void Pipeline::maybe_checkpoint() {
 }
 
 void Pipeline::seek(std::uint64_t n) {
+  leave_sub_step();
   // The latest checkpoint at or before n; restored when going back, or when it lies ahead of the
   // current step (a forward jump need not replay what a checkpoint already holds).
   const PipelineState* best = nullptr;
@@ -136,6 +138,78 @@ void Pipeline::seek(std::uint64_t n) {
   std::uint64_t from = state_.step;
   while (state_.step < n && step()) {}
   last_seek_replayed_ = state_.step - from;
+}
+
+void Pipeline::back(std::uint64_t k) {
+  if (k == 0) return;
+  if (sub_) {
+    leave_sub_step();
+    if (--k == 0) return;
+  }
+  seek(state_.step >= k ? state_.step - k : 0);
+}
+
+// The next step taken on a copy of the state (as set_up_preview does): the stage decides exactly
+// as the real step will, so the sub-steps shown are those of the step that will be taken.
+std::size_t Pipeline::look_ahead() {
+  ahead_.reset();
+  if (finished()) return 0;
+  auto copy = std::make_shared<PipelineState>(state_);
+  copy->events.clear();
+  const Stage& stage = *stages_[size_t(state_.stage)];
+  stage.step(*copy);
+  ++copy->step;
+  copy->last_step_stage = state_.stage;
+  const std::size_t count = copy->error.empty() ? std::max<std::size_t>(1, stage.sub_step_count(*copy)) : 1;
+  ahead_ = std::move(copy);
+  return count;
+}
+
+bool Pipeline::sub_step_forward() {
+  if (!sub_) {
+    if (finished()) return false;
+    const std::size_t count = look_ahead();
+    if (count <= 1) return step();
+    sub_ = 1, sub_count_ = count;
+    return true;
+  }
+  if (++sub_ >= sub_count_) step();  // the last sub-step is the step itself
+  return true;
+}
+
+bool Pipeline::sub_step_back() {
+  if (sub_ > 1) {
+    --sub_;
+    return true;
+  }
+  if (sub_ == 1) {
+    leave_sub_step();
+    return true;
+  }
+  if (state_.step == 0) return false;
+  seek(state_.step - 1);
+  const std::size_t count = look_ahead();
+  if (count > 1) sub_ = count - 1, sub_count_ = count;
+  else leave_sub_step();
+  return true;
+}
+
+std::size_t Pipeline::seek_sub_step(std::uint64_t n, std::size_t k) {
+  if (k == 0 || n == 0) {
+    seek(n);
+    return 0;
+  }
+  seek(n - 1);
+  if (state_.step != n - 1) return 0;  // n is past the end
+  const std::size_t count = look_ahead();
+  if (k < count) sub_ = k, sub_count_ = count;
+  else step();
+  return count;
+}
+
+std::string Pipeline::sub_step_narration() const {
+  if (!sub_) return narration();
+  return stages_[size_t(ahead_->last_step_stage)]->sub_step_narration(*ahead_, sub_);
 }
 
 // A stage that has not taken a step yet has nothing of its own to show: the last stage that did
@@ -176,6 +250,9 @@ std::string Pipeline::caption(const DrawOptions& options) const {
     const int k = std::min(state_.stage, int(stages_.size()) - 1);
     return narrate("{}: stopped at step {}", stages_[size_t(k)]->title(), state_.step);
   }
+  if (sub_)
+    return narrate("{}: step {}, sub-step {} of {}", stages_[size_t(ahead_->last_step_stage)]->title(), shown_step(), sub_,
+                   sub_count_);
   const Stage* s = options.stage_start && at_stage_start() ? current_stage() : drawn_stage();
   if (!s) return narrate("step {}", state_.step);
   if (state_.stage >= int(stages_.size())) return narrate("{}: step {}, the final mesh", s->title(), state_.step);
@@ -186,15 +263,18 @@ Scene Pipeline::draw(const DrawOptions& options) const {
   SceneBuilder b;
   // Asked at a stage's start, the stage itself draws the state as its set-up leaves it (the set-up
   // only prepares: it orders the points, makes the empty triangulation, gathers the mesh, ...).
-  const std::optional<PipelineState> preview = set_up_preview(options);
+  const std::optional<PipelineState> preview = sub_ ? std::nullopt : set_up_preview(options);
   const PipelineState& shown = preview ? *preview : state_;
-  if (const Stage* s = preview ? current_stage() : drawn_stage()) {
-    s->draw(shown, b);
+  const Stage* s = sub_ ? stages_[size_t(ahead_->last_step_stage)].get() : preview ? current_stage() : drawn_stage();
+  if (s) {
+    if (sub_) s->draw_sub_step(state_, *ahead_, sub_, b);
+    else s->draw(shown, b);
     if (options.labels)
       if (const auto* sample = shown.find<SampleState>())
         for (const LoopSamples& loop : sample->loops)
           for (size_t i = 0; i < loop.points.size(); ++i) b.label(loop.points[i], std::to_string(i));
-    b.title(narrate("{}: step {}", s->title(), state_.step));  // caption() without its suffixes
+    if (sub_) b.title(caption(options));
+    else b.title(narrate("{}: step {}", s->title(), state_.step));  // caption() without its suffixes
   }
   Scene scene = std::move(b).build();
   if (options.quality) {

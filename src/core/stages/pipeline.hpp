@@ -39,7 +39,33 @@ class Pipeline {
   void run_to_stage(const std::string& name);      // until that stage is current (or finished)
   void run_to_stage_end(const std::string& name);  // until that stage has finished
   void seek(std::uint64_t n);        // to global step n (or the end, when n is past it)
-  void back(std::uint64_t k = 1) { seek(state_.step >= k ? state_.step - k : 0); }
+  // k steps back; at a sub-step, the first of them goes to the whole step under it.
+  void back(std::uint64_t k = 1);
+
+  // Sub-steps (Stage::sub_step_count, README "Sub-steps"): position (n, k) is global step n
+  // taken k sub-steps in: the state stays that of step n - 1 (step_count() is n - 1) and the
+  // step n, computed on a copy, has its first k sub-steps drawn over it. The state changes only
+  // at whole steps, so any path of sub-steps ends in the same state as whole steps do. Every
+  // whole-step move (step, seek, back, run_to_*) leaves the sub-step first.
+  // The sub-step shown (0: none, at the whole step step_count()).
+  std::size_t sub_step() const { return sub_; }
+  // The number of sub-steps of the step being shown in sub-steps (0 when sub_step() is 0).
+  std::size_t sub_step_count() const { return sub_ ? sub_count_ : 0; }
+  // The global step a sub-step belongs to: step_count() + 1 at a sub-step, else step_count().
+  std::uint64_t shown_step() const { return state_.step + (sub_ ? 1 : 0); }
+  // One sub-step forward: into the next step's sub-steps, or to that whole step after its last
+  // (a step with one sub-step is taken whole). False when already finished.
+  bool sub_step_forward();
+  // One sub-step back: to the previous sub-step, or from a whole step n to the last sub-step of
+  // step n (or to step n - 1 when step n has none). False at step 0.
+  bool sub_step_back();
+  // To position (n, k): seek(n) for k == 0 (returns 0), else returns how many sub-steps step n
+  // has (1: undivided, as every step in batch mode; 0: n is 0 or past the end) and, when k is
+  // below that count, shows the state after step n - 1 with k sub-steps of step n; otherwise the
+  // pipeline is left at whole step n (or the end).
+  std::size_t seek_sub_step(std::uint64_t n, std::size_t k);
+  // The narration of the sub-step shown (narration() when none is).
+  std::string sub_step_narration() const;
 
   const PipelineState& state() const { return state_; }
   // The current stage (nullptr when finished), its index, title and progress.
@@ -94,6 +120,11 @@ class Pipeline {
   std::vector<PipelineState> checkpoints_;
   std::uint64_t checkpoint_interval_ = 256;
   std::uint64_t last_seek_replayed_ = 0;
+  // The sub-step shown: sub_ of sub_count_ of the step that leads from state_ to *ahead_.
+  std::size_t sub_ = 0, sub_count_ = 0;
+  std::shared_ptr<const PipelineState> ahead_;
+  void leave_sub_step() { sub_ = sub_count_ = 0, ahead_.reset(); }
+  std::size_t look_ahead();  // computes ahead_ (the next step on a copy); returns its sub-step count
 };
 
 }  // namespace hymesh

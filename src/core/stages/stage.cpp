@@ -1,4 +1,5 @@
-// The Stage base class: the set-up/advance dispatch and the narration of a failed step.
+// The Stage base class: the set-up/advance dispatch, the narration of a failed step and of a
+// sub-step.
 #include "stages/stage.hpp"
 
 namespace hymesh {
@@ -18,6 +19,12 @@ std::string Stage::narration(const PipelineState& state) const {
   if (!state.error.empty()) return state.error;
   if (state.events.empty()) return {};
   return describe(state);
+}
+
+std::string Stage::sub_step_narration(const PipelineState& after, std::size_t k) const {
+  const std::size_t count = sub_step_count(after);
+  if (k >= count || k == 0 || k > after.events.size()) return narration(after);
+  return describe_event(after.events[k - 1]);
 }
 
 }  // namespace hymesh

@@ -38,6 +38,27 @@ class Stage {
   std::string narration(const PipelineState& state) const;
   virtual void draw(const PipelineState& state, SceneBuilder& out) const = 0;
 
+  // Sub-steps (README "Sub-steps"). The atomic unit stays the step: a step's sub-steps are its
+  // recorded events (its walk, each in-circle test, each candidate tested, ...), so they exist
+  // only in narrate mode and cost nothing in batch mode, and the state only ever changes by
+  // whole steps, which keeps checkpoints, seek and the final mesh exactly as they were. Sub-step
+  // k of a step (1 <= k < count) is the state before the step with the step's first k events
+  // drawn over it; sub-step `count` is the step itself. `after` is the state the step left (its
+  // events, its records), `before` the state it started from.
+  // How many sub-steps the step that left `after` has: 1 (the default) when it is not divided.
+  virtual std::size_t sub_step_count(const PipelineState& after) const {
+    (void)after;
+    return 1;
+  }
+  // Draws sub-step k (1 <= k < sub_step_count(after)); the default draws `before`.
+  virtual void draw_sub_step(const PipelineState& before, const PipelineState& after, std::size_t k,
+                             SceneBuilder& out) const {
+    (void)after, (void)k;
+    draw(before, out);
+  }
+  // One line on sub-step k (1 <= k <= sub_step_count(after)): its event, described.
+  std::string sub_step_narration(const PipelineState& after, std::size_t k) const;
+
  protected:
   virtual void set_up(PipelineState& state) const = 0;   // the first step
   virtual void advance(PipelineState& state) const = 0;  // every later step

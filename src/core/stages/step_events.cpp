@@ -48,6 +48,8 @@ std::string_view event_name(const StepEvent& e) {
           [](const event::SweepDone&) { return "sweep done"; },
           [](const event::Measured&) { return "measured"; },
           [](const event::Failed&) { return "failed"; },
+          [](const event::WalkVisited&) { return "walk"; },
+          [](const event::InCircleTested& t) { return t.inside ? "in circle" : "not in circle"; },
       },
       e);
 }
@@ -114,6 +116,18 @@ std::string describe_event(const StepEvent& e) {
           },
           [&](const event::Measured& x) { return format("{}: {} of {} = {:.6g}", name, x.what, x.item, x.value); },
           [&](const event::Failed& x) { return format("{}{}: {}", name, x.internal ? " (internal)" : "", x.message); },
+          [&](const event::WalkVisited& x) {
+            return format("{}: point {} is not in triangle ({}, {}, {}); on across an edge it lies beyond", name,
+                          x.point, x.triangle[0], x.triangle[1], x.triangle[2]);
+          },
+          [&](const event::InCircleTested& x) {
+            if (x.triangle[2] < 0)
+              return format("{}: point {} {} beyond hull edge {}-{}{}", name, x.point, x.inside ? "lies" : "does not lie",
+                            x.triangle[0], x.triangle[1], x.inside ? ": the outside joins the cavity" : "");
+            return format("{}: point {} {} the circumcircle of ({}, {}, {}){}", name, x.point,
+                          x.inside ? "is inside" : "is not inside", x.triangle[0], x.triangle[1], x.triangle[2],
+                          x.inside ? ": it joins the cavity" : ": it stays");
+          },
       },
       e);
 }

@@ -79,6 +79,18 @@ struct Located {
   Vec2 at{0, 0};
   std::array<int, 3> triangle{-1, -1, -1};  // v[2] < 0: outside the hull
 };
+// Sub-steps of an insertion (recorded before Located and before CavityFound): a triangle the
+// walk passed through on its way to the point, and one in-circle test of the cavity search.
+struct WalkVisited {
+  int point = 0;
+  std::array<int, 3> triangle{-1, -1, -1};
+};
+struct InCircleTested {
+  int point = 0;
+  std::array<int, 3> triangle{-1, -1, -1};  // v[2] < 0: a ghost (the half-plane beyond a hull edge)
+  bool inside = false;                      // strictly inside: the triangle joins the cavity
+  Circle circle;                            // its circumcircle (unset for a ghost)
+};
 struct CavityFound {
   std::size_t triangles = 0;  // whose circumcircle contains the point
   bool outside_hull = false;
@@ -170,7 +182,7 @@ using StepEvent =
                  event::PointDeferred, event::DelaunayCandidate, event::TriangleMade, event::SegmentPresent,
                  event::SegmentMissing, event::EdgeFlipped, event::DelaunayRestored, event::OutsideRemoved,
                  event::NodeMoved, event::MoveRefused, event::StarOptimised, event::SweepDone, event::Measured,
-                 event::Failed>;
+                 event::Failed, event::WalkVisited, event::InCircleTested>;
 
 // A short, stable name of an event's type ("point placed", "edge flipped", ...), for the
 // inspector and for "run until the next E".

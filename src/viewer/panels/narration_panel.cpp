@@ -16,6 +16,10 @@ void draw_narration_panel(ViewerApp& app) {
   Session& s = app.session();
   const std::uint64_t step = s.step();
   ImGui::BeginChild("narration", ImVec2(0, 0), true);
+  if (const std::string sub = s.sub_step_text(); !sub.empty()) {  // at a sub-step: what it shows
+    ImGui::TextWrapped("%s", sub.c_str());
+    ImGui::Separator();
+  }
   if (s.narration().empty()) ImGui::TextDisabled("Narration of each step appears here (step with Right, play with Space).");
   std::optional<std::uint64_t> target;
   const float head_w = ImGui::CalcTextSize("00000000  ").x;

@@ -264,6 +264,12 @@ void Session::after_move(std::uint64_t from) {
 }
 
 void Session::step_forward(std::uint64_t n) {
+  if (sub_steps_ && pipeline_) {
+    for (std::uint64_t k = 0; k < n && pipeline_->sub_step_forward();)
+      if (++k, pipeline_->sub_step() == 0) record_step();  // a whole step reached
+    changed();
+    return;
+  }
   std::uint64_t k = 0;
   step_while([&] { return k++ < n; });
 }
@@ -271,8 +277,26 @@ void Session::step_forward(std::uint64_t n) {
 void Session::step_back(std::uint64_t n) {
   if (!pipeline_) return;
   const std::uint64_t from = pipeline_->step_count();
-  pipeline_->back(n);
+  if (sub_steps_) {
+    for (std::uint64_t k = 0; k < n && pipeline_->sub_step_back(); ++k) {}
+  } else {
+    pipeline_->back(n);
+  }
   after_move(from);
+}
+
+void Session::set_sub_steps(bool on) {
+  sub_steps_ = on;
+  if (!on && pipeline_ && pipeline_->sub_step()) {  // back to the whole step under the sub-step
+    pipeline_->back(1);
+    changed();
+  }
+}
+
+std::string Session::sub_step_text() const {
+  if (!pipeline_ || !pipeline_->sub_step()) return {};
+  return "step " + std::to_string(pipeline_->shown_step()) + ", sub-step " + std::to_string(pipeline_->sub_step()) +
+         " of " + std::to_string(pipeline_->sub_step_count()) + ": " + pipeline_->sub_step_narration();
 }
 
 void Session::seek(std::uint64_t n) {

@@ -125,6 +125,13 @@ class Session {
   // scripted); at max speed, as many as fit in the play budget (2000 when scripted).
   void advance_play();
   static constexpr double kPlayBudgetSeconds = 0.012;
+  // Granularity: "operation" (false, whole steps) or "sub-step" (true): step_forward and
+  // step_back then move by sub-steps (Pipeline::sub_step_forward; a Bowyer-Watson walk triangle
+  // by triangle, each in-circle test, ...). Playing and seeking stay by whole steps.
+  void set_sub_steps(bool on);
+  bool sub_steps() const { return sub_steps_; }
+  // At a sub-step: "sub-step K of N: " and its narration; "" at a whole step.
+  std::string sub_step_text() const;
 
   // ---- the pipeline's state
   bool loaded() const { return pipeline_ != nullptr; }
@@ -245,6 +252,7 @@ class Session {
   int beat_ = 0;
 
   bool playing_ = false, max_speed_ = false;
+  bool sub_steps_ = false;
   float speed_ = 30;
   double play_accum_ = 0, last_time_ = 0;
   std::deque<NarrationLine> narration_;

@@ -84,6 +84,12 @@ void Session::go_to_beat(int index) {
     }
   }
   seek(beat_steps_[size_t(beat_)]);
+  if (beat.at.sub) {  // a beat at a sub-step (STAGE:N.K)
+    const std::size_t count = pipeline_->seek_sub_step(beat_steps_[size_t(beat_)], beat.at.sub);
+    if (beat.at.sub >= count)
+      error_ = lesson_->file + ": beats[" + std::to_string(beat_) + "].at: step " +
+               std::to_string(beat_steps_[size_t(beat_)]) + " has no sub-step " + std::to_string(beat.at.sub);
+  }
   playing_ = false;
   changed();
   if (on_beat) on_beat();
