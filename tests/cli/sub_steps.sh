@@ -19,7 +19,7 @@ step=$(awk '{print $1; exit}' "$out/whole.txt")
 last=$(tail -n 1 "$out/sub.txt" | tr -s ' ')
 [[ "$last" == "$(tr -s ' ' < "$out/whole.txt")" ]] || fail "last line '$last' is not the step's '$(cat "$out/whole.txt")'"
 grep -q "^ *$step\.1 *delaunay " "$out/sub.txt" || fail "no sub-step $step.1: $(cat "$out/sub.txt")"
-for what in "located: point" "circumcircle of" "cavity found:" "point inserted:"; do
+for what in "located: point" "circumcircle of" "cavity found:" "cavity removed, "; do
   grep -q "$what" "$out/sub.txt" || fail "no '$what' line: $(cat "$out/sub.txt")"
 done
 n=$(($(wc -l < "$out/sub.txt")))
@@ -38,7 +38,7 @@ grep -q "^ *[0-9]*\.1 *front *edge taken" "$out/front.txt" || fail "no front sub
 cmp -s "$out/sub.svg" "$out/whole.svg" && fail "the sub-step is drawn as the whole step"
 cmp -s "$out/sub.svg" "$out/before.svg" && fail "the sub-step is drawn as the step before"
 grep -q "sub-step 2 of" "$out/sub.svg" || fail "the sub-step's title is missing"
-rm -f "$out"/*.svg
+rm -f "$out"/*
 
 expect_error() {
   local fragment=$1; shift

@@ -97,9 +97,13 @@ expect 5 "$n" operation 0
 read -r vw vh < <($py "$out/png.py" info "$out/sub.png")
 "$hymesh" render "$domain" --at "delaunay:201.3" --size "${vw}x${vh}" --palette light -o "$out/cli.png" >/dev/null \
   || fail "hymesh render --at delaunay:201.3 failed"
+# The verdict's text is a label, in the viewer's labels layer (off by default; the narration
+# panel says it): the pictures differ by that text only, less than from the step before.
+"$hymesh" render "$domain" --at "delaunay:200" --size "${vw}x${vh}" --palette light -o "$out/before.png" >/dev/null
 frac=$($py "$out/png.py" diff "$out/sub.png" "$out/cli.png")
-$py -c "import sys; sys.exit(0 if float('$frac') < 0.005 else 1)" \
-  || fail "viewer export at a sub-step and hymesh render differ in a fraction $frac of the pixels"
+before=$($py "$out/png.py" diff "$out/sub.png" "$out/before.png")
+$py -c "import sys; sys.exit(0 if float('$frac') < 0.01 and float('$before') > float('$frac') else 1)" \
+  || fail "viewer export at a sub-step and hymesh render differ in a fraction $frac of the pixels (from the step before: $before)"
 read -r w h colours red < <($py "$out/png.py" stats "$out/sub-1024x768.png")
 [[ "$w $h" == "1024 768" ]] || fail "screenshot is ${w}x${h}"
 [[ ${colours:-0} -gt 100 ]] || fail "screenshot looks blank ($colours colours)"

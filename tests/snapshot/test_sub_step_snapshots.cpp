@@ -42,15 +42,16 @@ TEST_CASE("sub-steps of a Bowyer-Watson insertion: walk, located, in-circle test
   Pipeline p(square_hole());
   p.run_to_stage("delaunay");
   const std::uint64_t first = p.step_count();
-  // The insertion with the longest walk among steps 150..250 of the stage: a walk worth seeing.
+  // The first insertion from step 150 of the stage on whose walk crosses 4 to 8 triangles: a walk
+  // worth seeing that stays local (a walk across the domain would be framed at the domain's size).
   std::uint64_t n = 0;
   std::size_t longest = 0;
-  for (std::uint64_t s = first + 150; s <= first + 250; ++s) {
+  for (std::uint64_t s = first + 150; s <= first + 400 && !n; ++s) {
     p.seek(s);
     const std::size_t w = count_events<event::WalkVisited>(p.events());
-    if (w > longest) longest = w, n = s;
+    if (w >= 4 && w <= 8) longest = w, n = s;
   }
-  REQUIRE(longest >= 3);
+  REQUIRE(n > 0);
   p.seek(n);
   const std::vector<StepEvent> events = p.events();
   const int walk_mid = int(longest / 2) + 1;  // sub-steps count from 1: events[k - 1] is the last drawn
@@ -76,14 +77,17 @@ TEST_CASE("sub-steps of a Bowyer-Watson insertion: walk, located, in-circle test
   check("substep-retriangulated", p);
 }
 
-TEST_CASE("sub-step of Lo's Delaunay front: one candidate's in-circle test", "[snapshot][substeps]") {
+TEST_CASE("sub-step of Lo's Delaunay front: the chosen candidate's in-circle test", "[snapshot][substeps]") {
   PipelineOptions o;
   o.triangulator = PipelineOptions::Triangulator::DelaunayFront;
   Pipeline p(square_hole(), o);
   p.run_to_stage("delaunay");
   const std::uint64_t n = p.step_count() + 300;
   p.seek(n);
-  const int candidate = find_index<event::DelaunayCandidate>(p.events(), 0);
+  int candidate = -1;  // the last candidate examined: the chosen one, its circle empty
+  for (int i = find_index<event::DelaunayCandidate>(p.events(), 0); i >= 0;
+       i = find_index<event::DelaunayCandidate>(p.events(), std::size_t(i) + 1))
+    candidate = i;
   REQUIRE(candidate > 0);
   REQUIRE(p.seek_sub_step(n, std::size_t(candidate) + 1) > std::size_t(candidate) + 1);
   check("substep-lo-candidate", p);

@@ -138,7 +138,8 @@ void draw_timeline_panel(ViewerApp& app) {
   if (button("+100")) s.step_forward(100);
   if (button("End of stage >|")) s.run_to_stage_end();
   // Granularity: what Back and Step (and their keys) move by.
-  same_line_if_fits(button_width("operation") + button_width("sub-step"));
+  same_line_if_fits(button_width("operation") + button_width("sub-step") + 2 * ImGui::GetFrameHeight() +
+                    ImGui::GetStyle().ItemSpacing.x);  // two radio buttons: a circle and a label each
   bool sub = s.sub_steps();
   if (ImGui::RadioButton("operation", !sub)) s.set_sub_steps(false);
   ImGui::SameLine();
