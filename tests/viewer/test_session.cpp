@@ -468,10 +468,11 @@ TEST_CASE("every beat of every shipped lesson shows in the session the Scene its
     for (std::size_t k = 0; k < lesson.beats.size(); ++k) {
       INFO(e.path().filename().string() << " beat " << k + 1 << " '" << lesson.beats[k].title << "'");
       Pipeline page(lesson.beats[k].domain);
-      page.seek(steps[k]);
+      seek_resolved(page, steps[k], lesson.beats[k].at, "beat");  // a beat may be at a sub-step (N.K)
       s.go_to_beat(int(k));
       CHECK(s.error().empty());
-      CHECK(s.step() == steps[k]);
+      CHECK(s.pipeline()->shown_step() == steps[k]);
+      CHECK(s.pipeline()->sub_step() == lesson.beats[k].at.sub);
       CHECK(s.beat_overrides() == lesson.beats[k].overrides);
       CHECK(to_text(s.beat_scene()) == to_text(beat_scene(page, lesson.beats[k])));
       beats_with_overrides += !lesson.beats[k].overrides.empty();
