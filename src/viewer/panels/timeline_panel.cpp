@@ -137,13 +137,6 @@ void draw_timeline_panel(ViewerApp& app) {
   if (button("+10")) s.step_forward(10);
   if (button("+100")) s.step_forward(100);
   if (button("End of stage >|")) s.run_to_stage_end();
-  // Granularity: what Back and Step (and their keys) move by.
-  same_line_if_fits(button_width("operation") + button_width("sub-step") + 2 * ImGui::GetFrameHeight() +
-                    ImGui::GetStyle().ItemSpacing.x);  // two radio buttons: a circle and a label each
-  bool sub = s.sub_steps();
-  if (ImGui::RadioButton("operation", !sub)) s.set_sub_steps(false);
-  ImGui::SameLine();
-  if (ImGui::RadioButton("sub-step", sub)) s.set_sub_steps(true);
   if (button("Run all >>|")) s.run_all();
   const float slider_w = 150.0f * ui.scale;
   const ImGuiStyle& style = ImGui::GetStyle();

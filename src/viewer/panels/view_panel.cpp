@@ -26,6 +26,14 @@ void draw_view_panel(ViewerApp& app) {
   same_line_if_fits(ImGui::GetFrameHeight() + text_width("follow operation (O)") + ImGui::GetStyle().ItemInnerSpacing.x);
   bool follow = view.follow();
   if (ImGui::Checkbox("follow operation (O)", &follow)) view.set_follow(follow);
+  // Granularity: what Step and Back (and their keys) move by (Session::set_sub_steps).
+  Session& session = app.session();
+  int sub = session.sub_steps() ? 1 : 0;
+  ImGui::TextUnformatted("Step by");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("operation", &sub, 0)) session.set_sub_steps(false);
+  ImGui::SameLine();
+  if (ImGui::RadioButton("sub-step", &sub, 1)) session.set_sub_steps(true);
   // Applied when the slider is let go: the fonts are rebuilt at the new size between frames.
   ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - text_width("UI scale") - ImGui::GetStyle().ItemInnerSpacing.x,
                                    60.0f * ui.scale));
