@@ -30,9 +30,10 @@ void draw_view_panel(ViewerApp& app) {
   Session& session = app.session();
   int sub = session.sub_steps() ? 1 : 0;
   ImGui::TextUnformatted("Step by");
-  ImGui::SameLine();
+  const float radio = ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x;
+  same_line_if_fits(radio + text_width("operation"));  // wraps in a narrow panel (--check-layout)
   if (ImGui::RadioButton("operation", &sub, 0)) session.set_sub_steps(false);
-  ImGui::SameLine();
+  same_line_if_fits(radio + text_width("sub-step"));
   if (ImGui::RadioButton("sub-step", &sub, 1)) session.set_sub_steps(true);
   // Applied when the slider is let go: the fonts are rebuilt at the new size between frames.
   ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - text_width("UI scale") - ImGui::GetStyle().ItemInnerSpacing.x,
