@@ -128,6 +128,8 @@ int run_animate(const AnimateArgs& args) {
       args.to.empty() ? std::nullopt : std::optional<StagePosition>(parse_position_arg(args.to, "--to"));
   const std::optional<UntilTarget> until =
       args.until.empty() ? std::nullopt : std::optional<UntilTarget>(parse_until_arg(args.until));
+  if (from.sub) throw UsageError("--from: an animation runs by whole steps (no N.K sub-step position)");
+  if (to && to->sub) throw UsageError("--to: an animation runs by whole steps (no N.K sub-step position)");
   const long fps = args.fps;
   const auto [w, h] = args.figure.image(ext == ".mp4");
   const Palette palette = parse_palette(args.figure.palette);

@@ -118,6 +118,10 @@ int run_lesson(const LessonArgs& args) {
     b->seek(compare_step(beat.at, *b, lesson.file + ": beats[" + std::to_string(k) + "].compare"));
     compared[k] = std::move(b);
   }
+  for (size_t k = 0; k < lesson.beats.size(); ++k)  // a sub-step exists (checked before anything is written)
+    if (lesson.beats[k].at.sub)
+      seek_resolved(*pipelines[lesson.beats[k].domain.get()], steps[k], lesson.beats[k].at,
+                    lesson.file + ": beats[" + std::to_string(k) + "].at");
   if (check_only) {
     std::printf("%s: %zu beats, %zu domain%s: ok\n", file.c_str(), lesson.beats.size(), pipelines.size(),
                 pipelines.size() == 1 ? "" : "s");
@@ -134,7 +138,7 @@ int run_lesson(const LessonArgs& args) {
     for (size_t k = 0; k < lesson.beats.size(); ++k) {
       const LessonBeat& beat = lesson.beats[k];
       Pipeline& p = *pipelines[beat.domain.get()];
-      p.seek(steps[k]);
+      seek_resolved(p, steps[k], beat.at, lesson.file + ": beats[" + std::to_string(k) + "].at");
       const auto exercise = exercises.find(k);
       const Scene scene = exercise != exercises.end() ? exercise->second.question
                           : beat.compare.empty()      ? beat_scene(p, beat, size.width, size.height)

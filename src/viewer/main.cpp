@@ -205,6 +205,7 @@ int run_command(ViewerApp& app, const ScriptCommand& c) {
       app.ui().marks_kind = int(std::find(names.begin(), names.end(), c.text) - names.begin());
       return 1;
     }
+    case ScriptOp::Granularity: s.set_sub_steps(c.on); return 1;
     case ScriptOp::Report: std::printf("hymesh-view: report: %s\n", app.report().c_str()); return 0;
     case ScriptOp::Exercise:
       if (!s.start_exercise(*hymesh::exercise_kind_from_name(c.text)))

@@ -468,10 +468,11 @@ TEST_CASE("every beat of every shipped lesson shows in the session the Scene its
     for (std::size_t k = 0; k < lesson.beats.size(); ++k) {
       INFO(e.path().filename().string() << " beat " << k + 1 << " '" << lesson.beats[k].title << "'");
       Pipeline page(lesson.beats[k].domain);
-      page.seek(steps[k]);
+      seek_resolved(page, steps[k], lesson.beats[k].at, "beat");  // a beat may be at a sub-step (N.K)
       s.go_to_beat(int(k));
       CHECK(s.error().empty());
-      CHECK(s.step() == steps[k]);
+      CHECK(s.pipeline()->shown_step() == steps[k]);
+      CHECK(s.pipeline()->sub_step() == lesson.beats[k].at.sub);
       CHECK(s.beat_overrides() == lesson.beats[k].overrides);
       // An exercise beat's page shows its question (the answer hidden): so does the viewer.
       const Scene shown = lesson.beats[k].exercise ? exercise_beat_figures(page, lesson, k).question
@@ -563,4 +564,31 @@ TEST_CASE("the window title names the file or the lesson, the beat and the step"
   const Lesson& l = *s.lesson();
   CHECK(s.window_title() == "hymesh-view - " + l.title + " - beat 2/" + std::to_string(l.beats.size()) + " " + l.beats[1].title +
                                 " - step " + std::to_string(s.step()));
+}
+
+TEST_CASE("sub-step granularity: step and back move by sub-steps, drawn as the pipeline draws them", "[session][substeps]") {
+  Session s;
+  s.open(kSquare);
+  s.run_to_stage("delaunay");
+  s.step_forward(120);
+  const std::uint64_t at = s.step();
+  s.set_sub_steps(true);
+  CHECK(s.sub_steps());
+  s.step_forward(2);
+  CHECK(s.step() == at);  // the mesh is still that of the whole step
+  REQUIRE(s.pipeline()->sub_step() == 2);
+  CHECK(s.sub_step_text().rfind("step " + std::to_string(at + 1) + ", sub-step 2 of ", 0) == 0);
+  Pipeline fresh(std::make_shared<Domain>(read_domain_file(kSquare)));
+  fresh.seek_sub_step(at + 1, 2);
+  CHECK(to_text(s.pipeline()->draw()) == to_text(fresh.draw()));
+  s.step_back(2);
+  CHECK(s.pipeline()->sub_step() == 0);
+  CHECK(s.step() == at);
+  CHECK(s.sub_step_text().empty());
+  s.step_forward(1);
+  s.set_sub_steps(false);  // back to the whole step under the sub-step
+  CHECK(s.pipeline()->sub_step() == 0);
+  CHECK(s.step() == at);
+  s.step_forward(1);
+  CHECK(s.step() == at + 1);
 }
