@@ -1,8 +1,7 @@
 // Predict-the-next-step exercises (stages/exercise.hpp): the scores (an exact guess scores 1,
 // disjoint sets 0, ...), the CSV of a session's scores, and the truth read from the next step on
 // a shipped domain: the front's next point and the next cavity on square-hole; the pipeline is
-// where it was afterwards. (No shipped domain has a recovery flip yet, so the flip's truth is
-// not read from a real run here; its score is.) Lesson beats marked as
+// where it was afterwards; the next recovery flip on slot-plate. Lesson beats marked as
 // exercises: parsed, checked against the next step, drawn as question and answer.
 #include "io/input_error.hpp"
 #include "io/domain_json.hpp"
@@ -189,4 +188,30 @@ TEST_CASE("lesson beats marked as exercises: parsed, checked against the next st
     CHECK(std::string(e.what()).rfind("l.json: beats[0].exercise: the step after this position", 0) == 0);
     CHECK(std::string(e.what()).find("inserts no point; the next one that does is step") != std::string::npos);
   }
+}
+
+TEST_CASE("exercise truth: the next recovery flip on slot-plate, scored by the edge picked", "[exercise]") {
+  PipelineOptions o;
+  o.narrate = true;
+  Pipeline p(domain("lessons/domains/slot-plate.json"), o);
+  const std::optional<std::uint64_t> q = find_next_question(p, ExerciseKind::Flip);
+  REQUIRE(q);
+  p.seek(*q);
+  const std::optional<ExerciseTruth> truth = next_step_truth(p, ExerciseKind::Flip);
+  REQUIRE(truth);
+  CHECK(p.step_count() == *q);  // sent back where it was asked
+  CHECK(truth->removed.v[0] >= 0);
+  CHECK(truth->added.v[0] >= 0);
+  // The edge under a click at the removed diagonal's midpoint is that edge, and scores 1.
+  const Vec2 mid = 0.5 * (truth->removed.at[0] + truth->removed.at[1]);
+  const std::optional<PickedEdge> picked = pick_edge(p.state(), mid, 1e-9 + 0.01 * dist(truth->removed.at[0], truth->removed.at[1]));
+  REQUIRE(picked);
+  ExerciseGuess right;
+  right.edge = picked;
+  CHECK(score_exercise(*truth, right).score == 1.0);
+  // The truth matches what the step then does.
+  p.step();
+  const auto* flip = find_event<event::EdgeFlipped>(p.events());
+  REQUIRE(flip);
+  CHECK(std::minmax(flip->removed[0], flip->removed[1]) == std::minmax(truth->removed.v[0], truth->removed.v[1]));
 }

@@ -194,3 +194,23 @@ TEST_CASE("until needs narration on, and leaves the mesh as a plain run makes it
   searched.run_to_end();
   CHECK(fingerprint(searched.state()) == fingerprint(plain.state()));
 }
+
+TEST_CASE("until flip on slot-plate: the first of Sloan's flips on a real domain", "[run_until]") {
+  // lessons/domains/slot-plate.json: a slot sampled so that Bowyer-Watson misses its sides.
+  PipelineOptions o;
+  o.narrate = true;
+  const auto d = domain("slot-plate.json");
+  const std::uint64_t expected = first_step_with(d, o, 0, [](const Pipeline& p) {
+    return any_event<event::EdgeFlipped>(p, [](const event::EdgeFlipped&) { return true; });
+  });
+  REQUIRE(expected > 0);
+  Pipeline p(d, o);
+  const RunUntilResult r = run_until(p, {UntilKind::Flip, {}});
+  CHECK(r.found);
+  CHECK(r.at == expected);
+  CHECK(p.current_stage()->name() == "recover");
+  // And the next one after it is later still.
+  const RunUntilResult next = run_until(p, {UntilKind::Flip, {}});
+  CHECK(next.found);
+  CHECK(next.at > r.at);
+}
