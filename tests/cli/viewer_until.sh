@@ -29,7 +29,7 @@ S
 log=$(run "$domain" --size 1024x768 --script "$out/until.txt"); rc=$?
 [[ $rc -eq 0 ]] || fail "until script: exit $rc: $log"
 [[ "$log" == *"hymesh-view: until rejection: next rejected candidate: step $first"* ]] || fail "until rejection: $log"
-[[ "$log" == *"report: "*", step $first"* ]] || fail "until rejection: the report's step is not $first: $log"
+[[ "$log" == *"report: "*", step $first, "* ]] || fail "until rejection: the report's step is not $first: $log"
 [[ "$log" == *"hymesh-view: until flip: no recovery flip after step $first (the pipeline ends at step "* ]] ||
   fail "until flip: $log"
 [[ "$(tail -n1 <<<"$log")" == "hymesh-view: step $first, front"* ]] || fail "until flip moved the pipeline: $log"
@@ -38,8 +38,8 @@ log=$(run "$domain" --size 1024x768 --script "$out/until.txt"); rc=$?
 printf 'key 1\nkey 1\nreport\nkey 5\nreport\n' > "$out/keys.txt"
 log=$(run "$domain" --size 1024x768 --script "$out/keys.txt"); rc=$?
 reports=$(grep "report:" <<<"$log")
-[[ $rc -eq 0 && "$(sed -n 1p <<<"$reports")" == *", step $second" ]] || fail "key 1 twice: not at step $second: $log"
-[[ "$(sed -n 2p <<<"$reports")" == *", step $recover" ]] || fail "key 5: not at step $recover: $log"
+[[ $rc -eq 0 && "$(sed -n 1p <<<"$reports")" == *", step $second, "* ]] || fail "key 1 twice: not at step $second: $log"
+[[ "$(sed -n 2p <<<"$reports")" == *", step $recover, "* ]] || fail "key 5: not at step $recover: $log"
 
 # (4) The step bar with the rejections marked; a click on its middle seeks to about half the steps.
 total=$("$hymesh" steps "$domain" | tail -n1 | awk '{print $1}')
@@ -48,7 +48,7 @@ log=$(run "$domain" --size 1024x768 --script "$out/bar.txt" --screenshot "$out/b
 [[ $rc -eq 0 && -s "$out/bar.png" ]] || fail "bar screenshot: exit $rc: $log"
 printf 'click %s %s\nreport\n' 695 525 > "$out/click.txt"
 log=$(run "$domain" --size 1024x768 --script "$out/click.txt"); rc=$?
-step=$(grep "report:" <<<"$log" | sed 's/.*, step //')
+step=$(grep "report:" <<<"$log" | sed -E 's/.*, step ([0-9]+),.*/\1/')
 [[ $rc -eq 0 && -n "$step" ]] || fail "bar click: exit $rc: $log"
 half=$((total / 2))
 [[ -n "$step" && $step -gt $((half - total / 10)) && $step -lt $((half + total / 10)) ]] ||

@@ -166,6 +166,12 @@ TEST_CASE("smoothing sweep: displacement arrows, refused moves with their reason
   CHECK(count_role(sweep, Role::Annotation) == count_events<event::MoveRefused>(p.events()));
   CHECK(count_role(sweep, Role::Star) > 0);
   snapshot::check_snapshot("smooth-naca0012-sweep", sweep, 640, 480, light_palette(), box(0.3, 0.0, 0.75, 0.25));
+  // The finished pipeline's picture is the final mesh, with no sweep drawn over it.
+  p.run_to_end();
+  const Scene final_mesh = p.draw();
+  CHECK(count_role(final_mesh, Role::Displacement) + count_role(final_mesh, Role::Refused) +
+            count_role(final_mesh, Role::Star) + count_role(final_mesh, Role::Annotation) ==
+        0);
 }
 
 TEST_CASE("front: a rejected candidate with its proximity circle and reason; markers follow the zoom",

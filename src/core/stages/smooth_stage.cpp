@@ -109,7 +109,9 @@ void SmoothStage::draw(const PipelineState& state, SceneBuilder& out) const {
   draw_rings(state, out);
   draw_unstructured(state, out);
   draw_boundary(state, out);
-  if (!find_event<event::SweepDone>(state.events)) return;
+  // After the last sweep the picture is the final mesh (the figure `render` makes of a finished
+  // pipeline): no sweep drawn over it.
+  if (!find_event<event::SweepDone>(state.events) || own(state).cursor.done) return;
   // The sweep just done: each node's move as an arrow from its old position to the mean of its
   // neighbours, each refused move to where the mean was (a cross there, and why), and for each
   // node the max-min angle search moved, its star (the triangles round it, as they are now)
