@@ -1,17 +1,9 @@
 // Names of the step events (see step_events.hpp).
 #include "stages/step_events.hpp"
+#include "stages/overloaded.hpp"
 #include <fmt/format.h>
 
 namespace hymesh {
-
-namespace {
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-}  // namespace
 
 std::string_view event_name(const StepEvent& e) {
   return std::visit(

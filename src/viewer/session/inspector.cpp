@@ -4,6 +4,7 @@
 
 #include "stages/assemble.hpp"
 #include "stages/delaunay_stage.hpp"
+#include "stages/overloaded.hpp"
 #include "stages/front_stage.hpp"
 #include "mesh/quality.hpp"
 
@@ -175,18 +176,6 @@ std::string MeshInspector::describe(ElementRef e) const {
   return buf;
 }
 
-namespace {
-
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) { return point_segment_distance(p, a, b); }
-
-}  // namespace
 
 std::vector<StepItem> step_items(const PipelineState& state) {
   std::vector<StepItem> out;
@@ -302,10 +291,10 @@ std::optional<std::size_t> step_item_at(const std::vector<StepItem>& items, Vec2
       if (kind == StepItem::Kind::Point) {
         d = std::hypot(p.x - it.at[0].x, p.y - it.at[0].y);
       } else if (kind == StepItem::Kind::Edge) {
-        d = segment_distance(p, it.at[0], it.at[1]);
+        d = point_segment_distance(p, it.at[0], it.at[1]);
       } else if (!polygon_holds(it.at, p)) {
-        d = std::min({segment_distance(p, it.at[0], it.at[1]), segment_distance(p, it.at[1], it.at[2]),
-                      segment_distance(p, it.at[2], it.at[0])});
+        d = std::min({point_segment_distance(p, it.at[0], it.at[1]), point_segment_distance(p, it.at[1], it.at[2]),
+                      point_segment_distance(p, it.at[2], it.at[0])});
       }
       if (d <= best_d && (!best || d < best_d)) best = i, best_d = d;
     }
