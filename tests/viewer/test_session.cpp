@@ -6,6 +6,8 @@
 #include "io/domain_json.hpp"
 #include "scene/scene.hpp"
 #include "stages/pipeline.hpp"
+#include "stages/step_events.hpp"
+#include "viewer/session/inspector.hpp"
 #include "viewer/session/layers.hpp"
 #include "viewer/session/session.hpp"
 
@@ -581,6 +583,21 @@ TEST_CASE("sub-step granularity: step and back move by sub-steps, drawn as the p
   Pipeline fresh(std::make_shared<Domain>(read_domain_file(kSquare)));
   fresh.seek_sub_step(at + 1, 2);
   CHECK(to_text(s.pipeline()->draw()) == to_text(fresh.draw()));
+  // The panels follow the picture: the events and inspector items are those of step at + 1 (the
+  // step being shown), not of the whole step at under it; the narration ring marks no line current.
+  CHECK(s.shown_step() == at + 1);
+  Pipeline whole(std::make_shared<Domain>(read_domain_file(kSquare)));
+  whole.seek(at + 1);
+  REQUIRE(s.step_event_count() == whole.events().size());
+  CHECK(s.step_events() == [&] {
+    std::vector<std::string> lines;
+    for (const StepEvent& e : whole.events()) lines.push_back(describe_event(e));
+    return lines;
+  }());
+  CHECK(s.step_items().size() == hymesh::viewer::step_items(whole.state()).size());
+  REQUIRE_FALSE(s.step_items().empty());
+  CHECK(s.step_items()[0].label == hymesh::viewer::step_items(whole.state())[0].label);
+  for (const auto& line : s.narration()) CHECK(line.step != s.shown_step());
   s.step_back(2);
   CHECK(s.pipeline()->sub_step() == 0);
   CHECK(s.step() == at);

@@ -53,6 +53,9 @@ class Pipeline {
   std::size_t sub_step_count() const { return sub_ ? sub_count_ : 0; }
   // The global step a sub-step belongs to: step_count() + 1 at a sub-step, else step_count().
   std::uint64_t shown_step() const { return state_.step + (sub_ ? 1 : 0); }
+  // The state whose last step is the one shown: at a sub-step the step shown_step() as computed
+  // ahead on a copy (its events are that step's, not the previous whole step's), else state().
+  const PipelineState& shown_state() const { return sub_ ? *ahead_ : state_; }
   // One sub-step forward: into the next step's sub-steps, or to that whole step after its last
   // (a step with one sub-step is taken whole). False when already finished.
   bool sub_step_forward();

@@ -14,7 +14,7 @@ namespace hymesh::viewer {
 
 void draw_narration_panel(ViewerApp& app) {
   Session& s = app.session();
-  const std::uint64_t step = s.step();
+  const std::uint64_t step = s.shown_step();  // at a sub-step no recorded line is the current one
   ImGui::BeginChild("narration", ImVec2(0, 0), true);
   if (const std::string sub = s.sub_step_text(); !sub.empty()) {  // at a sub-step: what it shows
     ImGui::TextWrapped("%s", sub.c_str());

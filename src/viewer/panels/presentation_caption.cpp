@@ -33,7 +33,8 @@ void draw_presentation_caption(ViewerApp& app) {
   }
   if (large) ImGui::PopFont();
   else ImGui::SetWindowFontScale(1.0f);
-  if (s.loaded() && !s.narration().empty() && s.narration().front().step == s.step()) math_text(s.narration().front().text);
+  if (const std::string sub = s.sub_step_text(); !sub.empty()) math_text(sub);
+  else if (s.loaded() && !s.narration().empty() && s.narration().front().step == s.step()) math_text(s.narration().front().text);
   ImGui::TextDisabled("Tab: panels   F1: keys");
   ImGui::End();
 }

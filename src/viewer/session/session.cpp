@@ -472,14 +472,14 @@ std::string Session::window_title() const {
 std::vector<std::string> Session::step_events(std::size_t limit) const {
   std::vector<std::string> lines;
   if (!pipeline_) return lines;
-  for (const StepEvent& e : pipeline_->events()) {
+  for (const StepEvent& e : pipeline_->shown_state().events) {
     if (lines.size() >= limit) break;
     lines.push_back(describe_event(e));
   }
   return lines;
 }
 
-std::size_t Session::step_event_count() const { return pipeline_ ? pipeline_->events().size() : 0; }
+std::size_t Session::step_event_count() const { return pipeline_ ? pipeline_->shown_state().events.size() : 0; }
 
 const std::vector<StageInfo>& Session::stages() const {
   static const std::vector<StageInfo> none;

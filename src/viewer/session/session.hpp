@@ -174,6 +174,8 @@ class Session {
   bool loaded() const { return pipeline_ != nullptr; }
   const Pipeline* pipeline() const { return pipeline_.get(); }
   std::uint64_t step() const { return pipeline_ ? pipeline_->step_count() : 0; }
+  // The step the view shows: step() + 1 at a sub-step (Pipeline::shown_step), else step().
+  std::uint64_t shown_step() const { return pipeline_ ? pipeline_->shown_step() : 0; }
   PipelinePosition position() const;
   const std::vector<StageInfo>& stages() const;
   // How far stage `index` is, 0..1: its steps so far over its step count, once a run of the same
@@ -190,7 +192,7 @@ class Session {
   std::string window_title() const;
   Scene draw(bool labels) const;  // empty without a domain
   const std::deque<NarrationLine>& narration() const { return narration_; }
-  // The typed events of the last step, one line each (describe_event), the first `limit` of them;
+  // The typed events of the step shown (at a sub-step, the step being shown in parts), one line each (describe_event), the first `limit` of them;
   // the inspector lists them. Empty before the first step.
   std::vector<std::string> step_events(std::size_t limit = 200) const;
   std::size_t step_event_count() const;

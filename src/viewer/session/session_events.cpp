@@ -54,7 +54,7 @@ const Session::EventMarks& Session::event_marks(const UntilTarget& target) {
 }
 
 std::vector<StepItem> Session::step_items() const {
-  return pipeline_ ? hymesh::viewer::step_items(pipeline_->state()) : std::vector<StepItem>{};
+  return pipeline_ ? hymesh::viewer::step_items(pipeline_->shown_state()) : std::vector<StepItem>{};
 }
 
 std::optional<StepItem> Session::pinned_step_item() const {
