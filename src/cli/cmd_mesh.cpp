@@ -1,14 +1,18 @@
 // `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
-// (.msh, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
+// (.msh, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or - for stdout);
+// --extrude DZ writes the .msh as a one-cell-thick 3-D MSH 2.2 mesh instead (io/extruded_msh.hpp).
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
+#include "io/extruded_msh.hpp"
+#include "io/input_error.hpp"
 #include "io/mesh_writers.hpp"
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include "stages/structured_zones.hpp"
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -23,6 +27,7 @@ struct MeshArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
   std::string out, stats;
+  std::optional<double> extrude;  // --extrude DZ
 };
 
 int run_mesh(const MeshArgs& args) {
@@ -30,6 +35,9 @@ int run_mesh(const MeshArgs& args) {
   std::string ext = std::filesystem::path(out).extension().string();
   if (ext != ".msh" && ext != ".vtu" && ext != ".su2" && ext != ".svg")
     throw UsageError("-o must end in .msh, .vtu, .su2 or .svg, got '" + out + "'");
+  if (args.extrude && ext != ".msh") throw UsageError("--extrude writes a .msh file, got '" + out + "'");
+  if (args.extrude && !(std::isfinite(*args.extrude) && *args.extrude > 0))
+    throw UsageError("--extrude: the thickness must be positive and finite");
   auto d = load_domain(args.domain);
   check_output_path(out);  // before the run, which may be long; the writers check again
   if (!args.stats.empty() && args.stats != "-") check_output_path(args.stats);
@@ -52,6 +60,9 @@ int run_mesh(const MeshArgs& args) {
   HybridMesh m = assemble_mesh(p.state());
   MeshStats s = mesh_stats(m);
   if (!s.conforming) throw InternalError("the assembled mesh is not valid: " + s.problem);
+  if (const std::string clash = args.extrude ? extrusion_name_clash(m) : ""; !clash.empty())
+    throw InputError(args.domain.file + ": the boundary name '" + clash + "' is the --extrude " + clash +
+                     " patch's: rename that boundary");
   // The statistics are written (not yet renamed) before the mesh, so that a failure of either
   // leaves neither: all outputs of the command, or none.
   std::optional<AtomicOutput> stats_file;
@@ -90,7 +101,8 @@ int run_mesh(const MeshArgs& args) {
       stats_file->write(stats_text);
     }
   }
-  write_mesh_file(m, out);
+  if (args.extrude) write_extruded_msh_file(m, *args.extrude, out);
+  else write_mesh_file(m, out);
   if (stats_file) stats_file->commit();
   else if (!args.stats.empty()) std::fputs(stats_text.c_str(), stdout);
   return 0;
@@ -110,6 +122,10 @@ CommandRun setup_mesh(CLI::App& cmd) {
                  "min_angle_histogram (10-degree bins), conforming, area, the quality of each structured zone, and "
                  "per stage its steps and seconds")
       ->type_name("FILE|-");
+  cmd.add_option("--extrude", args->extrude,
+                 "write the .msh extruded by one cell of thickness DZ along z, as 3-D MSH 2.2 for OpenFOAM's "
+                 "gmshToFoam: hexahedra and prisms in volume 'fluid', surfaces 'front', 'back' and one per boundary name")
+      ->type_name("DZ");
   add_pipeline_args(cmd, args->pipeline);
   return [args] { return run_mesh(*args); };
 }
