@@ -10,10 +10,13 @@
 # minimum scaled Jacobian, the triangles' minimum angle, the first-cell height over the walls
 # (min / median / max against the request), and the CPU time (user + system) of the command.
 # It prints one Markdown table row per case and tool; a run that fails prints its error instead.
-# Usage: bench/boundary_layer_compare.sh [HYMESH (default build/hymesh)]
+# Usage: bench/boundary_layer_compare.sh [HYMESH (default build/hymesh)] [CASE ...] (default every case)
+# KEEP_WORK=1 keeps the work folder (the meshes and .geo files) and prints its path.
 set -eu
 cd "$(dirname "$0")/.."
 hymesh=${1:-build/hymesh}
+[ $# -gt 0 ] && shift
+only=" $* "
 py=/usr/bin/python3  # Debian's, with meshio
 set_dir=tests/data/airfoil-set
 work=$(mktemp -d /tmp/boundary_layer_compare.XXXXXX)
@@ -54,6 +57,7 @@ echo
 echo "| case | mesher | quads / triangles | quad min scaled Jacobian | triangle min angle | first-cell height min / median / max | CPU |"
 echo "|---|---|---|---|---|---|---|"
 cases | while read -r name domain sets; do
+  [ "$only" = "  " ] || case "$only" in *" $name "*) ;; *) continue ;; esac
   # shellcheck disable=SC2086  # the --set arguments are split on purpose
   set -- $sets
   overrides=""

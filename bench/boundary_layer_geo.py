@@ -173,6 +173,8 @@ def geo(src, walls_msh, check_txt, out, sets):
         loop = [l for l in doc["loops"] if l["name"] == name][0]
         wall = loop.get("boundary", name)
         k, h1, t = z["layers"], z["first_height"], z["offset"]
+        if k * h1 >= t:
+            sys.exit("boundary_layer_geo.py: %s: %d layers of %g do not fit in %g" % (name, k, h1, t))
         lo, hi = 1.0 + 1e-12, 3.0
         for _ in range(200):  # h1 (r^k - 1) / (r - 1) = t
             mid = 0.5 * (lo + hi)
