@@ -4,35 +4,140 @@
 // $Elements (line blocks per boundary name, triangle and quad blocks per zone). SU2 native: NDIME,
 // NELEM (quads then triangles, the order of .vtu), NPOIN, NMARK with one marker of line elements
 // per boundary name.
+// A file is assembled as a list of byte pieces: headers appended to the current piece, and each
+// long list (nodes, elements, cell data) formatted by up to mesh_writer_threads() threads, each
+// into its own piece over a fixed range of the list, with io/number_format.hpp (printf's exact
+// bytes, without printf). The pieces are written in order, so the bytes do not depend on the
+// number of threads.
 #include "io/mesh_writers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/names.hpp"
+#include "io/number_format.hpp"
 #include "io/svg.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 #include "mesh/quality.hpp"
 #include <algorithm>
+#include <atomic>
 #include <cctype>
-#include <cstdio>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 namespace hymesh {
 
 namespace {
 
-// Numbers only (user text is appended as std::string): the longest line, six %.17g, fits buf;
-// a longer one would still be formatted whole by a second call.
-void append(std::string& out, const char* fmt, auto... args) {
-  char buf[256];
-  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-  if (n < 0) throw std::runtime_error("mesh writer: cannot format a number");
-  if (size_t(n) < sizeof buf) return void(out.append(buf, size_t(n)));
-  const size_t at = out.size();
-  out.resize(at + size_t(n) + 1);
-  std::snprintf(out.data() + at, size_t(n) + 1, fmt, args...);
-  out.resize(at + size_t(n));
+std::atomic<int> g_threads{0};
+
+int thread_count(size_t items) {
+  constexpr size_t kMinItemsPerThread = 4096;
+  int n = g_threads.load();
+  if (n <= 0) n = int(std::min(4u, std::max(1u, std::thread::hardware_concurrency())));
+  return int(std::clamp<size_t>(items / kMinItemsPerThread, 1, size_t(n)));
 }
+
+// One piece of the output: an uninitialised buffer filled through a pointer.
+struct Piece {
+  std::unique_ptr<char[]> data;
+  size_t size = 0, capacity = 0;
+};
+
+class Pieces {
+ public:
+  // Room for n more bytes in the current piece; commit(end) after writing them.
+  char* reserve(size_t n) {
+    if (parts_.empty() || parts_.back().capacity - parts_.back().size < n) grow(n);
+    return parts_.back().data.get() + parts_.back().size;
+  }
+  void commit(char* end) { parts_.back().size = size_t(end - parts_.back().data.get()); }
+  void put(std::string_view s) {
+    char* p = reserve(s.size());
+    std::memcpy(p, s.data(), s.size());
+    commit(p + s.size());
+  }
+  Pieces& operator<<(std::string_view s) { return put(s), *this; }
+  Pieces& operator<<(size_t v) {
+    char* p = reserve(kMaxNumberChars);
+    commit(format_u64(p, v));
+    return *this;
+  }
+  Pieces& operator<<(double v) {
+    char* p = reserve(kMaxNumberChars);
+    commit(format_g17(p, v));
+    return *this;
+  }
+  template <class T>
+  void raw(const T& v) {
+    char* p = reserve(sizeof v);
+    std::memcpy(p, &v, sizeof v);
+    commit(p + sizeof v);
+  }
+
+  // item(out, i) writes item i (at most bound bytes) at out and returns the end, for i in
+  // [0, count); ranges of items go to threads, each into a piece of its own.
+  template <class Item>
+  void each(size_t count, size_t bound, const Item& item) {
+    if (count == 0) return;
+    const int threads = thread_count(count);
+    const size_t first = parts_.size();
+    for (int t = 0; t < threads; ++t) {
+      Piece piece;
+      const size_t n = count * size_t(t + 1) / size_t(threads) - count * size_t(t) / size_t(threads);
+      piece.capacity = n * bound;
+      piece.data = std::make_unique_for_overwrite<char[]>(piece.capacity);
+      parts_.push_back(std::move(piece));
+    }
+    auto run = [&](int t) {
+      Piece& piece = parts_[first + size_t(t)];
+      char* p = piece.data.get();
+      for (size_t i = count * size_t(t) / size_t(threads), end = count * size_t(t + 1) / size_t(threads); i < end; ++i)
+        p = item(p, i);
+      piece.size = size_t(p - piece.data.get());
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
+    for (std::thread& th : pool) th.join();
+    parts_.emplace_back();  // later text goes to a new piece
+  }
+
+  std::string str() const {
+    std::string out;
+    size_t total = 0;
+    for (const Piece& p : parts_) total += p.size;
+    out.reserve(total);
+    for (const Piece& p : parts_) out.append(p.data.get(), p.size);
+    return out;
+  }
+  void write_to(AtomicOutput& file) const {
+    for (const Piece& p : parts_) file.write({p.data.get(), p.size});
+  }
+
+ private:
+  void grow(size_t n) {
+    if (!parts_.empty() && parts_.back().size == 0) parts_.pop_back();
+    Piece piece;
+    piece.capacity = std::max<size_t>(n, 1 << 16);
+    piece.data = std::make_unique_for_overwrite<char[]>(piece.capacity);
+    parts_.push_back(std::move(piece));
+  }
+  std::vector<Piece> parts_;
+};
+
+inline char* put(char* p, char c) {
+  *p = c;
+  return p + 1;
+}
+inline char* put_u(char* p, size_t v, char after) { return put(format_u64(p, v), after); }
+inline char* put_i(char* p, int v, char after) { return put(format_i64(p, v), after); }
+inline char* put_g(char* p, double v, char after) { return put(format_g17(p, v), after); }
+
+// Line bounds: a number is at most kMaxNumberChars bytes, plus its separator.
+constexpr size_t kNumber = kMaxNumberChars + 1;
 
 BBox mesh_box(const HybridMesh& m) {
   BBox b;
@@ -40,100 +145,294 @@ BBox mesh_box(const HybridMesh& m) {
   return b;
 }
 
-}  // namespace
+// The elements of each group in their order: order[start[g] .. start[g + 1]) (a stable counting
+// sort by group).
+struct Grouped {
+  std::vector<size_t> start;
+  std::vector<std::uint32_t> order;
+  size_t size(size_t g) const { return start[g + 1] - start[g]; }
+};
+template <class GroupOf>
+Grouped group_by(size_t count, size_t groups, const GroupOf& group_of) {
+  Grouped g;
+  g.start.assign(groups + 1, 0);
+  for (size_t i = 0; i < count; ++i) ++g.start[size_t(group_of(i)) + 1];
+  for (size_t k = 1; k <= groups; ++k) g.start[k] += g.start[k - 1];
+  g.order.resize(count);
+  std::vector<size_t> at(g.start.begin(), g.start.end() - 1);
+  for (size_t i = 0; i < count; ++i) g.order[at[size_t(group_of(i))]++] = std::uint32_t(i);
+  return g;
+}
 
-std::string mesh_to_msh41(const HybridMesh& m) {
-  std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+// The blocks of MSH $Elements: lines per boundary name, then triangles and quads per zone.
+struct MshBlocks {
+  Grouped lines, tris, quads;
+  size_t count = 0, total = 0;
+};
+MshBlocks msh_blocks(const HybridMesh& m) {
+  MshBlocks b;
   const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
-  out += "$PhysicalNames\n" + std::to_string(nloops + nzones) + "\n";
-  for (size_t l = 0; l < nloops; ++l) out += "1 " + std::to_string(l + 1) + " " + msh_quoted_name(m.boundary_names[l]) + "\n";
-  for (size_t z = 0; z < nzones; ++z)
-    out += "2 " + std::to_string(nloops + z + 1) + " " + msh_quoted_name(m.zone_names[z]) + "\n";
-  out += "$EndPhysicalNames\n";
+  b.lines = group_by(m.boundary_edges.size(), nloops, [&](size_t e) { return m.boundary_edges[e].boundary; });
+  b.tris = group_by(m.triangles.size(), nzones, [&](size_t t) { return m.triangle_zone[t]; });
+  b.quads = group_by(m.quads.size(), nzones, [&](size_t q) { return m.quad_zone[q]; });
+  for (size_t l = 0; l < nloops; ++l) b.count += b.lines.size(l) != 0;
+  for (size_t z = 0; z < nzones; ++z) b.count += (b.tris.size(z) != 0) + (b.quads.size(z) != 0);
+  b.total = m.boundary_edges.size() + m.triangles.size() + m.quads.size();
+  return b;
+}
 
-  BBox box = mesh_box(m);
-  out += "$Entities\n";
-  append(out, "0 %zu %zu 0\n", nloops, nzones);
-  for (size_t l = 0; l < nloops; ++l)
-    append(out, "%zu %.17g %.17g 0 %.17g %.17g 0 1 %zu 0\n", l + 1, box.lo.x, box.lo.y, box.hi.x, box.hi.y, l + 1);
-  for (size_t z = 0; z < nzones; ++z)
-    append(out, "%zu %.17g %.17g 0 %.17g %.17g 0 1 %zu 0\n", z + 1, box.lo.x, box.lo.y, box.hi.x, box.hi.y,
-           nloops + z + 1);
-  out += "$EndEntities\n";
+void msh_header(Pieces& out, const HybridMesh& m, bool binary) {
+  out << (binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+  if (binary) {
+    out.raw(int(1));
+    out << "\n";
+  }
+  out << "$EndMeshFormat\n";
+  const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
+  out << "$PhysicalNames\n" << (nloops + nzones) << "\n";
+  for (size_t l = 0; l < nloops; ++l) out << "1 " << (l + 1) << " " << msh_quoted_name(m.boundary_names[l]) << "\n";
+  for (size_t z = 0; z < nzones; ++z) out << "2 " << (nloops + z + 1) << " " << msh_quoted_name(m.zone_names[z]) << "\n";
+  out << "$EndPhysicalNames\n";
+}
+
+Pieces msh41(const HybridMesh& m) {
+  Pieces out;
+  msh_header(out, m, false);
+  const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
+  const BBox box = mesh_box(m);
+  out << "$Entities\n0 " << nloops << " " << nzones << " 0\n";
+  auto entity = [&](size_t tag, size_t physical) {
+    out << tag << " " << box.lo.x << " " << box.lo.y << " 0 " << box.hi.x << " " << box.hi.y << " 0 1 " << physical << " 0\n";
+  };
+  for (size_t l = 0; l < nloops; ++l) entity(l + 1, l + 1);
+  for (size_t z = 0; z < nzones; ++z) entity(z + 1, nloops + z + 1);
+  out << "$EndEntities\n";
 
   const size_t nn = m.nodes.size();
-  out += "$Nodes\n";
-  append(out, "1 %zu 1 %zu\n", nn, nn);
-  append(out, "2 1 0 %zu\n", nn);
-  for (size_t i = 0; i < nn; ++i) append(out, "%zu\n", i + 1);
-  for (Vec2 p : m.nodes) append(out, "%.17g %.17g 0\n", p.x, p.y);
-  out += "$EndNodes\n";
+  out << "$Nodes\n1 " << nn << " 1 " << nn << "\n2 1 0 " << nn << "\n";
+  out.each(nn, kNumber, [](char* p, size_t i) { return put_u(p, i + 1, '\n'); });
+  out.each(nn, 3 * kNumber, [&](char* p, size_t i) {
+    p = put_g(p, m.nodes[i].x, ' ');
+    p = put_g(p, m.nodes[i].y, ' ');
+    return put(put(p, '0'), '\n');
+  });
+  out << "$EndNodes\n";
 
-  // Blocks: lines per loop, then triangles and quads per zone.
-  std::vector<std::vector<size_t>> lines(nloops), tris(nzones), quads(nzones);
-  for (size_t e = 0; e < m.boundary_edges.size(); ++e) lines[size_t(m.boundary_edges[e].boundary)].push_back(e);
-  for (size_t t = 0; t < m.triangles.size(); ++t) tris[size_t(m.triangle_zone[t])].push_back(t);
-  for (size_t q = 0; q < m.quads.size(); ++q) quads[size_t(m.quad_zone[q])].push_back(q);
-  size_t blocks = 0, total = m.boundary_edges.size() + m.triangles.size() + m.quads.size();
-  for (auto* group : {&lines, &tris, &quads})
-    for (const auto& b : *group) blocks += !b.empty();
-  out += "$Elements\n";
-  append(out, "%zu %zu 1 %zu\n", blocks, total, total);
+  const MshBlocks b = msh_blocks(m);
+  out << "$Elements\n" << b.count << " " << b.total << " 1 " << b.total << "\n";
   size_t tag = 1;
   for (size_t l = 0; l < nloops; ++l) {
-    if (lines[l].empty()) continue;
-    append(out, "1 %zu 1 %zu\n", l + 1, lines[l].size());
-    for (size_t e : lines[l]) append(out, "%zu %d %d\n", tag++, m.boundary_edges[e].a + 1, m.boundary_edges[e].b + 1);
+    const size_t n = b.lines.size(l), first = tag, from = b.lines.start[l];
+    if (n == 0) continue;
+    out << "1 " << (l + 1) << " 1 " << n << "\n";
+    out.each(n, 3 * kNumber, [&](char* p, size_t i) {
+      const BoundaryEdge& e = m.boundary_edges[b.lines.order[from + i]];
+      return put_i(put_i(put_u(p, first + i, ' '), e.a + 1, ' '), e.b + 1, '\n');
+    });
+    tag += n;
   }
   for (size_t z = 0; z < nzones; ++z) {
-    if (!tris[z].empty()) {
-      append(out, "2 %zu 2 %zu\n", z + 1, tris[z].size());
-      for (size_t t : tris[z]) {
-        const auto& v = m.triangles[t];
-        append(out, "%zu %d %d %d\n", tag++, v[0] + 1, v[1] + 1, v[2] + 1);
-      }
+    if (const size_t n = b.tris.size(z), first = tag, from = b.tris.start[z]; n) {
+      out << "2 " << (z + 1) << " 2 " << n << "\n";
+      out.each(n, 4 * kNumber, [&](char* p, size_t i) {
+        const auto& v = m.triangles[b.tris.order[from + i]];
+        return put_i(put_i(put_i(put_u(p, first + i, ' '), v[0] + 1, ' '), v[1] + 1, ' '), v[2] + 1, '\n');
+      });
+      tag += n;
     }
-    if (!quads[z].empty()) {
-      append(out, "2 %zu 3 %zu\n", z + 1, quads[z].size());
-      for (size_t q : quads[z]) {
-        const auto& v = m.quads[q];
-        append(out, "%zu %d %d %d %d\n", tag++, v[0] + 1, v[1] + 1, v[2] + 1, v[3] + 1);
-      }
+    if (const size_t n = b.quads.size(z), first = tag, from = b.quads.start[z]; n) {
+      out << "2 " << (z + 1) << " 3 " << n << "\n";
+      out.each(n, 5 * kNumber, [&](char* p, size_t i) {
+        const auto& v = m.quads[b.quads.order[from + i]];
+        p = put_i(put_i(put_u(p, first + i, ' '), v[0] + 1, ' '), v[1] + 1, ' ');
+        return put_i(put_i(p, v[2] + 1, ' '), v[3] + 1, '\n');
+      });
+      tag += n;
     }
   }
-  out += "$EndElements\n";
+  out << "$EndElements\n";
   return out;
 }
 
-std::string mesh_to_vtu(const HybridMesh& m) {
-  const size_t ncells = m.quads.size() + m.triangles.size();
-  std::string out =
-      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      "<UnstructuredGrid>\n";
-  append(out, "<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", m.nodes.size(), ncells);
-  out += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (Vec2 p : m.nodes) append(out, "%.17g %.17g 0\n", p.x, p.y);
-  out += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (const auto& q : m.quads) append(out, "%d %d %d %d\n", q[0], q[1], q[2], q[3]);
-  for (const auto& t : m.triangles) append(out, "%d %d %d\n", t[0], t[1], t[2]);
-  out += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  size_t off = 0;
-  for (size_t q = 0; q < m.quads.size(); ++q) append(out, "%zu\n", off += 4);
-  for (size_t t = 0; t < m.triangles.size(); ++t) append(out, "%zu\n", off += 3);
-  out += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (size_t q = 0; q < m.quads.size(); ++q) out += "9\n";
-  for (size_t t = 0; t < m.triangles.size(); ++t) out += "5\n";
-  out += "</DataArray>\n</Cells>\n<CellData Scalars=\"zone\">\n<DataArray type=\"Int32\" Name=\"zone\" format=\"ascii\">\n";
-  for (int z : m.quad_zone) append(out, "%d\n", z);
-  for (int z : m.triangle_zone) append(out, "%d\n", z);
-  out += "</DataArray>\n<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n";
-  for (const auto& q : m.quads)
-    append(out, "%.9g\n", quad_quality(m.nodes[size_t(q[0])], m.nodes[size_t(q[1])], m.nodes[size_t(q[2])], m.nodes[size_t(q[3])], 1).scaled_jacobian);
-  for (const auto& t : m.triangles)
-    append(out, "%.9g\n", triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]).radius_ratio);
-  out += "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+// Binary MSH 4.1 (file-type 1, data-size 8): the same sections and blocks as msh41 with the
+// numbers in native byte order: int for entity and physical tags, dimensions and element types,
+// size_t (8 bytes) for counts and node and element tags, double for coordinates.
+Pieces msh41_binary(const HybridMesh& m) {
+  static_assert(sizeof(int) == 4 && sizeof(size_t) == 8 && sizeof(double) == 8);
+  Pieces out;
+  msh_header(out, m, true);
+  const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
+  const BBox box = mesh_box(m);
+  out << "$Entities\n";
+  for (size_t n : {size_t(0), nloops, nzones, size_t(0)}) out.raw(n);
+  auto entity = [&](size_t tag, size_t physical) {
+    out.raw(int(tag));
+    for (double v : {box.lo.x, box.lo.y, 0.0, box.hi.x, box.hi.y, 0.0}) out.raw(v);
+    out.raw(size_t(1));
+    out.raw(int(physical));
+    out.raw(size_t(0));  // no bounding entities
+  };
+  for (size_t l = 0; l < nloops; ++l) entity(l + 1, l + 1);
+  for (size_t z = 0; z < nzones; ++z) entity(z + 1, nloops + z + 1);
+  out << "\n$EndEntities\n";
+
+  const size_t nn = m.nodes.size();
+  out << "$Nodes\n";
+  for (size_t n : {size_t(1), nn, size_t(1), nn}) out.raw(n);
+  for (int v : {2, 1, 0}) out.raw(v);
+  out.raw(nn);
+  out.each(nn, 8, [](char* p, size_t i) {
+    const size_t t = i + 1;
+    std::memcpy(p, &t, 8);
+    return p + 8;
+  });
+  out.each(nn, 24, [&](char* p, size_t i) {
+    const double xyz[3] = {m.nodes[i].x, m.nodes[i].y, 0.0};
+    std::memcpy(p, xyz, 24);
+    return p + 24;
+  });
+  out << "\n$EndNodes\n";
+
+  const MshBlocks b = msh_blocks(m);
+  out << "$Elements\n";
+  for (size_t n : {b.count, b.total, size_t(1), b.total}) out.raw(n);
+  size_t tag = 1;
+  auto block = [&](int dim, size_t entity_tag, int type, size_t n) {
+    for (int v : {dim, int(entity_tag), type}) out.raw(v);
+    out.raw(n);
+  };
+  for (size_t l = 0; l < nloops; ++l) {
+    const size_t n = b.lines.size(l), first = tag, from = b.lines.start[l];
+    if (n == 0) continue;
+    block(1, l + 1, 1, n);
+    out.each(n, 24, [&](char* p, size_t i) {
+      const BoundaryEdge& e = m.boundary_edges[b.lines.order[from + i]];
+      const size_t v[3] = {first + i, size_t(e.a) + 1, size_t(e.b) + 1};
+      std::memcpy(p, v, 24);
+      return p + 24;
+    });
+    tag += n;
+  }
+  for (size_t z = 0; z < nzones; ++z) {
+    if (const size_t n = b.tris.size(z), first = tag, from = b.tris.start[z]; n) {
+      block(2, z + 1, 2, n);
+      out.each(n, 32, [&](char* p, size_t i) {
+        const auto& t = m.triangles[b.tris.order[from + i]];
+        const size_t v[4] = {first + i, size_t(t[0]) + 1, size_t(t[1]) + 1, size_t(t[2]) + 1};
+        std::memcpy(p, v, 32);
+        return p + 32;
+      });
+      tag += n;
+    }
+    if (const size_t n = b.quads.size(z), first = tag, from = b.quads.start[z]; n) {
+      block(2, z + 1, 3, n);
+      out.each(n, 40, [&](char* p, size_t i) {
+        const auto& q = m.quads[b.quads.order[from + i]];
+        const size_t v[5] = {first + i, size_t(q[0]) + 1, size_t(q[1]) + 1, size_t(q[2]) + 1, size_t(q[3]) + 1};
+        std::memcpy(p, v, 40);
+        return p + 40;
+      });
+      tag += n;
+    }
+  }
+  out << "\n$EndElements\n";
   return out;
 }
+
+Pieces vtu(const HybridMesh& m) {
+  const size_t nq = m.quads.size(), nt = m.triangles.size(), ncells = nq + nt;
+  Pieces out;
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" << m.nodes.size() << "\" NumberOfCells=\"" << ncells << "\">\n";
+  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out.each(m.nodes.size(), 3 * kNumber, [&](char* p, size_t i) {
+    p = put_g(p, m.nodes[i].x, ' ');
+    p = put_g(p, m.nodes[i].y, ' ');
+    return put(put(p, '0'), '\n');
+  });
+  out << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  out.each(nq, 4 * kNumber, [&](char* p, size_t i) {
+    const auto& q = m.quads[i];
+    return put_i(put_i(put_i(put_i(p, q[0], ' '), q[1], ' '), q[2], ' '), q[3], '\n');
+  });
+  out.each(nt, 3 * kNumber, [&](char* p, size_t i) {
+    const auto& t = m.triangles[i];
+    return put_i(put_i(put_i(p, t[0], ' '), t[1], ' '), t[2], '\n');
+  });
+  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  out.each(nq, kNumber, [](char* p, size_t i) { return put_u(p, 4 * (i + 1), '\n'); });
+  out.each(nt, kNumber, [&](char* p, size_t i) { return put_u(p, 4 * nq + 3 * (i + 1), '\n'); });
+  out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  out.each(nq, 2, [](char* p, size_t) { return put(put(p, '9'), '\n'); });
+  out.each(nt, 2, [](char* p, size_t) { return put(put(p, '5'), '\n'); });
+  out << "</DataArray>\n</Cells>\n<CellData Scalars=\"zone\">\n<DataArray type=\"Int32\" Name=\"zone\" format=\"ascii\">\n";
+  out.each(nq, kNumber, [&](char* p, size_t i) { return put_i(p, m.quad_zone[i], '\n'); });
+  out.each(nt, kNumber, [&](char* p, size_t i) { return put_i(p, m.triangle_zone[i], '\n'); });
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n";
+  const auto& n = m.nodes;
+  out.each(nq, kNumber, [&](char* p, size_t i) {
+    const auto& q = m.quads[i];
+    const double j = quad_quality(n[size_t(q[0])], n[size_t(q[1])], n[size_t(q[2])], n[size_t(q[3])], 1).scaled_jacobian;
+    return put(format_g(p, j, 9), '\n');
+  });
+  out.each(nt, kNumber, [&](char* p, size_t i) {
+    const auto& t = m.triangles[i];
+    return put(format_g(p, triangle_radius_ratio(n[size_t(t[0])], n[size_t(t[1])], n[size_t(t[2])]), 9), '\n');
+  });
+  out << "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return out;
+}
+
+Pieces su2(const HybridMesh& m) {
+  // SU2 element types (VTK numbering): 3 line, 5 triangle, 9 quadrilateral; indices from 0.
+  const size_t nq = m.quads.size(), nt = m.triangles.size();
+  Pieces out;
+  out << "% hymesh: 2-D hybrid mesh, one marker per boundary name\nNDIME= 2\nNELEM= " << (nq + nt) << "\n";
+  out.each(nq, 6 * kNumber, [&](char* p, size_t i) {
+    const auto& q = m.quads[i];
+    p = put_i(put_i(put_i(put_i(put(put(p, '9'), ' '), q[0], ' '), q[1], ' '), q[2], ' '), q[3], ' ');
+    return put_u(p, i, '\n');
+  });
+  out.each(nt, 5 * kNumber, [&](char* p, size_t i) {
+    const auto& t = m.triangles[i];
+    p = put_i(put_i(put_i(put(put(p, '5'), ' '), t[0], ' '), t[1], ' '), t[2], ' ');
+    return put_u(p, nq + i, '\n');
+  });
+  out << "NPOIN= " << m.nodes.size() << "\n";
+  out.each(m.nodes.size(), 3 * kNumber, [&](char* p, size_t i) {
+    return put_u(put_g(put_g(p, m.nodes[i].x, ' '), m.nodes[i].y, ' '), i, '\n');
+  });
+  const std::vector<std::string> tags = su2_marker_tags(m.boundary_names);
+  const Grouped edges = group_by(m.boundary_edges.size(), tags.size(), [&](size_t e) { return m.boundary_edges[e].boundary; });
+  size_t markers = 0;
+  for (size_t l = 0; l < tags.size(); ++l) markers += edges.size(l) != 0;
+  out << "NMARK= " << markers << "\n";
+  for (size_t l = 0; l < tags.size(); ++l) {
+    if (edges.size(l) == 0) continue;
+    out << "MARKER_TAG= " << tags[l] << "\nMARKER_ELEMS= " << edges.size(l) << "\n";
+    const size_t from = edges.start[l];
+    out.each(edges.size(l), 3 * kNumber, [&](char* p, size_t i) {
+      const BoundaryEdge& e = m.boundary_edges[edges.order[from + i]];
+      return put_i(put_i(put(put(p, '3'), ' '), e.a, ' '), e.b, '\n');
+    });
+  }
+  return out;
+}
+
+void write_pieces(const std::string& path, const Pieces& pieces) {
+  AtomicOutput file(path);
+  pieces.write_to(file);
+  file.commit();
+}
+
+}  // namespace
+
+void set_mesh_writer_threads(int threads) { g_threads.store(threads); }
+
+std::string mesh_to_msh41(const HybridMesh& m) { return msh41(m).str(); }
+std::string mesh_to_msh41_binary(const HybridMesh& m) { return msh41_binary(m).str(); }
+std::string mesh_to_vtu(const HybridMesh& m) { return vtu(m).str(); }
+std::string mesh_to_su2(const HybridMesh& m) { return su2(m).str(); }
 
 std::vector<std::string> su2_marker_tags(const std::vector<std::string>& boundary_names) {
   std::vector<std::string> tags;
@@ -149,35 +448,13 @@ std::vector<std::string> su2_marker_tags(const std::vector<std::string>& boundar
   return tags;
 }
 
-std::string mesh_to_su2(const HybridMesh& m) {
-  // SU2 element types (VTK numbering): 3 line, 5 triangle, 9 quadrilateral; indices from 0.
-  std::string out = "% hymesh: 2-D hybrid mesh, one marker per boundary name\nNDIME= 2\n";
-  append(out, "NELEM= %zu\n", m.quads.size() + m.triangles.size());
-  size_t element = 0;
-  for (const auto& q : m.quads) append(out, "9 %d %d %d %d %zu\n", q[0], q[1], q[2], q[3], element++);
-  for (const auto& t : m.triangles) append(out, "5 %d %d %d %zu\n", t[0], t[1], t[2], element++);
-  append(out, "NPOIN= %zu\n", m.nodes.size());
-  for (size_t i = 0; i < m.nodes.size(); ++i) append(out, "%.17g %.17g %zu\n", m.nodes[i].x, m.nodes[i].y, i);
-  const std::vector<std::string> tags = su2_marker_tags(m.boundary_names);
-  std::vector<std::vector<size_t>> edges(tags.size());
-  for (size_t e = 0; e < m.boundary_edges.size(); ++e) edges[size_t(m.boundary_edges[e].boundary)].push_back(e);
-  size_t markers = 0;
-  for (const auto& list : edges) markers += !list.empty();
-  append(out, "NMARK= %zu\n", markers);
-  for (size_t l = 0; l < tags.size(); ++l) {
-    if (edges[l].empty()) continue;
-    out += "MARKER_TAG= " + tags[l] + "\n";
-    append(out, "MARKER_ELEMS= %zu\n", edges[l].size());
-    for (size_t e : edges[l]) append(out, "3 %d %d\n", m.boundary_edges[e].a, m.boundary_edges[e].b);
-  }
-  return out;
-}
-
-void write_mesh_file(const HybridMesh& m, const std::string& path) {
+void write_mesh_file(const HybridMesh& m, const std::string& path, const MeshFileOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".msh") return write_file_atomically(path, mesh_to_msh41(m));
-  if (ext == ".vtu") return write_file_atomically(path, mesh_to_vtu(m));
-  if (ext == ".su2") return write_file_atomically(path, mesh_to_su2(m));
+  if (options.binary && ext != ".msh")
+    throw std::invalid_argument(path + ": binary output is MSH 4.1 only (-o FILE.msh), not '" + ext + "'");
+  if (ext == ".msh") return write_pieces(path, options.binary ? msh41_binary(m) : msh41(m));
+  if (ext == ".vtu") return write_pieces(path, vtu(m));
+  if (ext == ".su2") return write_pieces(path, su2(m));
   if (ext == ".svg") {
     SceneBuilder b;
     for (size_t q = 0; q < m.quads.size(); ++q) {

@@ -13,13 +13,21 @@ namespace hymesh {
 
 namespace {
 double angle_deg(Vec2 u, Vec2 v) { return std::atan2(std::abs(cross(u, v)), dot2(u, v)) * 180.0 / M_PI; }
+// 2 r_in / r_circ from the side lengths and the area: one expression for both functions below.
+inline double radius_ratio(double la, double lb, double lc, double area) {
+  double s = 0.5 * (la + lb + lc);
+  double r_in = area / s, r_circ = la * lb * lc / (4 * area);
+  return 2 * r_in / r_circ;
+}
 }  // namespace
+
+double triangle_radius_ratio(Vec2 a, Vec2 b, Vec2 c) {
+  return radius_ratio(dist(b, c), dist(c, a), dist(a, b), 0.5 * std::abs(cross(b - a, c - a)));
+}
 
 TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
   double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
   double area = 0.5 * std::abs(cross(b - a, c - a));
-  double s = 0.5 * (la + lb + lc);
-  double r_in = area / s, r_circ = la * lb * lc / (4 * area);
   // The smallest angle is opposite the shortest side. Unless the triangle is nearly degenerate
   // (where rounding could reorder tiny angles), only the angles opposite sides within 1e-9 of the
   // shortest are computed: the others are larger by far more than atan2's rounding, so the
@@ -33,7 +41,7 @@ TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
   if (!well_shaped || lc <= near) m = std::min(m, angle_deg(a - c, b - c));
   // The largest angle is opposite the longest side.
   const double largest = longest == la ? angle_deg(b - a, c - a) : longest == lb ? angle_deg(a - b, c - b) : angle_deg(a - c, b - c);
-  return {m, largest, 2 * r_in / r_circ};
+  return {m, largest, radius_ratio(la, lb, lc, area)};
 }
 
 void Stat::add(double x) {

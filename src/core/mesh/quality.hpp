@@ -22,6 +22,8 @@ struct TriangleQuality {
   double radius_ratio;  // 2 r_in / r_circ; 1 for equilateral
 };
 TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c);
+// triangle_quality(a, b, c).radius_ratio, bit for bit, without the angles.
+double triangle_radius_ratio(Vec2 a, Vec2 b, Vec2 c);
 
 struct QuadQuality {
   double scaled_jacobian = 0;  // min over corners of cross(e1,e2)/(|e1||e2|), oriented; 1 best
