@@ -1,5 +1,6 @@
 // `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
-// (.msh, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or - for stdout).
+// (.msh, ASCII or --binary, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or
+// - for stdout).
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <unistd.h>
@@ -23,6 +25,7 @@ struct MeshArgs {
   DomainArgs domain;
   PipelineArgs pipeline;
   std::string out, stats;
+  bool binary = false;
 };
 
 int run_mesh(const MeshArgs& args) {
@@ -30,11 +33,13 @@ int run_mesh(const MeshArgs& args) {
   std::string ext = std::filesystem::path(out).extension().string();
   if (ext != ".msh" && ext != ".vtu" && ext != ".su2" && ext != ".svg")
     throw UsageError("-o must end in .msh, .vtu, .su2 or .svg, got '" + out + "'");
+  if (args.binary && ext != ".msh") throw UsageError("--binary writes MSH 4.1 only: -o must end in .msh, got '" + out + "'");
   auto d = load_domain(args.domain);
   check_output_path(out);  // before the run, which may be long; the writers check again
   if (!args.stats.empty() && args.stats != "-") check_output_path(args.stats);
 
-  Pipeline p(d, pipeline_options(args.pipeline, false));
+  auto pipeline = std::make_unique<Pipeline>(d, pipeline_options(args.pipeline, false));
+  Pipeline& p = *pipeline;
   nlohmann::json stages = nlohmann::json::array();
   const bool show_progress = ::isatty(2);
   for (const std::string& name : Pipeline::stage_names()) {
@@ -49,8 +54,12 @@ int run_mesh(const MeshArgs& args) {
   }
   print_warnings(p);
   throw_if_failed(p);
-  HybridMesh m = assemble_mesh(p.state());
-  MeshStats s = mesh_stats(m);
+  auto mesh = std::make_unique<HybridMesh>(assemble_mesh(p.state()));
+  const HybridMesh& m = *mesh;
+  // The figures of --stats only when asked for; the validity check always.
+  MeshStats s;
+  if (!args.stats.empty()) s = mesh_stats(m);
+  else s.problem = check_mesh(m), s.conforming = s.problem.empty();
   if (!s.conforming) throw InternalError("the assembled mesh is not valid: " + s.problem);
   // The statistics are written (not yet renamed) before the mesh, so that a failure of either
   // leaves neither: all outputs of the command, or none.
@@ -90,9 +99,11 @@ int run_mesh(const MeshArgs& args) {
       stats_file->write(stats_text);
     }
   }
-  write_mesh_file(m, out);
+  write_mesh_file(m, out, {.binary = args.binary});
   if (stats_file) stats_file->commit();
   else if (!args.stats.empty()) std::fputs(stats_text.c_str(), stdout);
+  keep_until_exit(std::move(mesh));  // the outputs are closed and renamed: nothing left to write
+  keep_until_exit(std::move(pipeline));
   return 0;
 }
 
@@ -110,6 +121,9 @@ CommandRun setup_mesh(CLI::App& cmd) {
                  "min_angle_histogram (10-degree bins), conforming, area, the quality of each structured zone, and "
                  "per stage its steps and seconds")
       ->type_name("FILE|-");
+  cmd.add_flag("--binary", args->binary,
+               "write the .msh as binary MSH 4.1 (the same sections and physical groups as the ASCII file; "
+               "gmsh and meshio read it), several times faster to write and read than ASCII");
   add_pipeline_args(cmd, args->pipeline);
   return [args] { return run_mesh(*args); };
 }

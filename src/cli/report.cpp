@@ -3,13 +3,24 @@
 #include "io/input_error.hpp"
 #include <cstdio>
 #include <set>
+#include <vector>
 
 namespace hymesh {
 
 namespace {
 std::FILE* g_messages = nullptr;
 std::set<std::string> g_printed_warnings;
+bool g_skip_teardown = false;
+std::vector<std::shared_ptr<void>>* g_kept = nullptr;  // never deleted: the process's end frees it
 }  // namespace
+
+void skip_teardown_at_exit() { g_skip_teardown = true; }
+
+void keep_until_exit(std::shared_ptr<void> object) {
+  if (!g_skip_teardown) return;  // object is destroyed here
+  if (!g_kept) g_kept = new std::vector<std::shared_ptr<void>>;
+  g_kept->push_back(std::move(object));
+}
 
 std::FILE* message_stream() { return g_messages ? g_messages : stderr; }
 

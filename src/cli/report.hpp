@@ -5,6 +5,7 @@
 #pragma once
 #include "stages/pipeline.hpp"
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -52,5 +53,13 @@ void throw_if_failed_internally(const Pipeline& p);
 // or "pipeline finished" at the end).
 const StageInfo* current_stage(const Pipeline& p);
 std::string current_stage_title(const Pipeline& p);
+
+// Freeing at exit what the OS frees anyway: once main() has called skip_teardown_at_exit(), a
+// command hands the big structures it is done with (a 1M-element pipeline state and mesh, some
+// 0.1 s of destructors) to keep_until_exit(), which keeps them reachable from a global until the
+// process ends (so LeakSanitizer reports no leak). Without that call (the command-line fuzz
+// target runs many commands in one process) keep_until_exit() destroys them at once.
+void skip_teardown_at_exit();
+void keep_until_exit(std::shared_ptr<void> object);
 
 }  // namespace hymesh

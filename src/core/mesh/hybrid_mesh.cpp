@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <cstdint>
+#include <thread>
 
 namespace hymesh {
 
@@ -119,6 +120,10 @@ double mesh_area(const HybridMesh& m) {
 
 MeshStats mesh_stats(const HybridMesh& m) {
   MeshStats s;
+  // check_mesh reads the mesh only and writes only s.problem: on a second thread, beside the
+  // quality loop, for a large mesh.
+  std::thread checker;
+  if (m.element_count() >= 100000) checker = std::thread([&] { s.problem = check_mesh(m); });
   s.nodes = m.nodes.size(), s.quads = m.quads.size(), s.triangles = m.triangles.size();
   for (const auto& q : m.quads) {
     QuadQuality qq = quad_quality(m.nodes[size_t(q[0])], m.nodes[size_t(q[1])], m.nodes[size_t(q[2])], m.nodes[size_t(q[3])], 1);
@@ -136,7 +141,8 @@ MeshStats mesh_stats(const HybridMesh& m) {
     rr += tq.radius_ratio;
   }
   if (!m.triangles.empty()) s.mean_radius_ratio = rr / double(m.triangles.size());
-  s.problem = check_mesh(m);
+  if (checker.joinable()) checker.join();
+  else s.problem = check_mesh(m);
   s.conforming = s.problem.empty();
   return s;
 }
