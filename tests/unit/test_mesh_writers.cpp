@@ -114,10 +114,10 @@ TEST_CASE("the small mesh's MSH, VTU and SU2 bytes", "[writers]") {
         "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n4\n1 1 \"outer\"\n1 2 \"slot\"\n2 3 \"ring0\"\n"
         "2 4 \"unstructured\"\n$EndPhysicalNames\n$Entities\n0 2 2 0\n1 0 0 0 2 1 0 1 1 0\n2 0 0 0 2 1 0 1 2 0\n"
         "1 0 0 0 2 1 0 1 3 0\n2 0 0 0 2 1 0 1 4 0\n$EndEntities\n$Nodes\n1 6 1 6\n2 1 0 6\n1\n2\n3\n4\n5\n6\n0 0 0\n"
-        "1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 0.33333333333333331 0\n$EndNodes\n$Elements\n5 9 1 9\n1 1 1 3\n1 1 2\n2 2 3\n"
+        "1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 0.33333333333333331 0\n$EndNodes\n$Elements\n4 9 1 9\n1 1 1 3\n1 1 2\n2 2 3\n"
         "3 3 6\n1 2 1 3\n4 6 5\n5 5 4\n6 4 1\n2 1 3 1\n7 1 2 5 4\n2 2 2 2\n8 2 3 6\n9 2 6 5\n$EndElements\n");
   const std::string vtu = mesh_to_vtu(m);
-  CHECK(vtu.find("<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n1\n0.803847577\n") != std::string::npos);
+  CHECK(vtu.find("<DataArray type=\"Float64\" Name=\"quality\" format=\"ascii\">\n1\n0.529822128\n0.969737152\n") != std::string::npos);
   CHECK(vtu.find("2 0.33333333333333331 0\n</DataArray>") != std::string::npos);
   CHECK(mesh_to_su2(m) ==
         "% hymesh: 2-D hybrid mesh, one marker per boundary name\nNDIME= 2\nNELEM= 3\n9 0 1 4 3 0\n5 1 2 5 1\n"
@@ -155,7 +155,7 @@ TEST_CASE("binary MSH 4.1 holds the ASCII file's groups, nodes and elements", "[
     CHECK(r.get<double>() == 0.0);
   }
   r.expect("\n$EndNodes\n$Elements\n");
-  for (size_t want : {5, 9, 1, 9}) CHECK(r.get<size_t>() == want);
+  for (size_t want : {4, 9, 1, 9}) CHECK(r.get<size_t>() == want);
   // The ASCII file's blocks: lines of "outer", of "slot", the quad of ring0, the triangles.
   struct Block {
     int dim, entity, type;
@@ -179,6 +179,7 @@ TEST_CASE("binary MSH 4.1 holds the ASCII file's groups, nodes and elements", "[
 
 TEST_CASE("the writers' bytes do not depend on the number of threads", "[writers][threads]") {
   auto d = std::make_shared<Domain>(read_domain_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/domains/naca0012-8-layers.json"));
+  for (DensityTerm& t : d->density.terms) t.h0 *= 0.5, t.growth *= 0.5, t.hmin *= 0.5, t.hmax *= 0.5;
   Pipeline p(d);
   p.run_to_end();
   REQUIRE_FALSE(p.failed());
