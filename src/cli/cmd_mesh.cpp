@@ -1,6 +1,7 @@
 // `hymesh mesh`: runs the whole pipeline in batch mode (no narration) and writes the hybrid mesh
-// (.msh, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or - for stdout);
-// --extrude DZ writes the .msh as a one-cell-thick 3-D MSH 2.2 mesh instead (io/extruded_msh.hpp).
+// (.msh, ASCII or --binary, .vtu, .su2 or .svg), with optional statistics as JSON (--stats FILE or
+// - for stdout); --extrude DZ writes the .msh as a one-cell-thick 3-D MSH 2.2 mesh instead
+// (io/extruded_msh.hpp).
 #include "cli/commands.hpp"
 #include "cli/report.hpp"
 #include "io/atomic_file.hpp"
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <unistd.h>
@@ -28,6 +30,7 @@ struct MeshArgs {
   PipelineArgs pipeline;
   std::string out, stats;
   std::optional<double> extrude;  // --extrude DZ
+  bool binary = false;
 };
 
 int run_mesh(const MeshArgs& args) {
@@ -38,11 +41,14 @@ int run_mesh(const MeshArgs& args) {
   if (args.extrude && ext != ".msh") throw UsageError("--extrude writes a .msh file, got '" + out + "'");
   if (args.extrude && !(std::isfinite(*args.extrude) && *args.extrude > 0))
     throw UsageError("--extrude: the thickness must be positive and finite");
+  if (args.binary && ext != ".msh") throw UsageError("--binary writes MSH 4.1 only: -o must end in .msh, got '" + out + "'");
+  if (args.binary && args.extrude) throw UsageError("--binary and --extrude: the extruded mesh is ASCII MSH 2.2 only");
   auto d = load_domain(args.domain);
   check_output_path(out);  // before the run, which may be long; the writers check again
   if (!args.stats.empty() && args.stats != "-") check_output_path(args.stats);
 
-  Pipeline p(d, pipeline_options(args.pipeline, false));
+  auto pipeline = std::make_unique<Pipeline>(d, pipeline_options(args.pipeline, false));
+  Pipeline& p = *pipeline;
   nlohmann::json stages = nlohmann::json::array();
   const bool show_progress = ::isatty(2);
   for (const std::string& name : Pipeline::stage_names()) {
@@ -57,8 +63,12 @@ int run_mesh(const MeshArgs& args) {
   }
   print_warnings(p);
   throw_if_failed(p);
-  HybridMesh m = assemble_mesh(p.state());
-  MeshStats s = mesh_stats(m);
+  auto mesh = std::make_unique<HybridMesh>(assemble_mesh(p.state()));
+  const HybridMesh& m = *mesh;
+  // The figures of --stats only when asked for; the validity check always.
+  MeshStats s;
+  if (!args.stats.empty()) s = mesh_stats(m);
+  else s.problem = check_mesh(m), s.conforming = s.problem.empty();
   if (!s.conforming) throw InternalError("the assembled mesh is not valid: " + s.problem);
   if (const std::string clash = args.extrude ? extrusion_name_clash(m) : ""; !clash.empty())
     throw InputError(args.domain.file + ": the boundary name '" + clash + "' is the --extrude " + clash +
@@ -102,9 +112,11 @@ int run_mesh(const MeshArgs& args) {
     }
   }
   if (args.extrude) write_extruded_msh_file(m, *args.extrude, out);
-  else write_mesh_file(m, out);
+  else write_mesh_file(m, out, {.binary = args.binary});
   if (stats_file) stats_file->commit();
   else if (!args.stats.empty()) std::fputs(stats_text.c_str(), stdout);
+  keep_until_exit(std::move(mesh));  // the outputs are closed and renamed: nothing left to write
+  keep_until_exit(std::move(pipeline));
   return 0;
 }
 
@@ -126,6 +138,9 @@ CommandRun setup_mesh(CLI::App& cmd) {
                  "write the .msh extruded by one cell of thickness DZ along z, as 3-D MSH 2.2 for OpenFOAM's "
                  "gmshToFoam: hexahedra and prisms in volume 'fluid', surfaces 'front', 'back' and one per boundary name")
       ->type_name("DZ");
+  cmd.add_flag("--binary", args->binary,
+               "write the .msh as binary MSH 4.1 (the same sections and physical groups as the ASCII file; "
+               "gmsh and meshio read it), several times faster to write and read than ASCII");
   add_pipeline_args(cmd, args->pipeline);
   return [args] { return run_mesh(*args); };
 }
