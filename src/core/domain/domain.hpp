@@ -70,6 +70,9 @@ struct ZoneSpec {
   double tanh_beta = 2.0;          // tanh
   std::string outer_reading = "interpolate";  // interpolate | control-points
   int outer_start = -1;            // index of the outer loop point facing u = 0 (-1: nearest)
+  // chord: the paper's H(u,v); normal: columns normal to the wall (structured/normal_columns.hpp),
+  // thickness from first_height, ratio and layers (offset_distance then holds the thickness).
+  std::string columns = "chord";
 };
 
 struct Domain {

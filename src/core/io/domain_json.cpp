@@ -3,6 +3,8 @@
 #include "io/domain_json.hpp"
 #include "io/airfoil.hpp"
 #include "sizing/wall_spacing.hpp"
+#include "structured/layers.hpp"
+#include <fmt/format.h>
 #include "io/input_error.hpp"
 #include "io/input_file.hpp"
 #include "io/names.hpp"
@@ -393,10 +395,68 @@ class Reader {
     }
   }
 
+  // A ring with columns normal to the wall: its thickness is d_k of the wall-normal heights,
+  // h1 (r^k - 1)/(r - 1) for the geometric distribution (offset may replace ratio, which is then
+  // solved for; all three must agree), the offset itself for uniform and tanh.
+  ZoneSpec normal_columns_zone(const json& z, const std::string& path, const std::vector<Loop>& loops, ZoneSpec s) const {
+    if (z.contains("outer"))
+      fail(path + ".outer", "a ring with normal columns takes its thickness from first_height, ratio and layers (or offset), not from an outer loop");
+    if (z.contains("outer_start") || z.contains("outer_reading"))
+      fail(path + (z.contains("outer_start") ? ".outer_start" : ".outer_reading"), "applies to the chord map (columns: chord) only");
+    s.layers = integer_or(z, path, "layers", 1, 10000, 2);
+    s.distribution = string_or(z, path, "distribution", "geometric");
+    if (s.distribution != "uniform" && s.distribution != "geometric" && s.distribution != "tanh")
+      fail(path + ".distribution", "unknown distribution '" + s.distribution + "' (expected uniform, geometric or tanh)");
+    s.tanh_beta = number_or(z, path, "beta", 2.0);
+    if (!(s.tanh_beta > 0)) fail(path + ".beta", "must be positive");
+    const bool has_offset = z.contains("offset");
+    if (has_offset) {
+      s.offset_distance = length(z, path, "offset");
+      if (!(s.offset_distance > 0)) fail(path + ".offset", "offset distance must be positive");
+    }
+    if (s.distribution != "geometric") {
+      if (z.contains("first_height") || z.contains("ratio"))
+        fail(path + (z.contains("ratio") ? ".ratio" : ".first_height"), "applies to the geometric distribution; a " + s.distribution +
+                                                                         " ring with normal columns takes its thickness from offset");
+      if (!has_offset) fail(path, "a " + s.distribution + " ring with normal columns needs 'offset' (its thickness)");
+      return s;
+    }
+    if (!z.contains("first_height")) fail(path, "a geometric ring with normal columns needs 'first_height' (the wall-normal height of the first cell)");
+    s.first_height = z.at("first_height").is_object()
+                         ? first_height_for_yplus(z.at("first_height"), path + ".first_height", loops, s.inner_loop)
+                         : length(z, path, "first_height");
+    if (!(s.first_height > 0)) fail(path + ".first_height", "must be positive");
+    const int k = s.layers;
+    const double h1 = s.first_height;
+    auto thickness = [&](double r) {
+      double t = 0, step = h1;
+      for (int j = 0; j < k; ++j) t += step, step *= r;
+      return t;
+    };
+    if (z.contains("ratio")) {
+      s.growth_ratio = number(z, path, "ratio");
+      if (!(s.growth_ratio > 0)) fail(path + ".ratio", "must be positive");
+      const double t = thickness(s.growth_ratio);
+      if (has_offset && std::abs(t - s.offset_distance) > 1e-9 * s.offset_distance)
+        fail(path + ".offset", fmt::format("first_height {:.6g}, ratio {:.6g} and {} layers give a thickness of {:.9g}, not the offset {:.9g}: give two of first_height, ratio and offset",
+                                       h1, s.growth_ratio, k, t, s.offset_distance));
+      s.offset_distance = t;
+    } else if (has_offset) {
+      if (k == 1 ? std::abs(h1 - s.offset_distance) > 1e-9 * s.offset_distance : !(h1 < s.offset_distance))
+        fail(path + ".offset", fmt::format("first_height {:.6g} does not fit {} layer{} in the offset {:.6g}", h1, k, k == 1 ? "" : "s", s.offset_distance));
+      s.growth_ratio = k == 1 ? 1.0 : geometric_ratio_for_first_layer(h1 / s.offset_distance, k);
+      s.offset_distance = thickness(s.growth_ratio);
+    } else {
+      s.growth_ratio = 1.2;
+      s.offset_distance = thickness(s.growth_ratio);
+    }
+    return s;
+  }
+
   ZoneSpec zone(const json& z, const std::string& path, const std::map<std::string, int>& loop_index,
                 const std::vector<Loop>& loops) const {
     only_keys(z, path, {"type", "inner", "outer", "offset", "layers", "distribution", "first_height", "ratio",
-                        "beta", "outer_reading", "outer_start"});
+                        "beta", "outer_reading", "outer_start", "columns"});
     ZoneSpec s;
     s.json_path = path;
     std::string type = string_or(z, path, "type", "ring");
@@ -408,6 +468,10 @@ class Reader {
       return it->second;
     };
     s.inner_loop = loop_ref("inner");
+    s.columns = string_or(z, path, "columns", "chord");
+    if (s.columns != "chord" && s.columns != "normal")
+      fail(path + ".columns", "unknown columns '" + s.columns + "' (expected chord or normal)");
+    if (s.columns == "normal") return normal_columns_zone(z, path, loops, std::move(s));
     if (z.contains("outer") && z.contains("offset")) fail(path, "give either 'outer' or 'offset', not both");
     if (z.contains("outer")) {
       s.outer_loop = loop_ref("outer");

@@ -86,6 +86,7 @@ GridQuality grid_quality(const StructuredGrid& grid) {
   const int orientation = -grid.inner_orientation;
   for (int j = 0; j < grid.nk; ++j) {
     for (int i = 0; i < grid.cells_per_row(); ++i) {
+      if (grid.collapsed(i, j)) continue;  // a fan's triangle, not a quad
       const auto c = grid.cell(i, j);
       const QuadQuality q = quad_quality(c[0], c[1], c[2], c[3], orientation);
       gq.scaled_jacobian.add(q.scaled_jacobian);

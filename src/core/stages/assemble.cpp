@@ -31,6 +31,22 @@ void name_boundaries(const Domain& d, HybridMesh& m) {
   // Groups without edges (a loop inside a ring's far side, say) are kept: numbering stays stable.
 }
 
+// The mesh node number (from 0 within the ring) of each grid node: the grid's own numbering,
+// except that the repeated corner point of a fan (normal columns) is one node, numbered where it
+// first appears.
+std::vector<int> ring_node_numbers(const StructuredGrid& g) {
+  std::vector<int> local(g.nodes.size());
+  int next = 0;
+  for (int j = 0; j <= g.nk; ++j)
+    for (int i = 0; i < g.ni; ++i) {
+      const size_t n = size_t(g.index(i, j));
+      local[n] = j == 0 && i > 0 && !g.column_point.empty() && g.column_point[size_t(i)] == g.column_point[size_t(i - 1)]
+                     ? local[size_t(g.index(i - 1, 0))]
+                     : next++;
+    }
+  return local;
+}
+
 }  // namespace
 
 HybridMesh assemble_mesh(const PipelineState& state) {
@@ -47,13 +63,20 @@ HybridMesh assemble_mesh(const PipelineState& state) {
     const int zone_index = int(m.zone_names.size());
     m.zone_names.push_back("ring" + std::to_string(ring.zone));
     const int base = int(m.nodes.size());
-    m.nodes.insert(m.nodes.end(), g.nodes.begin(), g.nodes.end());
-    auto id = [&](int i, int j) { return base + g.index(i, j); };
+    const std::vector<int> local = ring_node_numbers(g);
+    for (size_t n = 0; n < g.nodes.size(); ++n)
+      if (local[n] == int(m.nodes.size()) - base) m.nodes.push_back(g.nodes[n]);
+    auto id = [&](int i, int j) { return base + local[size_t(g.index(i, j))]; };
     const bool flip = g.inner_orientation > 0;  // cells (i,j),(i+1,j),(i+1,j+1),(i,j+1) are CCW round a CW hole
     for (int j = 0; j < g.nk; ++j)
       for (int i = 0; i < g.cells_per_row(); ++i) {
         std::array<int, 4> q = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
         if (flip) q = {q[0], q[3], q[2], q[1]};
+        if (g.collapsed(i, j)) {  // a fan's first-layer cell: the triangle without the repeated corner
+          m.triangles.push_back(flip ? std::array<int, 3>{q[0], q[1], q[2]} : std::array<int, 3>{q[0], q[2], q[3]});
+          m.triangle_zone.push_back(zone_index);
+          continue;
+        }
         m.quads.push_back(q);
         m.quad_zone.push_back(zone_index);
       }
@@ -66,10 +89,11 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       m.loop_names.push_back(d.loops[size_t(z.inner_loop)].name + "-ring");
     }
     for (int i = 0; i < g.cells_per_row(); ++i) {
-      BoundaryEdge in{id(i, 0), id(i + 1, 0), z.inner_loop, inner.edge_curve[size_t(i)], -1};
+      const int point = g.column_point.empty() ? i : g.column_point[size_t(i)];
+      BoundaryEdge in{id(i, 0), id(i + 1, 0), z.inner_loop, inner.edge_curve[size_t(point)], -1};
       BoundaryEdge out{id(i + 1, g.nk), id(i, g.nk), outer_tag, 0, -1};
       if (flip) std::swap(in.a, in.b), std::swap(out.a, out.b);
-      m.boundary_edges.push_back(in);
+      if (!g.collapsed(i, 0)) m.boundary_edges.push_back(in);
       m.boundary_edges.push_back(out);
     }
   }
@@ -79,15 +103,17 @@ HybridMesh assemble_mesh(const PipelineState& state) {
   if (zone && zone->exists && mesh) {
     const ZoneBoundary& u = *zone;
     std::vector<int> ring_base(rings.size(), 0);
+    std::vector<std::vector<int>> ring_local(rings.size());
     for (size_t r = 0, base = 0; r < rings.size(); ++r) {
       ring_base[r] = int(base);
-      base += rings[r].grid.nodes.size();
+      ring_local[r] = ring_node_numbers(rings[r].grid);
+      base += size_t(*std::max_element(ring_local[r].begin(), ring_local[r].end())) + 1;
     }
     std::vector<int> node_of(mesh->points.size());
     m.nodes.reserve(m.nodes.size() + mesh->points.size());  // at most: the ring points are not new
     for (size_t k = 0; k < mesh->points.size(); ++k) {
       if (k < u.boundary_points && u.ring_node[k].first >= 0) {
-        node_of[k] = ring_base[size_t(u.ring_node[k].first)] + u.ring_node[k].second;
+        node_of[k] = ring_base[size_t(u.ring_node[k].first)] + ring_local[size_t(u.ring_node[k].first)][size_t(u.ring_node[k].second)];
       } else {
         node_of[k] = int(m.nodes.size());
         m.nodes.push_back(mesh->points[k]);

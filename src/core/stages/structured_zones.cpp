@@ -5,6 +5,8 @@
 #include "geometry/predicates.hpp"
 #include "structured/layers.hpp"
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include "stages/sample_boundary.hpp"
 #include <stdexcept>
 
@@ -16,6 +18,15 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
   if (const auto* e = find_event<event::RingSetUp>(state.events)) {
     const RingZone& ring = st.rings[size_t(e->zone)];
     const ZoneSpec& z = d.zones[size_t(e->zone)];
+    if (ring.normal_columns()) {
+      const NormalColumns& c = ring.normal;
+      return narrate("zone {} set up with normal columns: {} columns from the {} points of '{}' along their smoothed "
+                     "normals, {} fan{} of collapsed columns at sharp convex corners; {} {} layers, first height {:.6g}, "
+                     "thickness {:.6g}",
+                     e->zone, c.columns(), c.point.back() + 1, d.loops[size_t(z.inner_loop)].name,
+                     c.fan_corners.size(), c.fan_corners.size() == 1 ? "" : "s", z.layers, z.distribution,
+                     c.heights.front()[1], c.heights.front().back());
+    }
     return narrate("zone {} set up: r'(u) through the {} points of '{}' (m = {:.6g}), s'(u) {} the {} points of the "
                    "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers",
                    e->zone, ring.grid.ni, d.loops[size_t(z.inner_loop)].name, ring.map.inner_length(),
@@ -24,12 +35,26 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
                    ring.correspondence.start_distance, ring.correspondence.reversed ? ", outer loop reversed" : "",
                    z.layers, z.distribution);
   }
-  if (const auto* e = find_event<event::NodeMapped>(state.events))
+  if (const auto* e = find_event<event::NodeMapped>(state.events)) {
+    if (st.rings[size_t(e->zone)].normal_columns())
+      return narrate("zone {} node (i={}, j={}): normal column from ({:.6g}, {:.6g}) towards ({:.6g}, {:.6g}), wall-normal "
+                     "height d_j={:.6g} -> ({:.6g}, {:.6g})",
+                     e->zone, e->i, e->j, e->r.x, e->r.y, e->s.x, e->s.y, e->v, e->at.x, e->at.y);
     return narrate("zone {} node (i={}, j={}): u={:.6f} v={:.6f}, r'(u)=({:.6g}, {:.6g}), s'(u)=({:.6g}, {:.6g}) -> "
                    "P_ij=({:.6g}, {:.6g})",
                    e->zone, e->i, e->j, e->u, e->v, e->r.x, e->r.y, e->s.x, e->s.y, e->at.x, e->at.y);
+  }
   if (const auto* e = find_event<event::RingChecked>(state.events)) {
     const RingZone& ring = st.rings[size_t(e->zone)];
+    if (ring.normal_columns()) {
+      int triangles = 0;
+      for (int i = 0; i < ring.grid.ni; ++i) triangles += ring.grid.collapsed(i, 0);
+      return narrate("zone {} checked (normal columns): {} quads and {} fan triangles, none folded; scaled Jacobian "
+                     "{:.3f}..{:.3f}, edge ratio up to {:.3g}, skewness up to {:.3f}, layer growth {:.3f}..{:.3f}",
+                     e->zone, ring.grid.cell_count() - triangles, triangles, ring.quality.scaled_jacobian.min,
+                     ring.quality.scaled_jacobian.max, ring.quality.edge_ratio.max, ring.quality.skewness.max,
+                     ring.quality.growth_ratio.min, ring.quality.growth_ratio.max);
+    }
     return narrate("zone {} checked: {} quads, none folded; scaled Jacobian {:.3f}..{:.3f}, edge ratio up to {:.3g}, "
                    "skewness up to {:.3f}, layer growth {:.3f}..{:.3f}",
                    e->zone, ring.grid.cell_count(), ring.quality.scaled_jacobian.min, ring.quality.scaled_jacobian.max,
@@ -76,6 +101,15 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
   const Loop& inner_loop = d.loops[size_t(z.inner_loop)];
   if (inner_loop.kind != LoopKind::Hole) return fail("the inner loop '" + inner_loop.name + "' of a ring must be a hole");
   const std::vector<Vec2>& inner = samples[size_t(z.inner_loop)].points;
+  if (z.columns == "normal") {
+    try {
+      st.rings.push_back(set_up_normal_ring(int(st.zone), z, inner));
+    } catch (const std::invalid_argument& e) {
+      return fail(e.what());
+    }
+    state.record(event::RingSetUp{int(st.zone)});
+    return;
+  }
   std::vector<Vec2> outer;
   std::optional<int> start;
   if (z.outer_loop >= 0) {
@@ -123,17 +157,58 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
   state.record(event::RingSetUp{int(st.zone)});
 }
 
+RingZone set_up_normal_ring(int zone, const ZoneSpec& z, const std::vector<Vec2>& inner,
+                            const std::vector<double>* max_thickness) {
+  NormalColumnSpec spec;
+  spec.layers = z.layers;
+  spec.kind = z.distribution == "geometric" ? LayerKind::Geometric
+              : z.distribution == "tanh"    ? LayerKind::Tanh
+                                            : LayerKind::Uniform;
+  spec.first_height = z.first_height;
+  spec.ratio = z.growth_ratio;
+  spec.thickness = z.offset_distance;
+  spec.tanh_beta = z.tanh_beta;
+  RingZone ring;
+  ring.zone = zone;
+  ring.normal = make_normal_columns(inner, spec, max_thickness);
+  ring.grid = build_grid(ring.normal);
+  std::fill(ring.grid.nodes.begin(), ring.grid.nodes.end(), Vec2{0, 0});  // mapped one step at a time
+  return ring;
+}
+
 void StructuredZonesStage::map_node(PipelineState& state) const {
   StructuredState& st = own(state);
   RingZone& ring = st.rings[st.zone];
   const int ni = ring.grid.ni;
   const int i = int(ring.mapped % size_t(ni)), j = int(ring.mapped / size_t(ni));
+  if (ring.normal_columns()) {
+    const NormalColumns& c = ring.normal;
+    // Row 0 is the inner loop's points themselves, as for the paper's map.
+    const Vec2 p = j == 0 ? c.base[size_t(i)] : c.node(i, j);
+    ring.grid.nodes[ring.mapped++] = p;
+    if (state.recording())
+      state.record(event::NodeMapped{int(st.zone), i, j, double(c.point[size_t(i)]), c.heights[size_t(i)][size_t(j)],
+                                     c.base[size_t(i)], c.node(i, ring.grid.nk), p});
+    return;
+  }
   double u = ring.map.inner_params()[size_t(i)], v = ring.v[size_t(i)][size_t(j)];
   // Row 0 is the inner loop's points themselves (H(u_i, 0) = r'(u_i) = P_i, eq. 5): copied, not
   // recomputed, so the nodes shared with stage 1 are bit-identical.
   Vec2 p = j == 0 ? ring.map.inner()[size_t(i)] : ring.map.node(i, v);
   ring.grid.nodes[ring.mapped++] = p;
   if (state.recording()) state.record(event::NodeMapped{int(st.zone), i, j, u, v, ring.map.r(u), ring.map.s(u), p});
+}
+
+// A convex corner of the inner loop turning by more than a normal-columns fan's threshold.
+static bool has_sharp_convex_corner(const std::vector<Vec2>& inner) {
+  const size_t n = inner.size();
+  const double o = polygon_signed_area(inner) > 0 ? 1 : -1;
+  const double threshold = NormalColumnSpec{}.fan_angle_deg * std::numbers::pi / 180;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = inner[i] - inner[(i + n - 1) % n], b = inner[(i + 1) % n] - inner[i];
+    if (o * std::atan2(cross(a, b), dot2(a, b)) > threshold) return true;
+  }
+  return false;
 }
 
 void StructuredZonesStage::check_zone(PipelineState& state) const {
@@ -155,8 +230,13 @@ void StructuredZonesStage::check_zone(PipelineState& state) const {
     if (ring.folded.size() > 5) cells += ", ...";
     return fail("the structured zone folds: " + std::to_string(ring.folded.size()) + " cell" +
                 (ring.folded.size() == 1 ? "" : "s") + " (i, j) with a non-positive corner Jacobian: " + cells +
-                (z.outer_loop >= 0 ? " (render it to see why: fewer layers, a nearer outer loop, or outer_start)"
-                                   : " (render it to see why: fewer layers or a smaller offset)"));
+                (z.columns == "normal" ? std::string(" (render it to see why: fewer layers or a thinner ring)")
+                                       : std::string(z.outer_loop >= 0 ? " (render it to see why: fewer layers, a nearer outer loop, "
+                                                                         "or outer_start"
+                                                                       : " (render it to see why: fewer layers or a smaller offset") +
+                                             // The paper's map shears at sharp corners (a trailing edge, a blunt
+                                             // trailing edge's base); columns normal to the wall fan out there.
+                                             (has_sharp_convex_corner(ring.map.inner()) ? ", or columns: normal)" : ")")));
   }
   // The outer row must not cross another loop or another ring's outer row.
   std::vector<Vec2> outer_row(ring.grid.nodes.end() - ring.grid.ni, ring.grid.nodes.end());
@@ -190,6 +270,11 @@ void draw_rings(const PipelineState& state, SceneBuilder& out) {
         size_t last = size_t(j + 1) * ni + (i + 1 == g.ni ? 0 : size_t(i + 1));
         if (i + 1 == g.ni ? ring.mapped < size_t(j + 2) * ni : ring.mapped <= last) continue;
         auto c = g.cell(i, j);
+        if (g.collapsed(i, j)) {  // a fan's first-layer triangle (normal columns)
+          if (g.inner_orientation < 0) out.triangle(c[0], c[2], c[3], Role::Triangle);
+          else out.triangle(c[0], c[3], c[2], Role::Triangle);
+          continue;
+        }
         if (g.inner_orientation < 0) out.quad(c[0], c[1], c[2], c[3], Role::Quad);
         else out.quad(c[0], c[3], c[2], c[1], Role::Quad);
       }
@@ -236,12 +321,62 @@ static void draw_unit_square(const RingZone& ring, SceneBuilder& out) {
   out.inset(std::move(inset));
 }
 
+// Normal columns have no unit square: the inset is one column's wall-normal heights d_j over
+// j/k (the first height, the growth), with the node being mapped marked.
+static void draw_column_heights(const RingZone& ring, SceneBuilder& out) {
+  if (ring.mapped == 0) return;
+  const StructuredGrid& g = ring.grid;
+  const int i = int((ring.mapped - 1) % size_t(g.ni)), j = int((ring.mapped - 1) / size_t(g.ni));
+  const std::vector<double>& d = ring.normal.heights[size_t(i)];
+  SceneBuilder chart;
+  std::vector<Vec2> profile;
+  for (int k = 0; k <= g.nk; ++k) {
+    const Vec2 p{double(k) / g.nk, d[size_t(k)] / d.back()};
+    profile.push_back(p);
+    chart.segment({p.x, 0}, p, Role::Bar);
+  }
+  chart.polyline(profile, Role::ActiveEdge, false);
+  chart.polyline({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, Role::Axis, true);
+  chart.point(profile[size_t(j)], Role::NewPoint);
+  SceneInset inset;
+  inset.caption = narrate("column {}: wall-normal heights d_j (d_1 = {:.3g}, d_k = {:.3g})", i, d[1], d.back());
+  inset.x_axis = "j/k";
+  inset.y_axis = "d_j/d_k";
+  inset.corner = InsetCorner::BottomRight;
+  inset.content = std::move(chart).build();
+  out.inset(std::move(inset));
+}
+
+// The columns of a ring with normal columns: every column as a segment from its inner point to
+// its top (the fans at sharp corners show as bundles from one point), the fan corners marked, the
+// column being mapped.
+static void draw_normal_columns(const RingZone& ring, SceneBuilder& out) {
+  const NormalColumns& c = ring.normal;
+  for (int i = 0; i < c.columns(); ++i) out.segment(c.base[size_t(i)], c.node(i, ring.grid.nk), Role::ControlPolygon);
+  for (int p : c.fan_corners) {
+    const auto at = std::find(c.point.begin(), c.point.end(), p) - c.point.begin();
+    out.point(c.base[size_t(at)], Role::Corner);
+  }
+  const size_t ni = size_t(ring.grid.ni);
+  size_t row_start = ring.mapped == 0 ? 0 : (ring.mapped - 1) / ni * ni;
+  for (size_t n = row_start; n < ring.mapped; ++n) out.point(ring.grid.nodes[n], Role::Sample);
+  if (ring.mapped > 0 && ring.mapped < ring.grid.nodes.size()) {
+    const int i = int((ring.mapped - 1) % ni);
+    out.segment(c.base[size_t(i)], c.node(i, ring.grid.nk), Role::ActiveEdge);
+    out.point(ring.grid.nodes[ring.mapped - 1], Role::NewPoint);
+    out.focus(c.base[size_t(i)], c.node(i, ring.grid.nk));
+  }
+  draw_column_heights(ring, out);
+}
+
 void StructuredZonesStage::draw(const PipelineState& state, SceneBuilder& out) const {
   const StructuredState& st = own(state);
   draw_boundary(state, out);
   draw_rings(state, out);
   draw_sample_points(state, out);
-  if (st.zone < st.rings.size()) {
+  if (st.zone < st.rings.size() && st.rings[st.zone].normal_columns()) {
+    draw_normal_columns(st.rings[st.zone], out);
+  } else if (st.zone < st.rings.size()) {
     const RingZone& ring = st.rings[st.zone];
     // The outer curve s'(u) and the column being mapped: the segment r'(u_i) -> s'(u_i).
     out.curve(ring.map.outer_curve(), Role::OuterCurve);

@@ -10,6 +10,7 @@
 #pragma once
 #include "stages/stage.hpp"
 #include "mesh/quality.hpp"
+#include "structured/normal_columns.hpp"
 #include "structured/ring_map.hpp"
 
 namespace hymesh {
@@ -27,6 +28,10 @@ struct RingZone {
   bool outer_is_domain_boundary = false;  // pure structured mode: the outer row is the outer loop
   std::vector<FoldedCell> folded;
   GridQuality quality;
+  // Columns normal to the wall ("columns": "normal"); empty for the paper's map. With normal
+  // columns `map`, `correspondence` and `v` stay empty.
+  NormalColumns normal;
+  bool normal_columns() const { return !normal.base.empty(); }
 
   void fingerprint(StateHasher& h) const {
     h.put(zone), h.put(map.inner()), h.put(map.outer()), h.put(map.inner_params()), h.put(map.outer_params());
@@ -37,13 +42,18 @@ struct RingZone {
     h.put(folded.size());
     for (const FoldedCell& f : folded) h.put(f.i), h.put(f.j), h.put(f.worst_corner);
     h.put(quality.scaled_jacobian.min), h.put(quality.scaled_jacobian.max);
+    h.put(grid.column_point), h.put(normal.base), h.put(normal.point), h.put(normal.direction), h.put(normal.scale);
+    h.put(normal.heights), h.put(normal.fan_corners), h.put(normal.orientation);
+    for (bool c : normal.capped) h.put(int(c));
   }
   std::size_t bytes() const {
     return 2 * heap_bytes(map.inner()) + 2 * heap_bytes(map.outer()) + heap_bytes(correspondence.outer) + heap_bytes(v) +
-           heap_bytes(grid.nodes) + heap_bytes(folded);
+           heap_bytes(grid.nodes) + heap_bytes(folded) + heap_bytes(grid.column_point) + heap_bytes(normal.base) +
+           heap_bytes(normal.point) + heap_bytes(normal.direction) + heap_bytes(normal.scale) + heap_bytes(normal.heights) +
+           heap_bytes(normal.fan_corners) + normal.capped.size() / 8;
   }
 };
-static_assert(sizeof(RingZone) == 488, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(RingZone) == 704, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.
@@ -80,6 +90,12 @@ class StructuredZonesStage final : public StageWithState<StructuredState> {
   void map_node(PipelineState& state) const;
   void check_zone(PipelineState& state) const;
 };
+
+// The set-up of a ring with normal columns round the sampled inner loop: the columns and an
+// empty grid of their size. max_thickness (one value per inner point, or null) caps each
+// column's thickness (normal_columns.hpp). Throws std::invalid_argument for a bad spec.
+RingZone set_up_normal_ring(int zone, const ZoneSpec& z, const std::vector<Vec2>& inner,
+                            const std::vector<double>* max_thickness = nullptr);
 
 // Draws every ring as far as it is built: finished quads, mapped nodes, folded cells highlighted.
 void draw_rings(const PipelineState& state, SceneBuilder& out);

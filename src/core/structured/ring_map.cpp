@@ -242,6 +242,11 @@ std::vector<FoldedCell> find_folded_cells(const StructuredGrid& grid) {
     for (int i = 0; i < grid.cells_per_row(); ++i) {
       const auto c = grid.cell(i, j);
       double worst = std::numeric_limits<double>::infinity();
+      if (grid.collapsed(i, j)) {
+        worst = expected * orient2d(c[0], c[2], c[3]);
+        if (!(worst > 0.0)) folded.push_back({i, j, worst});
+        continue;
+      }
       for (int q = 0; q < 4; ++q) {
         const Vec2 prev = c[static_cast<size_t>((q + 3) % 4)];
         const Vec2 next = c[static_cast<size_t>((q + 1) % 4)];

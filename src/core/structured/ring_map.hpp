@@ -101,6 +101,16 @@ struct StructuredGrid {
   // an unfolded ring then runs with orientation -inner_orientation.
   int inner_orientation = 1;
   std::vector<Vec2> nodes;  // (nk + 1) * ni, node (i, j) at j * ni + i
+  // Normal columns (structured/normal_columns.hpp) only: the inner point column i rises from;
+  // a fan repeats a corner point, and the first-layer cell between two such columns is a
+  // triangle. Empty (the paper's map): column i rises from inner point i.
+  std::vector<int> column_point;
+
+  // Cell (i, j) is the triangle (i,j), (i+1,j+1), (i,j+1): its two inner corners are one point.
+  bool collapsed(int i, int j) const {
+    return j == 0 && !column_point.empty() &&
+           column_point[static_cast<size_t>(i)] == column_point[static_cast<size_t>((i + 1) % ni)];
+  }
 
   int index(int i, int j) const;  // i taken modulo ni when periodic
   Vec2 node(int i, int j) const { return nodes[static_cast<size_t>(index(i, j))]; }
@@ -122,6 +132,7 @@ struct FoldedCell {
 // For every cell, the corner value at each of its 4 corners is orient2d(corner, next, previous)
 // times the expected cell orientation (-inner_orientation): twice the area of the corner
 // triangle, positive when unfolded. Its sign is exact (geometry/predicates). A cell with any
-// corner value <= 0 is folded (or degenerate); they are listed in order j, then i.
+// corner value <= 0 is folded (or degenerate); they are listed in order j, then i. A collapsed
+// cell (grid.collapsed) is checked as its triangle.
 std::vector<FoldedCell> find_folded_cells(const StructuredGrid& grid);
 }  // namespace hymesh
