@@ -60,8 +60,11 @@ int run_mesh(const MeshArgs& args) {
     nlohmann::json zones = nlohmann::json::array();
     for (const RingZone& r : p.state().get<StructuredState>().rings) {
       const GridQuality& q = r.quality;
+      int fan_triangles = 0;  // normal columns: a fan's first-layer cells are triangles
+      for (int i = 0; i < r.grid.ni; ++i) fan_triangles += r.grid.collapsed(i, 0);
       zones.push_back({{"name", "ring" + std::to_string(r.zone)},
-                       {"quads", r.grid.cell_count()},
+                       {"quads", r.grid.cell_count() - fan_triangles},
+                       {"triangles", fan_triangles},
                        {"layers", r.grid.nk},
                        {"min_scaled_jacobian", q.scaled_jacobian.min},
                        {"mean_scaled_jacobian", q.scaled_jacobian.mean},

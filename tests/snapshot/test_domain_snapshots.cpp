@@ -1,6 +1,6 @@
 // Snapshots of pipeline states of the shipped domains (text and pixels, see snapshot_check.hpp):
 // the sampled boundary of each domain, a zoom on a leading edge with labels, a structured ring
-// being mapped, and a finished ring. A change of what a stage draws fails these.
+// being mapped, and a finished ring (the paper's map, and normal columns). A change of what a stage draws fails these.
 #include "io/domain_json.hpp"
 #include "scene/figure_geometry.hpp"
 #include "scene/figure_layout.hpp"
@@ -56,6 +56,15 @@ TEST_CASE("structured ring being mapped and finished", "[snapshot][structured]")
   snapshot::check_snapshot("ring-mapping", p.draw(), 640, 480, light_palette(), box(-0.15, -0.3, 1.2, 0.3));
   p.run_to_stage_end("structured");
   snapshot::check_snapshot("ring-trailing-edge", p.draw(), 640, 480, light_palette(), box(0.9, -0.08, 1.1, 0.08));
+}
+
+TEST_CASE("normal columns round a blunt trailing edge: the columns and fans being mapped, the finished ring", "[snapshot][structured]") {
+  Pipeline p(shipped("naca0012-blunt-normal"), PipelineOptions{false});
+  p.run_to_stage("structured");
+  p.seek(p.step_count() + 1400);
+  snapshot::check_snapshot("ring-normal-columns-mapping", p.draw(), 640, 480, light_palette(), box(0.97, -0.03, 1.03, 0.03));
+  p.run_to_stage_end("structured");
+  snapshot::check_snapshot("ring-normal-columns-blunt-te", p.draw(), 640, 480, light_palette(), box(0.985, -0.015, 1.015, 0.015));
 }
 
 TEST_CASE("structured rings: an exact polar grid, NACA0012 with 2 and 8 layers", "[snapshot][structured]") {

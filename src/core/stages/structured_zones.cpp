@@ -231,12 +231,12 @@ void StructuredZonesStage::check_zone(PipelineState& state) const {
     return fail("the structured zone folds: " + std::to_string(ring.folded.size()) + " cell" +
                 (ring.folded.size() == 1 ? "" : "s") + " (i, j) with a non-positive corner Jacobian: " + cells +
                 (z.columns == "normal" ? std::string(" (render it to see why: fewer layers or a thinner ring)")
-                                       : std::string(z.outer_loop >= 0 ? " (render it to see why: fewer layers, a nearer outer loop, "
-                                                                         "or outer_start"
-                                                                       : " (render it to see why: fewer layers or a smaller offset") +
-                                             // The paper's map shears at sharp corners (a trailing edge, a blunt
-                                             // trailing edge's base); columns normal to the wall fan out there.
-                                             (has_sharp_convex_corner(ring.map.inner()) ? ", or columns: normal)" : ")")));
+                 : z.outer_loop >= 0 ? std::string(" (render it to see why: fewer layers, a nearer outer loop, or outer_start)")
+                 // The paper's map shears at sharp corners (a trailing edge, a blunt trailing
+                 // edge's base); columns normal to the wall, which replace an offset, fan out there.
+                 : has_sharp_convex_corner(ring.map.inner())
+                     ? std::string(" (render it to see why: fewer layers, a smaller offset, or columns: normal)")
+                     : std::string(" (render it to see why: fewer layers or a smaller offset)")));
   }
   // The outer row must not cross another loop or another ring's outer row.
   std::vector<Vec2> outer_row(ring.grid.nodes.end() - ring.grid.ni, ring.grid.nodes.end());

@@ -2,6 +2,7 @@
 #include "structured/normal_columns.hpp"
 
 #include "geometry/polygon.hpp"
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -125,8 +126,12 @@ NormalColumns make_normal_columns(const std::vector<Vec2>& inner, const NormalCo
     if (fan[size_t(i)]) {
       c.fan_corners.push_back(i);
       const double t = turn[size_t(i)];
-      // floor: each fan triangle keeps an apex of at least fan_step (30 degrees by default).
-      const int sectors = std::max(2, int(std::floor(std::abs(t) / step + 1e-9)));
+      // At least floor(turn / fan_step) sectors, and enough that the fan's outer row is spaced no
+      // wider than the longer of the corner's two edges: the unstructured zone meets the ring's
+      // outer row, and edges there much longer than the sampling around them cost it its 30
+      // degrees (the first-layer triangles of the fan get a smaller apex instead).
+      const double edge = std::max(dist(inner[size_t((i + n - 1) % n)], inner[size_t(i)]), dist(inner[size_t(i)], inner[size_t((i + 1) % n)]));
+      const int sectors = std::max({2, int(std::floor(std::abs(t) / step + 1e-9)), int(std::ceil(std::abs(t) * d.back() / edge - 1e-9))});
       for (int s = 0; s <= sectors; ++s) add(rotate(edge_normal[size_t((i + n - 1) % n)], t * s / sectors));
     } else {
       add(dir[size_t(i)]);

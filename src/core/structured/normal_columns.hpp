@@ -25,7 +25,7 @@ struct NormalColumnSpec {
   double thickness = 0;       // Uniform / Tanh: d_k (> 0); ignored for Geometric
   double tanh_beta = 2.0;     // Tanh
   double fan_angle_deg = 60;  // a convex corner turning more than this gets a fan
-  double fan_step_deg = 30;   // the fan's columns are at least this far apart (floor(turn / step) sectors, at least 2)
+  double fan_step_deg = 30;   // a fan has at least floor(turn / step) sectors, at least 2 (more: make_normal_columns)
   int smoothing_passes = 4;
 };
 
