@@ -44,6 +44,8 @@ struct NodeMapped {
   int zone = 0, i = 0, j = 0;
   double u = 0, v = 0;
   Vec2 r{0, 0}, s{0, 0}, at{0, 0};  // r'(u), s'(u) and P_ij = H(u, v)
+  // With normal columns ("columns": "normal"): u is the inner point's index, v the wall-normal
+  // height d_j, r the column's base and s its top.
 };
 struct RingChecked {
   int zone = 0;
