@@ -64,7 +64,7 @@ int run_mesh(const MeshArgs& args) {
       for (int i = 0; i < r.grid.ni; ++i) fan_triangles += r.grid.collapsed(i, 0);
       zones.push_back({{"name", "ring" + std::to_string(r.zone)},
                        {"quads", r.grid.cell_count() - fan_triangles},
-                       {"triangles", fan_triangles},
+                       {"fan_triangles", fan_triangles},
                        {"layers", r.grid.nk},
                        {"min_scaled_jacobian", q.scaled_jacobian.min},
                        {"mean_scaled_jacobian", q.scaled_jacobian.mean},

@@ -54,7 +54,7 @@ for name in ("blunt", "e211"):
     assert len(ring_tris) >= 4, (name, len(ring_tris))  # the fans at the base's two corners
     if name == "blunt":
         z = json.load(open(f"{tmp}/blunt.json"))["zones"][0]
-        assert z["quads"] == len(quads) and z["triangles"] == len(ring_tris), (z, len(quads), len(ring_tris))
+        assert z["quads"] == len(quads) and z["fan_triangles"] == len(ring_tris), (z, len(quads), len(ring_tris))
         assert abs(z["min_scaled_jacobian"] - sj) < 1e-6, (z["min_scaled_jacobian"], sj)
 PY
 set +e
