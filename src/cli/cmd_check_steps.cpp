@@ -27,10 +27,14 @@ CommandRun setup_check(CLI::App& cmd) {
       p.run_to_stage_end("structured");
       throw_if_failed(p);
       double worst = 1.0;
-      for (const RingZone& r : p.state().get<StructuredState>().rings) worst = std::min(worst, r.quality.scaled_jacobian.min);
+      std::string limited;
+      for (const RingZone& r : p.state().get<StructuredState>().rings) {
+        worst = std::min(worst, r.quality.scaled_jacobian.min);
+        if (r.thickness.limited) limited += "\n    " + d->zones[size_t(r.zone)].json_path + ": " + ring_thickness_note(*d, r);
+      }
       char text[96];
       std::snprintf(text, sizeof text, ", built and checked as mesh would: no fold, scaled Jacobian >= %.3g", worst);
-      zones_checked = text;
+      zones_checked = text + limited;
     }
     std::printf("%s: domain '%s' is valid\n", args->file.c_str(), d->name.c_str());
     for (const Loop& l : d->loops) {

@@ -402,7 +402,8 @@ BSpline interpolate_bspline(const std::vector<Vec2>& pts, int degree) {
   return BSpline{p, std::move(ctrl), std::move(knots), false};
 }
 
-BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree) {
+// The checks of interpolate_closed_bspline's points, in the order its messages were always given.
+static void check_closed_interpolation(const std::vector<Vec2>& pts, int degree) {
   check_degree(degree, "interpolate_closed_bspline");
   if (pts.size() < 3) throw std::invalid_argument("interpolate_closed_bspline: needs at least 3 points");
   check_finite(pts, "interpolate_closed_bspline");
@@ -412,8 +413,21 @@ BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree) {
       throw std::invalid_argument("interpolate_closed_bspline: consecutive points " +
                                   std::to_string(i) + " and " + std::to_string((i + 1) % n) +
                                   " coincide");
+}
+
+BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree) {
+  check_closed_interpolation(pts, degree);
+  return interpolate_closed_bspline(pts, degree, closed_chord_length_parameters(pts));
+}
+
+BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree, const std::vector<double>& params) {
+  check_closed_interpolation(pts, degree);
+  const int n = static_cast<int>(pts.size());
   const int p = std::min(degree, n - 1);
-  const std::vector<double> params = closed_chord_length_parameters(pts);
+  if (params.size() != pts.size() || params[0] != 0.0 || !(params.back() < 1.0))
+    throw std::invalid_argument("interpolate_closed_bspline: parameters must be one per point, from 0, below 1");
+  for (size_t i = 1; i < params.size(); ++i)
+    if (!(params[i] > params[i - 1])) throw std::invalid_argument("interpolate_closed_bspline: parameters not increasing");
   const bool odd = p % 2 == 1;
 
   std::vector<double> base(static_cast<size_t>(n));

@@ -87,6 +87,9 @@ BSpline interpolate_bspline(const std::vector<Vec2>& pts, int degree = 3);
 // chord-length parameters of the closed polygon: evaluate(result, params[i]) == pts[i] with
 // params = closed_chord_length_parameters(pts) (size pts.size(), params[0] == 0).
 BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree = 3);
+// The same through pts[i] at params[i] (one per point, params[0] = 0, increasing, below 1; the
+// curve is back at pts[0] at 1) instead of at the chord-length parameters.
+BSpline interpolate_closed_bspline(const std::vector<Vec2>& pts, int degree, const std::vector<double>& params);
 // Cumulative chord length normalised to [0, 1] (paper eqs. 2 and 8, divided by the total).
 std::vector<double> chord_length_parameters(const std::vector<Vec2>& pts);
 // The same for the closed polygon pts[0], ..., pts[n-1], pts[0]: n values, the first 0,

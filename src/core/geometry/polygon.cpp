@@ -358,8 +358,14 @@ std::optional<LoopCrossing> find_loop_crossing(const std::vector<Vec2>& a,
 }
 
 OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoothing_passes) {
+  return offset_loop(inner, std::vector<double>(inner.size(), distance), smoothing_passes);
+}
+
+OffsetLoop offset_loop(const std::vector<Vec2>& inner, const std::vector<double>& distance, int smoothing_passes) {
   check_polygon(inner, "inner");
-  if (!(distance > 0.0)) throw std::invalid_argument("offset distance must be positive");
+  if (distance.size() != inner.size()) throw std::invalid_argument("offset distances must be one per inner point");
+  for (double d : distance)
+    if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("offset distance must be positive");
   if (smoothing_passes < 0) throw std::invalid_argument("smoothing passes must be >= 0");
   const size_t n = inner.size();
   const double orientation = polygon_signed_area(inner) >= 0 ? 1.0 : -1.0;
@@ -374,6 +380,7 @@ OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoo
   }
   OffsetLoop out;
   out.points.resize(n);
+  std::vector<Vec2> normal(n);  // the averaged unit normal at each point
   for (size_t i = 0; i < n; ++i) {
     const size_t prev = (i + n - 1) % n;
     Vec2 nrm = edge_normal[prev] + edge_normal[i];
@@ -384,7 +391,8 @@ OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoo
       nrm = edge_dir[prev] - edge_dir[i];
       len = norm(nrm);
     }
-    out.points[i] = inner[i] + (distance / len) * nrm;
+    normal[i] = nrm / len;
+    out.points[i] = inner[i] + (distance[i] / len) * nrm;
   }
   // Each pass: a Laplacian (Jacobi) step on the offset curve, then every point is put back at
   // `distance` from its inner point along the smoothed direction. Plain Laplacian passes pull a
@@ -393,16 +401,32 @@ OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoo
   // NACA0012); restoring the distance turns the passes into smoothing of the direction field,
   // which fans the directions round the sharp edge into a rounded cap at full distance.
   std::vector<Vec2> next(n);
+  bool flipped = false;
   for (int pass = 0; pass < smoothing_passes; ++pass) {
     for (size_t i = 0; i < n; ++i) {
       const Vec2 mean = 0.5 * (out.points[(i + n - 1) % n] + out.points[(i + 1) % n]);
       const Vec2 moved = out.points[i] + 0.5 * (mean - out.points[i]);
       const Vec2 dir = moved - inner[i];
       const double len = norm(dir);
-      next[i] = len > 0.0 ? inner[i] + (distance / len) * dir : out.points[i];
+      next[i] = len > 0.0 ? inner[i] + (distance[i] / len) * dir : out.points[i];
     }
     out.points.swap(next);
   }
+  for (size_t i = 0; i < n && !flipped; ++i) flipped = !(dot2(out.points[i] - inner[i], normal[i]) > 0.0);
+  out.self_intersection = find_self_intersection(out.points);
+  out.inner_crossing = find_loop_crossing(inner, out.points);
+  if (!flipped && out.ok()) return out;
+  // The passes on the directions (see offset_loop in polygon.hpp).
+  std::vector<Vec2> dir = normal, next_dir(n);
+  for (int pass = 0; pass < smoothing_passes; ++pass) {
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 moved = dir[i] + 0.5 * (0.5 * (dir[(i + n - 1) % n] + dir[(i + 1) % n]) - dir[i]);
+      const double len = norm(moved);
+      next_dir[i] = len > 0.0 ? moved / len : dir[i];
+    }
+    dir.swap(next_dir);
+  }
+  for (size_t i = 0; i < n; ++i) out.points[i] = inner[i] + distance[i] * dir[i];
   out.self_intersection = find_self_intersection(out.points);
   out.inner_crossing = find_loop_crossing(inner, out.points);
   return out;

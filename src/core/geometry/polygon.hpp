@@ -78,6 +78,17 @@ struct OffsetLoop {
 // trailing edge leaves without pulling the loop in (every |Q_i - P_i| stays `distance`). The
 // result is checked for self-intersection and for crossing the inner loop; both are reported,
 // not repaired.
+// Those passes act on positions, so below the spacing of the inner points they mostly smooth
+// the inner loop's own shape: an offset thinner than the spacing at a sharp trailing edge had
+// its lone TE point pulled back past P_0, to the inside (every offset of 0.002 chord and less
+// round the shipped NACA0012 crossed it). When the position passes leave a point on the inner
+// side of its averaged normal, or a loop that is not simple or crosses the inner loop, the
+// passes are run again on the unit directions instead (u_i += 0.5 (mean of neighbours - u_i),
+// normalised; Q_i = P_i + distance u_i), which does not depend on the distance's scale.
 OffsetLoop offset_loop(const std::vector<Vec2>& inner, double distance, int smoothing_passes);
+// The same with a distance per inner point (all > 0): a ring whose thickness varies along the
+// loop (structured/ring_thickness.hpp). A constant vector gives offset_loop(inner, d, passes)
+// bit for bit.
+OffsetLoop offset_loop(const std::vector<Vec2>& inner, const std::vector<double>& distance, int smoothing_passes);
 
 }  // namespace hymesh

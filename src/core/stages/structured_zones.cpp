@@ -4,11 +4,20 @@
 #include "geometry/polygon.hpp"
 #include "geometry/predicates.hpp"
 #include "structured/layers.hpp"
+#include "structured/ring_thickness.hpp"
 #include <algorithm>
 #include "stages/sample_boundary.hpp"
 #include <stdexcept>
 
 namespace hymesh {
+
+std::string ring_thickness_note(const Domain& d, const RingZone& ring) {
+  const RingThicknessLimit& t = ring.thickness;
+  if (!t.limited) return {};
+  const std::string by = t.by >= 0 ? " by loop '" + d.loops[size_t(t.by)].name + "'" : "";
+  return narrate("thickness limited to {:.3g} near ({:.6g}, {:.6g}){} ({} of {} points thinner than {:.6g})",
+                 t.thickness, t.at.x, t.at.y, by, t.count, ring.grid.ni, d.zones[size_t(ring.zone)].offset_distance);
+}
 
 std::string StructuredZonesStage::describe(const PipelineState& state) const {
   const Domain& d = *state.domain;
@@ -19,10 +28,12 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
     return narrate("zone {} set up: r'(u) through the {} points of '{}' (m = {:.6g}), s'(u) {} the {} points of the "
                    "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers",
                    e->zone, ring.grid.ni, d.loops[size_t(z.inner_loop)].name, ring.map.inner_length(),
-                   ring.map.reading() == OuterReading::Interpolate ? "interpolating" : "with control points",
+                   ring.map.reading() == OuterReading::Interpolate     ? "interpolating"
+                   : ring.map.reading() == OuterReading::PointForPoint ? "point for point through"
+                                                                       : "with control points",
                    ring.correspondence.outer.size(), ring.map.outer_length(), ring.correspondence.start_index,
                    ring.correspondence.start_distance, ring.correspondence.reversed ? ", outer loop reversed" : "",
-                   z.layers, z.distribution);
+                   z.layers, z.distribution, ring.thickness.limited ? "; " + ring_thickness_note(d, ring) : "");
   }
   if (const auto* e = find_event<event::NodeMapped>(state.events))
     return narrate("zone {} node (i={}, j={}): u={:.6f} v={:.6f}, r'(u)=({:.6g}, {:.6g}), s'(u)=({:.6g}, {:.6g}) -> "
@@ -90,7 +101,15 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
       start = z.outer_start;
     }
   } else {
-    OffsetLoop off = offset_loop(inner, z.offset_distance, 8);
+    // Thinner where other loops come near (structured/ring_thickness.hpp); a ring with room
+    // round it takes the scalar offset, as before.
+    std::vector<std::vector<Vec2>> others;
+    std::vector<int> other_loop;
+    for (size_t l = 0; l < samples.size(); ++l)
+      if (int(l) != z.inner_loop) others.push_back(samples[l].points), other_loop.push_back(int(l));
+    const std::vector<double> thickness = ring_thickness_limits(inner, z.offset_distance, others, {}, &ring.thickness);
+    if (ring.thickness.by >= 0) ring.thickness.by = other_loop[size_t(ring.thickness.by)];
+    OffsetLoop off = ring.thickness.limited ? offset_loop(inner, thickness, 8) : offset_loop(inner, z.offset_distance, 8);
     if (!off.ok()) {
       return fail(narrate("the loop offset by {} from '{}' {} (segments {} and {}): use a smaller offset",
                           z.offset_distance, inner_loop.name,
@@ -108,6 +127,8 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
     state.warnings.push_back(d.source_file + ": " + z.json_path + ": the outer loop ran the other way round from '" +
                              inner_loop.name + "'; it was reversed so that both run alike");
   OuterReading reading = z.outer_reading == "control-points" ? OuterReading::ControlPoints : OuterReading::Interpolate;
+  // A thinned ring's outer points run point for point with the inner ones (ring_map.hpp).
+  if (ring.thickness.limited) reading = OuterReading::PointForPoint;
   try {
     ring.map = RingMap(inner, ring.correspondence.outer, reading);
     ring.v = column_layer_params(ring.map, layer_spec(z));

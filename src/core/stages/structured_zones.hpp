@@ -11,6 +11,7 @@
 #include "stages/stage.hpp"
 #include "mesh/quality.hpp"
 #include "structured/ring_map.hpp"
+#include "structured/ring_thickness.hpp"
 
 namespace hymesh {
 
@@ -27,6 +28,7 @@ struct RingZone {
   bool outer_is_domain_boundary = false;  // pure structured mode: the outer row is the outer loop
   std::vector<FoldedCell> folded;
   GridQuality quality;
+  RingThicknessLimit thickness;   // offset rings: where other loops made the ring thinner
 
   void fingerprint(StateHasher& h) const {
     h.put(zone), h.put(map.inner()), h.put(map.outer()), h.put(map.inner_params()), h.put(map.outer_params());
@@ -37,13 +39,15 @@ struct RingZone {
     h.put(folded.size());
     for (const FoldedCell& f : folded) h.put(f.i), h.put(f.j), h.put(f.worst_corner);
     h.put(quality.scaled_jacobian.min), h.put(quality.scaled_jacobian.max);
+    h.put(int(thickness.limited)), h.put(thickness.point), h.put(thickness.at), h.put(thickness.thickness);
+    h.put(thickness.by), h.put(thickness.count);
   }
   std::size_t bytes() const {
     return 2 * heap_bytes(map.inner()) + 2 * heap_bytes(map.outer()) + heap_bytes(correspondence.outer) + heap_bytes(v) +
            heap_bytes(grid.nodes) + heap_bytes(folded);
   }
 };
-static_assert(sizeof(RingZone) == 488, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(RingZone) == 544, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.
@@ -83,5 +87,8 @@ class StructuredZonesStage final : public StageWithState<StructuredState> {
 
 // Draws every ring as far as it is built: finished quads, mapped nodes, folded cells highlighted.
 void draw_rings(const PipelineState& state, SceneBuilder& out);
+// "thickness limited to 0.0004 near (x, y) by loop 'flap' (12 of 300 points thinner than 0.005)"
+// for an offset ring that other loops made thinner (RingZone::thickness), else "".
+std::string ring_thickness_note(const Domain& d, const RingZone& ring);
 
 }  // namespace hymesh

@@ -85,7 +85,12 @@ RingMap::RingMap(std::vector<Vec2> inner, std::vector<Vec2> outer, OuterReading 
   M_ = closed_perimeter(outer_);
   tau_ = closed_chord_length_parameters(outer_);
   const int p = std::min(degree, static_cast<int>(outer_.size()) - 1);
-  if (reading_ == OuterReading::Interpolate) {
+  if (reading_ == OuterReading::PointForPoint) {
+    if (outer_.size() != n1) throw std::invalid_argument("point-for-point outer loop: needs one point per inner point");
+    tau_ = u_;
+    spline_ = interpolate_closed_bspline(outer_, p, u_);
+    spline_shift_ = 0.0;
+  } else if (reading_ == OuterReading::Interpolate) {
     // Departure: eq. 6 prints the Q_i as control points; here s is the periodic spline through
     // them at tau_i / M, which is what makes eq. 12, s'(tau_i / M) = Q_i, true.
     spline_ = interpolate_closed_bspline(outer_, p);

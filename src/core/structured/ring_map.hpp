@@ -26,7 +26,12 @@ namespace hymesh {
 //    B-spline (knots from the chord parameters of the control polygon, eqs. 7-8 with a periodic
 //    instead of a clamped knot vector). The curve is smoother but does not pass through the Q_i,
 //    so eq. 12 does not hold; u = 0 is placed at the Greville abscissa of Q_0.
-enum class OuterReading { Interpolate, ControlPoints };
+//  - PointForPoint: the spline through the Q_i at the inner loop's parameters u_i (needs as many
+//    outer points as inner ones), so s'(u_i) = Q_i and column i is the segment P_i Q_i. Not the
+//    paper's: for an offset ring thinned by a near loop (structured/ring_thickness.hpp), where
+//    the outer chord parameters drift from the inner ones along the thinned stretch and the
+//    paper's columns sheared into folds in a slot of 0.1 % chord.
+enum class OuterReading { Interpolate, ControlPoints, PointForPoint };
 
 class RingMap {
  public:
