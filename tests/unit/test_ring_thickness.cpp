@@ -86,7 +86,10 @@ TEST_CASE("ring thickness limits between two squares side by side", "[structured
   CHECK(where.thickness == Approx(0.2).margin(1e-12));
   CHECK(where.at.x == 1.0);
   CHECK(where.by == 0);
-  CHECK(where.count == inner.size() - 2 * size_t(m / 2 - 1) + 0);  // all but the far side's capped points
+  // All but the far side's points with 0.2 <= y <= 0.8 (13 of them; the two ends of that range
+  // may land a rounding either side of the cap).
+  CHECK(where.count >= inner.size() - 13);
+  CHECK(where.count <= inner.size() - 11);
 
   // A steeper slope lets the top reach the raw limit 0.4 (1.5 - x) before the cap.
   RingThicknessOptions steep;
@@ -152,7 +155,7 @@ TEST_CASE("thin offset rings round the sharp trailing edge of the shipped NACA00
       json doc = read_json(kSrc + "/lessons/domains/naca0012-8-layers.json");
       doc["zones"][0]["offset"] = offset;
       doc["zones"][0].erase("first_height");
-      doc["zones"][0]["growth_ratio"] = 1.2;
+      doc["zones"][0]["ratio"] = 1.2;
       auto d = std::make_shared<Domain>(parse_domain(doc, "naca0012-8-layers.json", kSrc + "/lessons/domains"));
       Pipeline p(d, PipelineOptions{false});
       p.run_to_stage_end("structured");

@@ -26,7 +26,7 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
     const RingZone& ring = st.rings[size_t(e->zone)];
     const ZoneSpec& z = d.zones[size_t(e->zone)];
     return narrate("zone {} set up: r'(u) through the {} points of '{}' (m = {:.6g}), s'(u) {} the {} points of the "
-                   "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers",
+                   "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers{}",
                    e->zone, ring.grid.ni, d.loops[size_t(z.inner_loop)].name, ring.map.inner_length(),
                    ring.map.reading() == OuterReading::Interpolate     ? "interpolating"
                    : ring.map.reading() == OuterReading::PointForPoint ? "point for point through"
