@@ -12,6 +12,7 @@
 #include "mesh/quality.hpp"
 #include "structured/normal_columns.hpp"
 #include "structured/ring_map.hpp"
+#include "structured/ring_thickness.hpp"
 
 namespace hymesh {
 
@@ -32,6 +33,7 @@ struct RingZone {
   // columns `map`, `correspondence` and `v` stay empty.
   NormalColumns normal;
   bool normal_columns() const { return !normal.base.empty(); }
+  RingThicknessLimit thickness;   // offset rings: where other loops made the ring thinner
 
   void fingerprint(StateHasher& h) const {
     h.put(zone), h.put(map.inner()), h.put(map.outer()), h.put(map.inner_params()), h.put(map.outer_params());
@@ -45,6 +47,8 @@ struct RingZone {
     h.put(grid.column_point), h.put(normal.base), h.put(normal.point), h.put(normal.direction), h.put(normal.scale);
     h.put(normal.heights), h.put(normal.fan_corners), h.put(normal.orientation);
     for (bool c : normal.capped) h.put(int(c));
+    h.put(int(thickness.limited)), h.put(thickness.point), h.put(thickness.at), h.put(thickness.thickness);
+    h.put(thickness.by), h.put(thickness.count);
   }
   std::size_t bytes() const {
     return 2 * heap_bytes(map.inner()) + 2 * heap_bytes(map.outer()) + heap_bytes(correspondence.outer) + heap_bytes(v) +
@@ -53,7 +57,7 @@ struct RingZone {
            heap_bytes(normal.fan_corners) + normal.capped.size() / 8;
   }
 };
-static_assert(sizeof(RingZone) == 704, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(RingZone) == 760, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.
@@ -99,5 +103,8 @@ RingZone set_up_normal_ring(int zone, const ZoneSpec& z, const std::vector<Vec2>
 
 // Draws every ring as far as it is built: finished quads, mapped nodes, folded cells highlighted.
 void draw_rings(const PipelineState& state, SceneBuilder& out);
+// "thickness limited to 0.0004 near (x, y) by loop 'flap' (12 of 300 points thinner than 0.005)"
+// for an offset ring that other loops made thinner (RingZone::thickness), else "".
+std::string ring_thickness_note(const Domain& d, const RingZone& ring);
 
 }  // namespace hymesh
