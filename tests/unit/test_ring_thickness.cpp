@@ -11,6 +11,7 @@
 #include "stages/sample_boundary.hpp"
 #include "stages/structured_zones.hpp"
 #include "structured/ring_thickness.hpp"
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
@@ -216,5 +217,48 @@ TEST_CASE("rings round both elements of a two-element airfoil share a narrow slo
     CHECK(st.conforming);
     CHECK(st.min_scaled_jacobian > 0);
     WARN(name << ": min triangle angle " << st.min_angle_deg);
+  }
+}
+
+// The same slots with wall-normal columns (zones[i].columns = normal, 8 geometric layers, first
+// height 2e-4): in the 0.1 % slot the gap limit caps each column's thickness too, so the two rings, 1.6e-3 thick
+// where there is room, fit the 0.1 % slot without touching, keep their quads at a scaled Jacobian
+// of 0.5 or more and the first height where there is room (before the wiring they crossed).
+TEST_CASE("normal-column rings round both elements share a narrow slot", "[structured][ring-thickness][normal-columns]") {
+  for (const char* name : {"two-element-slot-0.1-normal", "two-element-slot-3-normal"}) {
+    INFO(name);
+    const bool narrow = std::string(name) == "two-element-slot-0.1-normal";  // 3 %: room for 3.3e-3 thick rings
+    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/tests/data/" + name + ".json"));
+    Pipeline p(d, PipelineOptions{true});
+    bool narrated = false;
+    while (!p.finished() && (p.current_stage()->name() == "sample" || p.current_stage()->name() == "structured")) {
+      p.step();
+      if (p.narration().find("thickness limited to") != std::string::npos) narrated = true;
+    }
+    INFO(p.state().error);
+    REQUIRE_FALSE(p.failed());
+    CHECK(narrated == narrow);
+    const auto& rings = p.state().get<StructuredState>().rings;
+    REQUIRE(rings.size() == 2);
+    std::vector<std::vector<Vec2>> rows;
+    for (const RingZone& ring : rings) {
+      REQUIRE(ring.normal_columns());
+      CHECK(ring.folded.empty());
+      CHECK(ring.quality.scaled_jacobian.min >= 0.5);
+      CHECK(ring.thickness.limited == narrow);
+      CHECK(ring.thickness.by == (!narrow ? -1 : ring.zone == 0 ? 2 : 1));
+      CHECK((std::count(ring.normal.capped.begin(), ring.normal.capped.end(), true) > 0) == narrow);
+      CHECK(std::count(ring.normal.capped.begin(), ring.normal.capped.end(), false) > 0);
+      for (size_t i = 0; i < ring.normal.capped.size(); ++i)
+        if (!ring.normal.capped[i]) CHECK(ring.normal.heights[i][1] == Approx(2e-4).epsilon(1e-9));
+      rows.emplace_back(ring.grid.nodes.end() - ring.grid.ni, ring.grid.nodes.end());
+    }
+    CHECK_FALSE(find_loop_crossing(rows[0], rows[1]));
+    CHECK(polyline_distance(rows[0], rows[1]) > 0);
+    p.run_to_end();
+    REQUIRE_FALSE(p.failed());
+    const HybridMesh m = assemble_mesh(p.state());
+    CHECK(check_mesh(m) == "");
+    CHECK(mesh_stats(m).conforming);
   }
 }

@@ -31,10 +31,10 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
       const NormalColumns& c = ring.normal;
       return narrate("zone {} set up with normal columns: {} columns from the {} points of '{}' along their smoothed "
                      "normals, {} fan{} of collapsed columns at sharp convex corners; {} {} layers, first height {:.6g}, "
-                     "thickness {:.6g}",
+                     "thickness {:.6g}{}",
                      e->zone, c.columns(), c.point.back() + 1, d.loops[size_t(z.inner_loop)].name,
                      c.fan_corners.size(), c.fan_corners.size() == 1 ? "" : "s", z.layers, z.distribution,
-                     c.heights.front()[1], c.heights.front().back());
+                     c.heights.front()[1], z.offset_distance, ring.thickness.limited ? "; " + ring_thickness_note(d, ring) : "");
     }
     return narrate("zone {} set up: r'(u) through the {} points of '{}' (m = {:.6g}), s'(u) {} the {} points of the "
                    "outer loop (M = {:.6g}), Q_0 = outer point {} ({:.3g} from P_0){}; {} {} layers{}",
@@ -112,9 +112,24 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
   const Loop& inner_loop = d.loops[size_t(z.inner_loop)];
   if (inner_loop.kind != LoopKind::Hole) return fail("the inner loop '" + inner_loop.name + "' of a ring must be a hole");
   const std::vector<Vec2>& inner = samples[size_t(z.inner_loop)].points;
+  // Other loops near the ring make it thinner there (structured/ring_thickness.hpp), both for
+  // offset rings and for normal columns; a ring with room round it keeps its thickness.
+  auto thickness_limits = [&](double wanted, RingThicknessLimit& where) {
+    std::vector<std::vector<Vec2>> others;
+    std::vector<int> other_loop;
+    for (size_t l = 0; l < samples.size(); ++l)
+      if (int(l) != z.inner_loop) others.push_back(samples[l].points), other_loop.push_back(int(l));
+    std::vector<double> limits = ring_thickness_limits(inner, wanted, others, {}, &where);
+    if (where.by >= 0) where.by = other_loop[size_t(where.by)];
+    return limits;
+  };
   if (z.columns == "normal") {
     try {
-      st.rings.push_back(set_up_normal_ring(int(st.zone), z, inner));
+      RingThicknessLimit where;  // the file reader sets offset_distance to the ring's thickness d_k
+      const std::vector<double> limits = thickness_limits(z.offset_distance, where);
+      RingZone normal = set_up_normal_ring(int(st.zone), z, inner, where.limited ? &limits : nullptr);
+      normal.thickness = where;
+      st.rings.push_back(std::move(normal));
     } catch (const std::invalid_argument& e) {
       return fail(e.what());
     }
@@ -135,14 +150,8 @@ void StructuredZonesStage::set_up_zone(PipelineState& state) const {
       start = z.outer_start;
     }
   } else {
-    // Thinner where other loops come near (structured/ring_thickness.hpp); a ring with room
-    // round it takes the scalar offset, as before.
-    std::vector<std::vector<Vec2>> others;
-    std::vector<int> other_loop;
-    for (size_t l = 0; l < samples.size(); ++l)
-      if (int(l) != z.inner_loop) others.push_back(samples[l].points), other_loop.push_back(int(l));
-    const std::vector<double> thickness = ring_thickness_limits(inner, z.offset_distance, others, {}, &ring.thickness);
-    if (ring.thickness.by >= 0) ring.thickness.by = other_loop[size_t(ring.thickness.by)];
+    // A ring with room round it takes the scalar offset, as before.
+    const std::vector<double> thickness = thickness_limits(z.offset_distance, ring.thickness);
     OffsetLoop off = ring.thickness.limited ? offset_loop(inner, thickness, 8) : offset_loop(inner, z.offset_distance, 8);
     if (!off.ok()) {
       return fail(narrate("the loop offset by {} from '{}' {} (segments {} and {}): use a smaller offset",
