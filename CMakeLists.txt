@@ -33,6 +33,12 @@ if(HYMESH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# ---- the browser build (emcmake; scripts/web.sh): its own targets in cmake/web.cmake ----
+if(EMSCRIPTEN)
+  include(cmake/web.cmake)
+  return()
+endif()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -170,6 +176,16 @@ if(BUILD_TESTING)
     target_compile_options(hymesh_property_tests PRIVATE ${HYMESH_WARNINGS})
     target_compile_definitions(hymesh_property_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     catch_discover_tests(hymesh_property_tests TEST_PREFIX "property: ")
+  endif()
+
+  # The browser build's tests (tests/web): with HYMESH_WEB_TESTS only, against the site that
+  # scripts/web.sh built (HYMESH_WEB_SITE); they fail when it is missing.
+  option(HYMESH_WEB_TESTS "Test the browser build in headless Chromium (build it first: scripts/web.sh)" OFF)
+  set(HYMESH_WEB_SITE ${CMAKE_SOURCE_DIR}/build-web/site CACHE PATH "The site scripts/web.sh built")
+  if(HYMESH_WEB_TESTS)
+    add_test(NAME "web: site" COMMAND bash ${CMAKE_SOURCE_DIR}/tests/web/web_site.sh $<TARGET_FILE:hymesh>
+             ${CMAKE_SOURCE_DIR} ${HYMESH_WEB_SITE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties("web: site" PROPERTIES TIMEOUT 900)
   endif()
 
   # Command-line tests: the real program on shipped and broken files (tests/cli/*.sh).

@@ -5,6 +5,9 @@
 #        sanitizer/libFuzzer runtime for the hardening runs,
 #        xvfb for the viewer under a virtual display, gmsh and python3-meshio to read our meshes,
 #        ffmpeg for the MP4 animations)
+#        scripts/install-deps.sh --web   (only what scripts/web.sh needs: emscripten, chromium for
+#        the web tests, and Dear ImGui's core sources from Debian's imgui source package, unpacked
+#        into ${HYMESH_WEB_CACHE:-$HOME/.cache/hymesh-web}/imgui)
 set -euo pipefail
 
 build_pkgs=(cmake g++ make pkg-config libglm-dev nlohmann-json3-dev catch2 libstb-dev
@@ -14,6 +17,7 @@ test_pkgs=(xvfb xauth gmsh python3-meshio clang libclang-rt-14-dev ffmpeg)
 
 want=("${build_pkgs[@]}")
 if [[ "${1:-}" == "--all" ]]; then want+=("${test_pkgs[@]}"); fi
+if [[ "${1:-}" == "--web" ]]; then exec "$(dirname "$0")/install-web-deps.sh"; fi
 
 missing=()
 for p in "${want[@]}"; do

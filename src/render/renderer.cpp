@@ -61,7 +61,15 @@ std::string with_defines(std::string_view source) {
   const std::size_t split = eol == std::string_view::npos ? source.size() : eol + 1;
   const long line_after =
       1 + std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(split), '\n');
+#ifdef __EMSCRIPTEN__
+  // WebGL2 takes GLSL ES 3.00: the same source with its version line swapped for one on the
+  // first line (WebGL allows nothing before it, not even comments) and default precisions (the
+  // browser build, cmake/web.cmake).
+  std::string out = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
+  out += source.substr(0, version);
+#else
   std::string out(source.substr(0, split));
+#endif
   out += "#define ROLE_COUNT " + std::to_string(kRoleCount) + "\n";
   out += "#define COLOUR_MAP_SIZE " + std::to_string(kColourMapStops) + "\n";
   // The figure geometry the SVG writer shares (scene/figure_geometry.hpp).

@@ -285,7 +285,16 @@ bool ViewTarget::export_file(const std::string& path) {
 void ViewTarget::save_window_png(const std::string& path, int w, int h) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
+#ifdef __EMSCRIPTEN__
+  // WebGL2 reads the canvas as RGBA only.
+  const std::vector<std::uint8_t> rgba = read_pixels(w, h, GL_RGBA, 4);
+  std::vector<std::uint8_t> rgb(size_t(w) * size_t(h) * 3);
+  for (size_t i = 0, n = size_t(w) * size_t(h); i < n; ++i)
+    for (size_t k = 0; k < 3; ++k) rgb[i * 3 + k] = rgba[i * 4 + k];
+  write_png_rows(path, rgb, w, h, 3);
+#else
   write_png_rows(path, read_pixels(w, h, GL_RGB, 3), w, h, 3);
+#endif
 }
 
 }  // namespace hymesh::viewer

@@ -5,6 +5,9 @@
 #include <GL/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
 
 #include "viewer/viewer_app.hpp"
 
@@ -89,6 +92,13 @@ void ViewerApp::press_key(const KeyChord& key) {
 }
 
 void ViewerApp::toggle_fullscreen() {
+#ifdef __EMSCRIPTEN__
+  // The page's canvas: the browser's own full screen (emscripten's GLFW has no monitors to switch to).
+  EmscriptenFullscreenChangeEvent state{};
+  if (emscripten_get_fullscreen_status(&state) == EMSCRIPTEN_RESULT_SUCCESS && state.isFullscreen) emscripten_exit_fullscreen();
+  else emscripten_request_fullscreen("#canvas", true);
+  return;
+#endif
   if (glfwGetWindowMonitor(window_)) {
     glfwSetWindowMonitor(window_, nullptr, windowed_[0], windowed_[1], windowed_[2], windowed_[3], GLFW_DONT_CARE);
     return;

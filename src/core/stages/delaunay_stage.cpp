@@ -36,7 +36,7 @@ void TriangulationState::release() {
   std::vector<int>().swap(insert_order);  // swap: assigning {} would keep the capacity
   delaunay_front.reset();
 }
-static_assert(sizeof(TriangulationState) == 8 + sizeof(Triangulation) + 24 + 8 + sizeof(InsertResult) +
+static_assert(sizeof(void*) != 8 || sizeof(TriangulationState) == 8 + sizeof(Triangulation) + 24 + 8 + sizeof(InsertResult) +
                                                 sizeof(std::optional<DelaunayFront>) + sizeof(ZoneMesh),
               "TriangulationState changed: hash the new field in fingerprint(), count it in bytes()");
 

@@ -25,7 +25,7 @@ struct ZoneMesh {
   void fingerprint(StateHasher& h) const { h.put(int(complete)), h.put(points), h.put(triangles); }
   std::size_t bytes() const { return heap_bytes(points) + heap_bytes(triangles); }
 };
-static_assert(sizeof(ZoneMesh) == 56, "ZoneMesh changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(ZoneMesh) == 56, "ZoneMesh changed: hash the new field in fingerprint(), count it in bytes()");
 
 struct TriangulationState {
   StageCursor cursor;

@@ -20,7 +20,7 @@ std::size_t FrontState::bytes() const {
   // Front: point (16), grid link (4), out edge target and id (8), two heap entries (2 x 24).
   return boundary.bytes() + (front ? front->points().size() * (16 + 4 + 8 + 48) : 0);
 }
-static_assert(sizeof(FrontState) == 8 + sizeof(ZoneBoundary) + sizeof(std::optional<AdvancingFront>),
+static_assert(sizeof(void*) != 8 || sizeof(FrontState) == 8 + sizeof(ZoneBoundary) + sizeof(std::optional<AdvancingFront>),
               "FrontState changed: hash the new field in fingerprint(), count it in bytes()");
 
 const ZoneBoundary* zone_boundary(const PipelineState& state) {

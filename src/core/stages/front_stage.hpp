@@ -28,7 +28,7 @@ struct ZoneBoundary {
   }
   std::size_t bytes() const { return heap_bytes(zone.loops) + heap_bytes(loop_tag) + heap_bytes(ring_node); }
 };
-static_assert(sizeof(ZoneBoundary) == 88, "ZoneBoundary changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(ZoneBoundary) == 88, "ZoneBoundary changed: hash the new field in fingerprint(), count it in bytes()");
 
 struct FrontState {
   StageCursor cursor;

@@ -16,7 +16,7 @@ void RecoveryState::fingerprint(StateHasher& h) const {
   }
   h.put(flips), h.put(int(delaunay_restored));
 }
-static_assert(sizeof(RecoveryState) == 8 + 24 + 8 + sizeof(std::optional<EdgeRecovery>) + 8,
+static_assert(sizeof(void*) != 8 || sizeof(RecoveryState) == 8 + 24 + 8 + sizeof(std::optional<EdgeRecovery>) + 8,
               "RecoveryState changed: hash the new field in fingerprint(), count it in bytes()");
 
 namespace {

@@ -47,7 +47,7 @@ struct LoopSamples {
            heap_bytes(edge_curve);
   }
 };
-static_assert(sizeof(LoopSamples) == 136, "LoopSamples changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(LoopSamples) == 136, "LoopSamples changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The sampling stage's state: the result (one LoopSamples per domain loop) and the cursor.
 struct SampleState {
@@ -71,7 +71,7 @@ struct SampleState {
     return b;
   }
 };
-static_assert(sizeof(SampleState) == 104, "SampleState changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(SampleState) == 104, "SampleState changed: hash the new field in fingerprint(), count it in bytes()");
 
 class SampleBoundaryStage final : public StageWithState<SampleState> {
  public:

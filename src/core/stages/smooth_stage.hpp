@@ -26,7 +26,7 @@ struct SmoothingState {
            heap_bytes(stars.corner_start) + heap_bytes(stars.corners);
   }
 };
-static_assert(sizeof(SmoothingState) == 8 + sizeof(ZoneMesh) + 8 + sizeof(StarRows),
+static_assert(sizeof(void*) != 8 || sizeof(SmoothingState) == 8 + sizeof(ZoneMesh) + 8 + sizeof(StarRows),
               "SmoothingState changed: hash the new field in fingerprint(), count it in bytes()");
 
 class SmoothStage final : public StageWithState<SmoothingState> {

@@ -43,7 +43,7 @@ struct RingZone {
            heap_bytes(grid.nodes) + heap_bytes(folded);
   }
 };
-static_assert(sizeof(RingZone) == 488, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(RingZone) == 488, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.
@@ -59,7 +59,7 @@ struct StructuredState {
     return b;
   }
 };
-static_assert(sizeof(StructuredState) == 40, "StructuredState changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(StructuredState) == 40, "StructuredState changed: hash the new field in fingerprint(), count it in bytes()");
 
 class StructuredZonesStage final : public StageWithState<StructuredState> {
  public:

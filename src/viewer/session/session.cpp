@@ -400,6 +400,24 @@ PipelinePosition Session::position() const {
   return p;
 }
 
+#ifdef __EMSCRIPTEN__
+Session::StageCount::StageCount(std::shared_ptr<const Domain> domain, const PipelineOptions& options)
+    : pending_(std::make_unique<Pipeline>(std::move(domain), options)) {}
+
+const std::vector<std::uint64_t>* Session::StageCount::totals(bool wait) const {
+  if (!done_.load()) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(4);
+    bool more = true;
+    while ((more = pending_->step()))
+      if (!wait && std::chrono::steady_clock::now() >= until) break;
+    if (more) return nullptr;
+    for (const StageInfo& st : pending_->stages()) totals_.push_back(st.finished ? st.steps : kUnknown);
+    pending_.reset();
+    done_.store(true);
+  }
+  return &totals_;
+}
+#else
 Session::StageCount::StageCount(std::shared_ptr<const Domain> domain, const PipelineOptions& options)
     : thread_([this, domain = std::move(domain), options](std::stop_token stop) {
         Pipeline p(domain, options);
@@ -418,6 +436,7 @@ const std::vector<std::uint64_t>* Session::StageCount::totals(bool wait) const {
   }
   return &totals_;
 }
+#endif
 
 const std::vector<std::uint64_t>* Session::stage_totals() const {
   if (!pipeline_) return nullptr;

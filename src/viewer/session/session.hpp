@@ -291,9 +291,17 @@ class Session {
     static constexpr std::uint64_t kUnknown = ~0ull;
 
    private:
+#ifdef __EMSCRIPTEN__
+    // The page has no threads (they need a cross-origin isolated site): the copy advances for a
+    // few milliseconds whenever totals() is asked without waiting, i.e. once a frame.
+    mutable std::vector<std::uint64_t> totals_;
+    mutable std::atomic<bool> done_{false};
+    mutable std::unique_ptr<Pipeline> pending_;
+#else
     std::vector<std::uint64_t> totals_;
     std::atomic<bool> done_{false};
     std::jthread thread_;  // last: stopped and joined before the rest goes
+#endif
   };
 
   bool scripted_;

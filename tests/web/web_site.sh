@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# The browser build's tests (CTest "web: site", registered with -DHYMESH_WEB_TESTS=ON; the site
+# must have been built by scripts/web.sh, else this fails). Serves the site with tests/web/session.html
+# beside it on 127.0.0.1 and loads pages in headless Chromium on SwiftShader (WebGL2 without a GPU):
+# (1) a scripted session through window.hymesh seeks to the first steps of each stage of NACA0012
+#     and the canvas' view block matches `hymesh render` of the same step and size (palette dark)
+#     in all but 1% of the pixels; the first frame comes within 2 s of the page script;
+# (2) every beat of every lesson, through the API, has the title and caption `hymesh lesson` writes;
+# (3) a lesson page opened by URL (lesson-04.html?beat=2) shows that beat's title and caption;
+# (4) a broken domain JSON dropped on the page shows the same one-line error as `hymesh render` on
+#     that file, and the domain before stays loaded;
+# (5) hymesh.wasm + hymesh.js are under 6 MB.
+# Usage: web_site.sh HYMESH SOURCE_DIR SITE_DIR (run from the build directory).
+set -u
+hymesh=$1; src=$2; site=$3
+py=/usr/bin/python3
+out=$PWD/web_site.out; rm -rf "$out"; mkdir -p "$out/root"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+for f in hymesh.js hymesh.wasm hymesh.data index.html lesson-04.html hymesh-page.js hymesh.css; do
+  [[ -f "$site/$f" ]] || { echo "FAIL: $site/$f is missing: build the site with scripts/web.sh"; exit 1; }
+done
+command -v chromium >/dev/null || { echo "FAIL: chromium is not installed (scripts/install-deps.sh --web)"; exit 1; }
+for f in "$site"/*; do ln -s "$f" "$out/root/"; done
+cp "$src/tests/web/session.html" "$out/root/"
+
+port=$((20000 + RANDOM % 20000))
+$py -m http.server --bind 127.0.0.1 --directory "$out/root" "$port" >"$out/server.log" 2>&1 &
+server=$!
+trap 'kill $server 2>/dev/null' EXIT
+for _ in $(seq 50); do
+  $py -c "import socket; socket.create_connection(('127.0.0.1', $port), 0.2)" 2>/dev/null && break
+  sleep 0.1
+done
+# dump URL OUT [BUDGET_MS]: the page's DOM after the virtual time budget.
+dump() {
+  timeout 300 chromium --headless --no-sandbox --use-gl=swiftshader --enable-unsafe-swiftshader \
+    --virtual-time-budget="${3:-20000}" --window-size=1200,900 --dump-dom "http://127.0.0.1:$port/$1" >"$2" 2>"$2.log"
+}
+
+# (1) stages
+dump "session.html?case=stages&domain=naca0012" "$out/stages.html" 120000
+$py "$src/tests/web/compare.py" stages "$out/stages.html" "$hymesh" "$src/lessons/domains/naca0012.json" "$out" \
+  | tee "$out/stages.txt" || fail "stages: canvas and hymesh render differ (see above)"
+first=$(sed -n 's/.*first frame \([0-9]*\) ms.*/\1/p' "$out/stages.txt")
+[[ -n "$first" && "$first" -lt 2000 ]] || fail "first frame after ${first:-?} ms, budget 2000"
+
+# (2) lessons
+dirs=()
+for l in "$src"/lessons/[0-9][0-9]-*.json; do
+  name=$(basename "$l" .json)
+  "$hymesh" lesson "$l" -o "$out/lesson/$name" >/dev/null 2>"$out/lesson-$name.err" || fail "hymesh lesson $name failed"
+  dirs+=("$out/lesson/$name")
+done
+dump "session.html?case=lessons" "$out/lessons.html" 120000
+$py "$src/tests/web/compare.py" lessons "$out/lessons.html" "${dirs[@]}" || fail "lessons: beats differ from hymesh lesson"
+
+# (3) a lesson page at a beat, by URL
+dump "lesson-04.html?beat=2" "$out/lesson04.html" 20000
+want_title=$($py -c "import html,re,sys; t=re.findall(r'<h2>\d+\. (.*?)</h2>', open(sys.argv[1]).read()); print(html.unescape(t[1]))" \
+  "$out/lesson/04-the-h-mapping/index.html")
+got_title=$($py -c "import html,re,sys; m=re.search(r'<span id=\"beat-title\">(.*?)</span>', open(sys.argv[1]).read()); print(html.unescape(m.group(1)) if m else '')" \
+  "$out/lesson04.html")
+[[ "$got_title" == "2/"*". $want_title" ]] || fail "lesson-04.html?beat=2 shows beat '$got_title', expected '2/N. $want_title'"
+
+# (4) a broken domain dropped on the page
+bad='{"name": "broken", "loops": [ {"curves": [}'
+printf '%s' "$bad" >"$out/bad.json"
+cli_err=$(cd "$out" && "$hymesh" render bad.json -o bad.png 2>&1 >/dev/null); rc=$?
+[[ $rc -ne 0 ]] || fail "hymesh render accepted the broken file"
+want=${cli_err#hymesh: }
+want=${want//bad.json//upload/bad.json}
+enc=$($py -c "import sys, urllib.parse; print(urllib.parse.quote(sys.argv[1]))" "$bad")
+dump "session.html?case=bad&domain=naca0012&text=$enc" "$out/bad.html" 20000
+$py "$src/tests/web/compare.py" bad "$out/bad.html" "$want" || fail "bad domain: the page's error differs from the command line's"
+
+# (5) size
+size=$(( $(stat -c %s "$site/hymesh.wasm") + $(stat -c %s "$site/hymesh.js") ))
+echo "web: hymesh.wasm + hymesh.js = $size bytes, hymesh.data = $(stat -c %s "$site/hymesh.data") bytes"
+[[ $size -lt 6000000 ]] || fail "hymesh.wasm + hymesh.js = $size bytes, budget 6 MB"
+
+[[ $fails -eq 0 ]] && echo "web_site: all passed"
+exit $((fails > 0))
