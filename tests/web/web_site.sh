@@ -35,7 +35,7 @@ done
 # dump URL OUT [BUDGET_MS]: the page's DOM after the virtual time budget.
 dump() {
   timeout 300 chromium --headless --no-sandbox --use-gl=swiftshader --enable-unsafe-swiftshader \
-    --virtual-time-budget="${3:-20000}" --window-size=1200,900 --dump-dom "http://127.0.0.1:$port/$1" >"$2" 2>"$2.log"
+    --virtual-time-budget="${3:-20000}" --window-size=1500,1200 --dump-dom "http://127.0.0.1:$port/$1" >"$2" 2>"$2.log"
 }
 
 # (1) stages
@@ -49,7 +49,7 @@ first=$(sed -n 's/.*first frame \([0-9]*\) ms.*/\1/p' "$out/stages.txt")
 dirs=()
 for l in "$src"/lessons/[0-9][0-9]-*.json; do
   name=$(basename "$l" .json)
-  "$hymesh" lesson "$l" -o "$out/lesson/$name" >/dev/null 2>"$out/lesson-$name.err" || fail "hymesh lesson $name failed"
+  "$hymesh" lesson "$l" --out "$out/lesson/$name" --size 320x240 >/dev/null 2>"$out/lesson-$name.err" || fail "hymesh lesson $name failed"
   dirs+=("$out/lesson/$name")
 done
 dump "session.html?case=lessons" "$out/lessons.html" 120000
