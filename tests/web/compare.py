@@ -56,8 +56,10 @@ def stages(dom, hymesh, domain, outdir):
         x, y, vw, vh = shot['view']
         cw, ch, cb, crows = read_png(base64.b64decode(shot['png']))
         ref = '%s/render-%d.png' % (outdir, shot['step'])
-        subprocess.run([hymesh, 'render', domain, '--step', str(shot['step']), '--size', '%dx%d' % (vw, vh),
-                        '--palette', 'dark', '-o', ref], check=True, stdout=subprocess.DEVNULL)
+        r = subprocess.run([hymesh, 'render', domain, '--step', str(shot['step']), '--size', '%dx%d' % (vw, vh),
+                            '--palette', 'dark', '-o', ref], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if r.returncode != 0:
+            fails.append('%s step %d: hymesh render: %s' % (shot['stage'], shot['step'], r.stderr.strip())); continue
         rw, rh, rb, rrows = read_png(open(ref, 'rb').read())
         if (rw, rh) != (vw, vh):
             fails.append('%s: render is %dx%d, the view %dx%d' % (shot['stage'], rw, rh, vw, vh)); continue
