@@ -57,7 +57,7 @@ struct RingZone {
            heap_bytes(normal.fan_corners) + normal.capped.size() / 8;
   }
 };
-static_assert(sizeof(RingZone) == 760, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(RingZone) == 760, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.
@@ -73,7 +73,7 @@ struct StructuredState {
     return b;
   }
 };
-static_assert(sizeof(StructuredState) == 40, "StructuredState changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(StructuredState) == 40, "StructuredState changed: hash the new field in fingerprint(), count it in bytes()");
 
 class StructuredZonesStage final : public StageWithState<StructuredState> {
  public:
