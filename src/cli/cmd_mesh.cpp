@@ -8,10 +8,12 @@
 #include "io/extruded_msh.hpp"
 #include "io/input_error.hpp"
 #include "io/mesh_writers.hpp"
+#include "mesh/quality.hpp"
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include "stages/structured_zones.hpp"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +80,21 @@ int run_mesh(const MeshArgs& args) {
   std::optional<AtomicOutput> stats_file;
   std::string stats_text;
   if (!args.stats.empty()) {
+    // Smallest angles apart: the unstructured zone's triangles (the paper's 30° target) and each
+    // ring's fan triangles (normal columns: first-layer cells of a fan, with a narrow apex at
+    // the corner by design, as gmsh's boundary-layer fans have).
+    std::vector<double> zone_min_angle(m.zone_names.size(), 180.0);
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tri = m.triangles[t];
+      const double a = triangle_quality(m.nodes[size_t(tri[0])], m.nodes[size_t(tri[1])], m.nodes[size_t(tri[2])]).min_angle_deg;
+      double& z = zone_min_angle[size_t(m.triangle_zone[t])];
+      z = std::min(z, a);
+    }
+    auto min_angle_of = [&](const std::string& zone) {
+      for (size_t z = 0; z < m.zone_names.size(); ++z)
+        if (m.zone_names[z] == zone && zone_min_angle[z] < 180.0) return zone_min_angle[z];
+      return 0.0;
+    };
     nlohmann::json zones = nlohmann::json::array();
     for (const RingZone& r : p.state().get<StructuredState>().rings) {
       const GridQuality& q = r.quality;
@@ -86,6 +103,7 @@ int run_mesh(const MeshArgs& args) {
       zones.push_back({{"name", "ring" + std::to_string(r.zone)},
                        {"quads", r.grid.cell_count() - fan_triangles},
                        {"fan_triangles", fan_triangles},
+                       {"fan_min_angle_deg", fan_triangles ? min_angle_of("ring" + std::to_string(r.zone)) : 0.0},
                        {"layers", r.grid.nk},
                        {"min_scaled_jacobian", q.scaled_jacobian.min},
                        {"mean_scaled_jacobian", q.scaled_jacobian.mean},
@@ -101,6 +119,7 @@ int run_mesh(const MeshArgs& args) {
                         {"max_aspect_ratio", s.max_aspect_ratio},
                         {"max_skewness", s.max_skewness},
                         {"min_angle_deg", s.triangles ? s.min_angle_deg : 0.0},
+                        {"unstructured_min_angle_deg", min_angle_of("unstructured")},
                         {"max_angle_deg", s.max_angle_deg},
                         {"min_angle_histogram", s.min_angle_histogram},
                         {"mean_radius_ratio", s.mean_radius_ratio},
