@@ -57,6 +57,15 @@ json read_json(const std::string& path) {
   return json::parse(in);
 }
 
+// Steps p through sampling and the rings; true when a step's narration says a ring was thinned.
+bool run_rings_narrating_thickness(Pipeline& p) {
+  bool narrated = false;
+  while (!p.finished() && (p.current_stage()->name() == "sample" || p.current_stage()->name() == "structured")) {
+    p.step();
+    if (p.narration().find("thickness limited to") != std::string::npos) narrated = true;
+  }
+  return narrated;
+}
 }  // namespace
 
 TEST_CASE("ring thickness limits between two squares side by side", "[structured][ring-thickness]") {
@@ -183,13 +192,8 @@ TEST_CASE("rings round both elements of a two-element airfoil share a narrow slo
   for (const char* name : {"two-element-slot-0.1", "two-element-slot-3"}) {
     INFO(name);
     const double slot = std::string(name) == "two-element-slot-0.1" ? 0.001 : 0.03;
-    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/tests/data/" + name + ".json"));
-    Pipeline p(d, PipelineOptions{true});
-    bool narrated = false;
-    while (!p.finished() && (p.current_stage()->name() == "sample" || p.current_stage()->name() == "structured")) {
-      p.step();
-      if (p.narration().find("thickness limited to") != std::string::npos) narrated = true;
-    }
+    Pipeline p(std::make_shared<Domain>(read_domain_file(kSrc + "/tests/data/" + name + ".json")), PipelineOptions{true});
+    const bool narrated = run_rings_narrating_thickness(p);
     INFO(p.state().error);
     REQUIRE_FALSE(p.failed());
     CHECK(narrated);
@@ -228,13 +232,8 @@ TEST_CASE("normal-column rings round both elements share a narrow slot", "[struc
   for (const char* name : {"two-element-slot-0.1-normal", "two-element-slot-3-normal"}) {
     INFO(name);
     const bool narrow = std::string(name) == "two-element-slot-0.1-normal";  // 3 %: room for 3.3e-3 thick rings
-    auto d = std::make_shared<Domain>(read_domain_file(kSrc + "/tests/data/" + name + ".json"));
-    Pipeline p(d, PipelineOptions{true});
-    bool narrated = false;
-    while (!p.finished() && (p.current_stage()->name() == "sample" || p.current_stage()->name() == "structured")) {
-      p.step();
-      if (p.narration().find("thickness limited to") != std::string::npos) narrated = true;
-    }
+    Pipeline p(std::make_shared<Domain>(read_domain_file(kSrc + "/tests/data/" + name + ".json")), PipelineOptions{true});
+    const bool narrated = run_rings_narrating_thickness(p);
     INFO(p.state().error);
     REQUIRE_FALSE(p.failed());
     CHECK(narrated == narrow);
