@@ -8,12 +8,10 @@
 #include "io/extruded_msh.hpp"
 #include "io/input_error.hpp"
 #include "io/mesh_writers.hpp"
-#include "mesh/quality.hpp"
 #include "sizing/element_estimate.hpp"
 #include "stages/assemble.hpp"
 #include "stages/pipeline.hpp"
 #include "stages/structured_zones.hpp"
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -83,16 +81,9 @@ int run_mesh(const MeshArgs& args) {
     // Smallest angles apart: the unstructured zone's triangles (the paper's 30° target) and each
     // ring's fan triangles (normal columns: first-layer cells of a fan, with a narrow apex at
     // the corner by design, as gmsh's boundary-layer fans have).
-    std::vector<double> zone_min_angle(m.zone_names.size(), 180.0);
-    for (size_t t = 0; t < m.triangles.size(); ++t) {
-      const auto& tri = m.triangles[t];
-      const double a = triangle_quality(m.nodes[size_t(tri[0])], m.nodes[size_t(tri[1])], m.nodes[size_t(tri[2])]).min_angle_deg;
-      double& z = zone_min_angle[size_t(m.triangle_zone[t])];
-      z = std::min(z, a);
-    }
     auto min_angle_of = [&](const std::string& zone) {
       for (size_t z = 0; z < m.zone_names.size(); ++z)
-        if (m.zone_names[z] == zone && zone_min_angle[z] < 180.0) return zone_min_angle[z];
+        if (m.zone_names[z] == zone && s.zone_min_angle_deg[z] < 180.0) return s.zone_min_angle_deg[z];
       return 0.0;
     };
     nlohmann::json zones = nlohmann::json::array();

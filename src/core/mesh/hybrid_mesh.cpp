@@ -133,9 +133,13 @@ MeshStats mesh_stats(const HybridMesh& m) {
   }
   double rr = 0;
   const Histogram angle_bins = make_histogram({}, 0, 60, int(s.min_angle_histogram.size()));  // 10-degree bins
-  for (const auto& t : m.triangles) {
+  s.zone_min_angle_deg.assign(m.zone_names.size(), 180.0);
+  for (size_t k = 0; k < m.triangles.size(); ++k) {
+    const auto& t = m.triangles[k];
     TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
     s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
+    double& zone_min = s.zone_min_angle_deg[size_t(m.triangle_zone[k])];
+    zone_min = std::min(zone_min, tq.min_angle_deg);
     s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
     ++s.min_angle_histogram[size_t(angle_bins.bin_of(tq.min_angle_deg))];
     rr += tq.radius_ratio;

@@ -49,6 +49,9 @@ struct MeshStats {
   double min_angle_deg = 180, max_angle_deg = 0, mean_radius_ratio = 1;
   // Triangles by smallest angle in make_histogram's bins over [0, 60]: [0,10), [10,20), ... [50,60] degrees.
   std::array<std::size_t, 6> min_angle_histogram{};
+  // The smallest triangle angle of each zone (indexed as zone_names; 180 for a zone without
+  // triangles): the unstructured zone's apart from a normal-column ring's fan triangles.
+  std::vector<double> zone_min_angle_deg;
   bool conforming = false;
   std::string problem;  // check_mesh's message when not conforming
 };
