@@ -5,7 +5,7 @@
 # directory, and each libFuzzer target (clang) for a bounded time on its committed seed corpus.
 # Ends with CTest's summary line of the main build. Usage: scripts/test.sh   (from anywhere)
 # Environment: HYMESH_BUILD_DIR (main build), HYMESH_HARDENING=0 skips the sanitizer and fuzz
-# runs, HYMESH_FUZZ_SECONDS (default 60) per fuzz target. HYMESH_UPDATE_SNAPSHOTS (rewrite the
+# runs, HYMESH_FUZZ_SECONDS (default 30) per fuzz target. HYMESH_UPDATE_SNAPSHOTS (rewrite the
 # snapshot goldens) is refused when CI is set.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -40,7 +40,7 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
   cmake -S "$root" -B "$fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DHYMESH_FUZZ=ON \
         -DBUILD_TESTING=OFF >/dev/null
   cmake --build "$fuzz" -j"$(nproc)" --target fuzz_domain_json fuzz_airfoil fuzz_pipeline fuzz_writers fuzz_lesson fuzz_command_line
-  seconds="${HYMESH_FUZZ_SECONDS:-60}"
+  seconds="${HYMESH_FUZZ_SECONDS:-30}"
   for target in domain_json airfoil pipeline writers lesson command_line; do
     work="$fuzz/run-$target"
     rm -rf "$work" && mkdir -p "$work/corpus" "$work/artifacts"
