@@ -27,38 +27,13 @@ timeout 120 "$hymesh" render "$domain" --at sample -o "$out_dir/d.png" --layer d
   fail "render --layer density to PNG"
 timeout 120 "$hymesh" render "$domain" --at sample -o "$out_dir/plain.png" --size 400x400 >/dev/null ||
   fail "render without the layer"
-/usr/bin/python3 - "$out_dir/d.png" "$out_dir/plain.png" <<'PY' || fail "PNG pixels (see above)"
-import struct, sys, zlib
-def read_png(path):
-    data = open(path, 'rb').read()
-    assert data[:8] == b'\x89PNG\r\n\x1a\n'
-    pos, idat, w = 8, b'', 0
-    while pos < len(data):
-        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b'IHDR':
-            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-            assert depth == 8 and ctype in (2, 6), (depth, ctype)
-            bpp = 4 if ctype == 6 else 3
-        elif kind == b'IDAT':
-            idat += body
-        pos += 12 + n
-    raw, rows, prev = zlib.decompress(idat), [], bytearray(w * bpp)
-    stride = w * bpp + 1
-    for y in range(h):
-        f, line = raw[y * stride], bytearray(raw[y * stride + 1:(y + 1) * stride])
-        for i in range(len(line)):
-            a = line[i - bpp] if i >= bpp else 0
-            b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line)); prev = line
-    return lambda x, y: tuple(rows[y][x * bpp:x * bpp + 3])
-d, plain = read_png(sys.argv[1]), read_png(sys.argv[2])
+/usr/bin/python3 - "$out_dir/d.png" "$out_dir/plain.png" "$src/tests" <<'PY' || fail "PNG pixels (see above)"
+import sys
+sys.path.insert(0, sys.argv[3])
+from png_util import read_png, pixel_at
+d_image, plain_image = read_png(sys.argv[1]), read_png(sys.argv[2])
+d = lambda x, y: pixel_at(d_image, x, y)
+plain = lambda x, y: pixel_at(plain_image, x, y)
 ppu = 400 / (4 * 1.1)  # the fit camera's 5 % margin on each side
 px = lambda x, y: (int(200 + (x - 2) * ppu), int(200 - (y - 2) * ppu))
 white = (255, 255, 255)

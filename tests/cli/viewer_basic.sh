@@ -17,49 +17,8 @@ fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 run() { xvfb-run -a -s "-screen 0 1600x1000x24" "$viewer" "$@"; }
 
-# PNG helper: "info FILE" prints W H; "stats FILE" prints W H distinct-colours reddish-pixels;
-# "diff A B" prints the fraction of pixels that differ by more than 8 in a channel.
-cat > "$out/png.py" <<'PY'
-import struct, sys, zlib
-def read(path):
-    d = open(path, 'rb').read()
-    assert d[:8] == b'\x89PNG\r\n\x1a\n', path + ': not a PNG'
-    pos, idat = 8, b''
-    while pos < len(d):
-        n, = struct.unpack('>I', d[pos:pos + 4]); kind = d[pos + 4:pos + 8]; body = d[pos + 8:pos + 8 + n]; pos += 12 + n
-        if kind == b'IHDR': w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-        elif kind == b'IDAT': idat += body
-    bpp = {2: 3, 6: 4}[ctype]; raw = zlib.decompress(idat); stride = w * bpp
-    rows, prev, i = [], bytearray(stride), 0
-    for _ in range(h):
-        f = raw[i]; line = bytearray(raw[i + 1:i + 1 + stride]); i += 1 + stride
-        for x in range(stride):
-            a = line[x - bpp] if x >= bpp else 0; b = prev[x]; c = prev[x - bpp] if x >= bpp else 0
-            if f == 1: line[x] = (line[x] + a) & 255
-            elif f == 2: line[x] = (line[x] + b) & 255
-            elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line)); prev = line
-    return w, h, bpp, b''.join(rows)
-cmd = sys.argv[1]
-if cmd == 'info':
-    d = open(sys.argv[2], 'rb').read(24); print(*struct.unpack('>II', d[16:24]))
-elif cmd == 'stats':
-    w, h, bpp, px = read(sys.argv[2])
-    colours, red = set(), 0
-    for i in range(0, len(px), bpp):
-        r, g, b = px[i], px[i + 1], px[i + 2]
-        colours.add((r, g, b))
-        red += r > g + 40 and r > b + 40
-    print(w, h, len(colours), red)
-elif cmd == 'diff':
-    w1, h1, b1, p1 = read(sys.argv[2]); w2, h2, b2, p2 = read(sys.argv[3])
-    if (w1, h1) != (w2, h2): print(1.0); sys.exit()
-    bad = sum(1 for i in range(w1 * h1) if max(abs(p1[i * b1 + k] - p2[i * b2 + k]) for k in range(3)) > 8)
-    print(bad / (w1 * h1))
-PY
+# PNG helper (tests/png_util.py): info, stats, diff, ink.
+png="$src/tests/png_util.py"
 
 # (1) + (2): stepping, layers, camera, click; export of the fitted view in the light palette.
 cat > "$out/basic.txt" <<'S'
@@ -83,16 +42,16 @@ S
 log=$(run "$src/lessons/domains/naca0012.json" --size 1400x900 --script "$out/basic.txt" --screenshot "$out/basic.png"); rc=$?
 [[ $rc -eq 0 ]] || fail "basic script: exit $rc"
 [[ "$log" == *"step 112, sample"*"pinned ("* ]] || fail "basic script: expected step 112 in the sample stage with a pinned point, got: $log"
-read -r w h colours red < <($py "$out/png.py" stats "$out/basic.png")
+read -r w h colours red < <($py "$png" stats "$out/basic.png")
 [[ "$w $h" == "1400 900" ]] || fail "basic screenshot is ${w}x${h}, expected 1400x900"
 [[ ${colours:-0} -gt 200 ]] || fail "basic screenshot looks blank ($colours colours)"
 [[ $(stat -c %s "$out/basic.png") -gt 50000 ]] || fail "basic screenshot is suspiciously small"
 basic_red=${red:-0}
 
-read -r vw vh < <($py "$out/png.py" info "$out/view120.png")
+read -r vw vh < <($py "$png" info "$out/view120.png")
 "$hymesh" render "$src/lessons/domains/naca0012.json" --step 120 --size "${vw}x${vh}" --palette light -o "$out/cli120.png" >/dev/null \
   || fail "hymesh render failed"
-frac=$($py "$out/png.py" diff "$out/view120.png" "$out/cli120.png")
+frac=$($py "$png" diff "$out/view120.png" "$out/cli120.png")
 $py -c "import sys; sys.exit(0 if float('$frac') < 0.005 else 1)" \
   || fail "viewer export and hymesh render differ in a fraction $frac of the pixels"
 
@@ -107,7 +66,7 @@ grep -v '^export' "$out/basic.txt" > "$out/bad.txt"  # the same commands, nothin
 log=$(run "$src/tests/data/bad/open-loop.json" --size 1400x900 --script "$out/bad.txt" --screenshot "$out/bad.png" 2>&1); rc=$?
 [[ $rc -eq 0 ]] || fail "bad file: exit $rc (crashed?): $log"
 [[ "$log" == *"no domain loaded; error: "*"open-loop.json"*"open"* ]] || fail "bad file: the error is not reported: $log"
-read -r w h colours red < <($py "$out/png.py" stats "$out/bad.png")
+read -r w h colours red < <($py "$png" stats "$out/bad.png")
 [[ "$w $h" == "1400 900" && ${red:-0} -gt 20000 && ${red:-0} -gt $((basic_red * 4)) ]] \
   || fail "bad file: no error panel in the screenshot (${w}x${h}, $red reddish pixels vs $basic_red)"
 

@@ -26,32 +26,8 @@ size_of() { $py -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print(
 field() { sed -n "s/.*[:,] $1 \([^,]*\).*/\1/p" <<<"$2"; }
 reports() { grep "hymesh-view: report:" <<<"$1"; }
 
-# Pixels of a PNG that differ from its top-left pixel (the background), pure Python.
-cat > "$out/ink.py" <<'PY'
-import struct, sys, zlib
-d = open(sys.argv[1], 'rb').read(); pos, idat = 8, b''
-while pos < len(d):
-    n, = struct.unpack('>I', d[pos:pos + 4]); kind = d[pos + 4:pos + 8]; body = d[pos + 8:pos + 8 + n]; pos += 12 + n
-    if kind == b'IHDR': w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-    elif kind == b'IDAT': idat += body
-bpp = {2: 3, 6: 4}[ctype]; raw = zlib.decompress(idat); stride = w * bpp
-prev, i, ink, bg = bytearray(stride), 0, 0, None
-for _ in range(h):
-    f = raw[i]; line = bytearray(raw[i + 1:i + 1 + stride]); i += 1 + stride
-    for x in range(stride):
-        a = line[x - bpp] if x >= bpp else 0; b = prev[x]; c = prev[x - bpp] if x >= bpp else 0
-        if f == 1: line[x] = (line[x] + a) & 255
-        elif f == 2: line[x] = (line[x] + b) & 255
-        elif f == 3: line[x] = (line[x] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    px = [bytes(line[k:k + 3]) for k in range(0, stride, bpp)]
-    if bg is None: bg = px[0]
-    ink += sum(1 for p in px if p != bg)
-    prev = line
-print(ink)
-PY
+# PNG helper (tests/png_util.py): info, stats, diff, ink.
+png="$src/tests/png_util.py"
 
 # (1) --ui-scale 2 at 1920x1080: fits, full-size screenshot, panels and canvas at scale 2.
 cat > "$out/scale.txt" <<'S'
@@ -91,7 +67,7 @@ for s in 1 2; do
   sed "s#EXPORT#$out/ink$s.png#" "$out/ink.txt" > "$out/ink$s.txt"
   log=$(run "$naca" --size 1024x768 --ui-scale $s --script "$out/ink$s.txt" 2>&1) || fail "ink at scale $s: $log"
 done
-ink1=$($py "$out/ink.py" "$out/ink1.png"); ink2=$($py "$out/ink.py" "$out/ink2.png")
+ink1=$($py "$png" ink "$out/ink1.png"); ink2=$($py "$png" ink "$out/ink2.png")
 [[ "$(size_of "$out/ink1.png")" == "$(size_of "$out/ink2.png")" ]] || fail "the two views differ in size"
 (( ink2 * 10 > ink1 * 15 )) || fail "lines at --ui-scale 2 are not thicker: $ink2 drawn pixels against $ink1 at scale 1"
 
