@@ -79,8 +79,8 @@ int run_mesh(const MeshArgs& args) {
   std::string stats_text;
   if (!args.stats.empty()) {
     // Smallest angles apart: the unstructured zone's triangles (the paper's 30° target) and each
-    // ring's fan triangles (normal columns: first-layer cells of a fan, with a narrow apex at
-    // the corner by design, as gmsh's boundary-layer fans have).
+    // ring's fan triangles (normal columns: a fan's first-layer cells at the corner and the
+    // triangles where its sectors halve).
     auto min_angle_of = [&](const std::string& zone) {
       for (size_t z = 0; z < m.zone_names.size(); ++z)
         if (m.zone_names[z] == zone && s.zone_min_angle_deg[z] < 180.0) return s.zone_min_angle_deg[z];
@@ -89,10 +89,9 @@ int run_mesh(const MeshArgs& args) {
     nlohmann::json zones = nlohmann::json::array();
     for (const RingZone& r : p.state().get<StructuredState>().rings) {
       const GridQuality& q = r.quality;
-      int fan_triangles = 0;  // normal columns: a fan's first-layer cells are triangles
-      for (int i = 0; i < r.grid.ni; ++i) fan_triangles += r.grid.collapsed(i, 0);
+      const int fan_triangles = r.grid.cell_counts().triangles;  // normal columns: a fan's cells
       zones.push_back({{"name", "ring" + std::to_string(r.zone)},
-                       {"quads", r.grid.cell_count() - fan_triangles},
+                       {"quads", r.grid.cell_counts().quads},
                        {"fan_triangles", fan_triangles},
                        {"fan_min_angle_deg", fan_triangles ? min_angle_of("ring" + std::to_string(r.zone)) : 0.0},
                        {"layers", r.grid.nk},

@@ -75,6 +75,46 @@ TEST_CASE("normal columns: a square gets a fan at each corner, triangles there, 
   CHECK(grid_quality(g).scaled_jacobian.min > 0.9);
 }
 
+TEST_CASE("normal columns: a thick fan halves its sectors layer by layer, no sliver at the corner", "[normal-columns]") {
+  // 90-degree corners, edges 1/16 long, a ring 0.5 thick: the outer row needs ceil(pi/4 / (1/16))
+  // = 13 sectors; the corner gets 4 (22.5 degrees), halved twice on the way out (16 outer).
+  NormalColumnSpec spec;
+  spec.kind = LayerKind::Uniform, spec.layers = 8, spec.thickness = 0.5;
+  const std::vector<Vec2> sq = square(16);
+  const NormalColumns c = make_normal_columns(sq, spec);
+  const StructuredGrid g = build_grid(c);
+  REQUIRE(c.fan_corners.size() == 4);
+  CHECK(c.columns() == 4 * 17 + 60);
+  CHECK(find_folded_cells(g).empty());
+  for (int corner = 0; corner < 4; ++corner) {
+    int at_corner = 0, born = 0;
+    for (int i = 0; i < g.ni; ++i)
+      if (c.point[size_t(i)] == 16 * corner) at_corner += c.shared[size_t(i)] == 1, born += c.shared[size_t(i)] >= 2;
+    CHECK(at_corner == 4);
+    CHECK(born == 12);
+  }
+  // Per fan: 4 triangles at the corner, then 3 per sector halved (4, then 8).
+  CHECK(g.cell_counts().triangles == 4 * (4 + 3 * 4 + 3 * 8));
+  // Every triangle of the ring (through the mesh, as written) keeps 10 degrees or more, and the
+  // outer row is spaced no wider than the wall.
+  double worst = 180, widest = 0;
+  for (int j = 0; j < g.nk; ++j)
+    for (int i = 0; i < g.ni; ++i) {
+      const auto q = g.cell(i, j);
+      switch (g.cell_kind(i, j)) {
+        case StructuredGrid::CellKind::Triangle: worst = std::min(worst, triangle_quality(q[0], q[2], q[3]).min_angle_deg); break;
+        case StructuredGrid::CellKind::Pair:
+          worst = std::min({worst, triangle_quality(q[0], q[1], q[3]).min_angle_deg, triangle_quality(q[1], q[2], q[3]).min_angle_deg});
+          break;
+        default: break;
+      }
+    }
+  for (int i = 0; i < g.ni; ++i) widest = std::max(widest, dist(g.node(i, g.nk), g.node(i + 1, g.nk)));
+  CHECK(worst >= 10.0);
+  CHECK(widest <= 1.0 / 16 * 1.0001);
+  CHECK(grid_quality(g).scaled_jacobian.min > 0.9);
+}
+
 TEST_CASE("normal columns: a concave corner keeps the first height (the column is lengthened)", "[normal-columns]") {
   // An L-shaped hole, clockwise: its inner corner at (1, 1) is concave seen from outside.
   std::vector<Vec2> l = {{0, 0}, {0, 2}, {1, 2}, {1, 1}, {2, 1}, {2, 0}};
@@ -207,6 +247,7 @@ struct Measured {
   double min_scaled_jacobian = INFINITY;
   double min_unstructured_angle = INFINITY;
   size_t ring_triangles = 0;
+  double min_ring_angle = INFINITY;  // the fans' triangles
 };
 
 static Measured measure(const ReadMesh& m, double h1) {
@@ -235,12 +276,11 @@ static Measured measure(const ReadMesh& m, double h1) {
   for (const auto& q : m.quads)
     r.min_scaled_jacobian = std::min(r.min_scaled_jacobian, quad_quality(m.nodes.at(q[0]), m.nodes.at(q[1]), m.nodes.at(q[2]),
                                                                           m.nodes.at(q[3]), 1).scaled_jacobian);
-  for (size_t t = 0; t < m.triangles.size(); ++t)
-    if (!m.triangle_in_ring[t]) {
-      const auto& v = m.triangles[t];
-      r.min_unstructured_angle = std::min(r.min_unstructured_angle,
-                                          triangle_quality(m.nodes.at(v[0]), m.nodes.at(v[1]), m.nodes.at(v[2])).min_angle_deg);
-    }
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& v = m.triangles[t];
+    double& worst = m.triangle_in_ring[t] ? r.min_ring_angle : r.min_unstructured_angle;
+    worst = std::min(worst, triangle_quality(m.nodes.at(v[0]), m.nodes.at(v[1]), m.nodes.at(v[2])).min_angle_deg);
+  }
   return r;
 }
 
@@ -293,6 +333,7 @@ TEST_CASE("normal columns round blunt trailing edges: first height within 1 %, s
     CHECK(r.worst_first_height_error < 0.01);
     CHECK(r.min_scaled_jacobian >= 0.5);
     CHECK(r.min_unstructured_angle >= 30.0);
+    CHECK(r.min_ring_angle >= 10.0);  // the fans halve layer by layer (3.2-3.3 degrees when dense from the corner)
   }
 }
 

@@ -94,7 +94,7 @@ GridQuality grid_quality(const StructuredGrid& grid) {
   const int orientation = -grid.inner_orientation;
   for (int j = 0; j < grid.nk; ++j) {
     for (int i = 0; i < grid.cells_per_row(); ++i) {
-      if (grid.collapsed(i, j)) continue;  // a fan's triangle, not a quad
+      if (grid.cell_kind(i, j) != StructuredGrid::CellKind::Quad) continue;  // a fan's triangles, not a quad
       const auto c = grid.cell(i, j);
       const QuadQuality q = quad_quality(c[0], c[1], c[2], c[3], orientation);
       gq.scaled_jacobian.add(q.scaled_jacobian);
@@ -103,7 +103,9 @@ GridQuality grid_quality(const StructuredGrid& grid) {
     }
   }
   for (int i = 0; i < grid.ni; ++i) {
-    for (int j = 0; j + 2 <= grid.nk; ++j) {
+    // A column born further out in a fan (shared_rows >= 2) starts at its first own edge.
+    const int shared = grid.shared_rows.empty() ? 0 : grid.shared_rows[size_t(i)];
+    for (int j = shared >= 2 ? shared : 0; j + 2 <= grid.nk; ++j) {
       const double h0 = dist(grid.node(i, j + 1), grid.node(i, j));
       const double h1 = dist(grid.node(i, j + 2), grid.node(i, j + 1));
       gq.growth_ratio.add(h0 > 0 ? h1 / h0 : std::numeric_limits<double>::infinity());

@@ -32,17 +32,15 @@ void name_boundaries(const Domain& d, HybridMesh& m) {
 }
 
 // The mesh node number (from 0 within the ring) of each grid node: the grid's own numbering,
-// except that the repeated corner point of a fan (normal columns) is one node, numbered where it
-// first appears.
+// except that a node a fan's column shares with its left neighbour (normal columns: the corner
+// point, the rows a column born further out shares) is one node, numbered where it first appears.
 std::vector<int> ring_node_numbers(const StructuredGrid& g) {
   std::vector<int> local(g.nodes.size());
   int next = 0;
   for (int j = 0; j <= g.nk; ++j)
     for (int i = 0; i < g.ni; ++i) {
       const size_t n = size_t(g.index(i, j));
-      local[n] = j == 0 && i > 0 && !g.column_point.empty() && g.column_point[size_t(i)] == g.column_point[size_t(i - 1)]
-                     ? local[size_t(g.index(i - 1, 0))]
-                     : next++;
+      local[n] = i > 0 && g.shares(i, j) ? local[size_t(g.index(i - 1, j))] : next++;
     }
   return local;
 }
@@ -72,9 +70,20 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       for (int i = 0; i < g.cells_per_row(); ++i) {
         std::array<int, 4> q = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
         if (flip) q = {q[0], q[3], q[2], q[1]};
-        if (g.collapsed(i, j)) {  // a fan's first-layer cell: the triangle without the repeated corner
+        const StructuredGrid::CellKind kind = g.cell_kind(i, j);
+        if (kind == StructuredGrid::CellKind::Empty) continue;
+        if (kind == StructuredGrid::CellKind::Triangle) {  // a fan's cell: the triangle without the repeated corner
           m.triangles.push_back(flip ? std::array<int, 3>{q[0], q[1], q[2]} : std::array<int, 3>{q[0], q[2], q[3]});
           m.triangle_zone.push_back(zone_index);
+          continue;
+        }
+        if (kind == StructuredGrid::CellKind::Pair) {  // (i,j),(i+1,j),(i,j+1) and (i+1,j),(i+1,j+1),(i,j+1)
+          const std::array<int, 4> c = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
+          for (std::array<int, 3> t : {std::array<int, 3>{c[0], c[1], c[3]}, std::array<int, 3>{c[1], c[2], c[3]}}) {
+            if (flip) std::swap(t[1], t[2]);
+            m.triangles.push_back(t);
+            m.triangle_zone.push_back(zone_index);
+          }
           continue;
         }
         m.quads.push_back(q);
@@ -93,7 +102,7 @@ HybridMesh assemble_mesh(const PipelineState& state) {
       BoundaryEdge in{id(i, 0), id(i + 1, 0), z.inner_loop, inner.edge_curve[size_t(point)], -1};
       BoundaryEdge out{id(i + 1, g.nk), id(i, g.nk), outer_tag, 0, -1};
       if (flip) std::swap(in.a, in.b), std::swap(out.a, out.b);
-      if (!g.collapsed(i, 0)) m.boundary_edges.push_back(in);
+      if (!g.shares(i + 1, 0)) m.boundary_edges.push_back(in);
       m.boundary_edges.push_back(out);
     }
   }

@@ -58,11 +58,10 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
   if (const auto* e = find_event<event::RingChecked>(state.events)) {
     const RingZone& ring = st.rings[size_t(e->zone)];
     if (ring.normal_columns()) {
-      int triangles = 0;
-      for (int i = 0; i < ring.grid.ni; ++i) triangles += ring.grid.collapsed(i, 0);
+      const StructuredGrid::CellCounts n = ring.grid.cell_counts();
       return narrate("zone {} checked (normal columns): {} quads and {} fan triangles, none folded; scaled Jacobian "
                      "{:.3f}..{:.3f}, edge ratio up to {:.3g}, skewness up to {:.3f}, layer growth {:.3f}..{:.3f}",
-                     e->zone, ring.grid.cell_count() - triangles, triangles, ring.quality.scaled_jacobian.min,
+                     e->zone, n.quads, n.triangles, ring.quality.scaled_jacobian.min,
                      ring.quality.scaled_jacobian.max, ring.quality.edge_ratio.max, ring.quality.skewness.max,
                      ring.quality.growth_ratio.min, ring.quality.growth_ratio.max);
     }
@@ -300,9 +299,19 @@ void draw_rings(const PipelineState& state, SceneBuilder& out) {
         size_t last = size_t(j + 1) * ni + (i + 1 == g.ni ? 0 : size_t(i + 1));
         if (i + 1 == g.ni ? ring.mapped < size_t(j + 2) * ni : ring.mapped <= last) continue;
         auto c = g.cell(i, j);
-        if (g.collapsed(i, j)) {  // a fan's first-layer triangle (normal columns)
-          if (g.inner_orientation < 0) out.triangle(c[0], c[2], c[3], Role::Triangle);
-          else out.triangle(c[0], c[3], c[2], Role::Triangle);
+        const StructuredGrid::CellKind kind = g.cell_kind(i, j);
+        if (kind == StructuredGrid::CellKind::Empty) continue;
+        auto triangle = [&](Vec2 a, Vec2 b, Vec2 e) {  // a fan's triangle (normal columns)
+          if (g.inner_orientation < 0) out.triangle(a, b, e, Role::Triangle);
+          else out.triangle(a, e, b, Role::Triangle);
+        };
+        if (kind == StructuredGrid::CellKind::Triangle) {
+          triangle(c[0], c[2], c[3]);
+          continue;
+        }
+        if (kind == StructuredGrid::CellKind::Pair) {
+          triangle(c[0], c[1], c[3]);
+          triangle(c[1], c[2], c[3]);
           continue;
         }
         if (g.inner_orientation < 0) out.quad(c[0], c[1], c[2], c[3], Role::Quad);
@@ -377,12 +386,13 @@ static void draw_column_heights(const RingZone& ring, SceneBuilder& out) {
   out.inset(std::move(inset));
 }
 
-// The columns of a ring with normal columns: every column as a segment from its inner point to
-// its top (the fans at sharp corners show as bundles from one point), the fan corners marked, the
-// column being mapped.
+// The columns of a ring with normal columns: every column as a segment from where it leaves its
+// neighbour (its inner point; a fan's columns from the corner, or from the row they are born at)
+// to its top, the fan corners marked, the column being mapped.
 static void draw_normal_columns(const RingZone& ring, SceneBuilder& out) {
   const NormalColumns& c = ring.normal;
-  for (int i = 0; i < c.columns(); ++i) out.segment(c.base[size_t(i)], c.node(i, ring.grid.nk), Role::ControlPolygon);
+  for (int i = 0; i < c.columns(); ++i)
+    out.segment(c.node(i, std::max(0, c.shared[size_t(i)] - 1)), c.node(i, ring.grid.nk), Role::ControlPolygon);
   for (int p : c.fan_corners) {
     const auto at = std::find(c.point.begin(), c.point.end(), p) - c.point.begin();
     out.point(c.base[size_t(at)], Role::Corner);

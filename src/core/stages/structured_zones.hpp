@@ -44,20 +44,20 @@ struct RingZone {
     h.put(folded.size());
     for (const FoldedCell& f : folded) h.put(f.i), h.put(f.j), h.put(f.worst_corner);
     h.put(quality.scaled_jacobian.min), h.put(quality.scaled_jacobian.max);
-    h.put(grid.column_point), h.put(normal.base), h.put(normal.point), h.put(normal.direction), h.put(normal.scale);
-    h.put(normal.heights), h.put(normal.fan_corners), h.put(normal.orientation);
+    h.put(grid.column_point), h.put(grid.shared_rows), h.put(normal.base), h.put(normal.point), h.put(normal.direction), h.put(normal.scale);
+    h.put(normal.heights), h.put(normal.shared), h.put(normal.fan_corners), h.put(normal.orientation);
     for (bool c : normal.capped) h.put(int(c));
     h.put(int(thickness.limited)), h.put(thickness.point), h.put(thickness.at), h.put(thickness.thickness);
     h.put(thickness.by), h.put(thickness.count);
   }
   std::size_t bytes() const {
     return 2 * heap_bytes(map.inner()) + 2 * heap_bytes(map.outer()) + heap_bytes(correspondence.outer) + heap_bytes(v) +
-           heap_bytes(grid.nodes) + heap_bytes(folded) + heap_bytes(grid.column_point) + heap_bytes(normal.base) +
+           heap_bytes(grid.nodes) + heap_bytes(folded) + heap_bytes(grid.column_point) + heap_bytes(grid.shared_rows) + heap_bytes(normal.base) +
            heap_bytes(normal.point) + heap_bytes(normal.direction) + heap_bytes(normal.scale) + heap_bytes(normal.heights) +
-           heap_bytes(normal.fan_corners) + normal.capped.size() / 8;
+           heap_bytes(normal.fan_corners) + heap_bytes(normal.shared) + normal.capped.size() / 8;
   }
 };
-static_assert(sizeof(void*) != 8 || sizeof(RingZone) == 760, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
+static_assert(sizeof(void*) != 8 || sizeof(RingZone) == 808, "RingZone changed: hash the new field in fingerprint(), count it in bytes()");
 
 // The structured stage's state: the rings (one per Domain::zones entry, once started) and the
 // zone being built.

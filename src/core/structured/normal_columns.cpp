@@ -34,6 +34,48 @@ double local_distance(const std::vector<Vec2>& poly, int i, int reach, Vec2 p) {
   return best;
 }
 
+double min_angle(Vec2 a, Vec2 b, Vec2 c) {
+  auto at = [](Vec2 p, Vec2 q, Vec2 r) { return std::abs(std::atan2(cross(q - p, r - p), dot2(q - p, r - p))); };
+  return std::min({at(a, b, c), at(b, c, a), at(c, a, b)});
+}
+
+// The smallest angle of the three triangles a sector of angle `theta` becomes where it is halved
+// at row b of a fan with heights d (radial columns): (A, M, D), (A, B, M), (B, C, M) with A, B at
+// row b on its two sides, D, C above them and M, the new column's first node, between D and C.
+double halving_quality(const std::vector<double>& d, double theta, int b) {
+  auto at = [&](int j, double angle) { return d[size_t(j)] * Vec2{std::cos(angle), std::sin(angle)}; };
+  const Vec2 a = at(b, 0), bb = at(b, theta), c = at(b + 1, theta), m = at(b + 1, theta / 2), e = at(b + 1, 0);
+  return std::min({min_angle(a, m, e), min_angle(a, bb, m), min_angle(bb, c, m)});
+}
+
+// The rows b_1 < ... < b_D (1 <= b < k) at which a fan's sectors, `theta` wide at the corner, are
+// halved, chosen to make the smallest angle of the halvings' triangles as large as it can be
+// (halving c has sectors theta / 2^(c-1)); ties go to the lower rows.
+std::vector<int> halving_rows(const std::vector<double>& d, double theta, int halvings) {
+  const int k = int(d.size()) - 1;
+  if (halvings == 0) return {};
+  // best[c][b]: the best smallest angle of halvings 0..c with halving c at row b; from[c][b] its b_{c-1}.
+  std::vector<std::vector<double>> best(size_t(halvings), std::vector<double>(size_t(k), -1));
+  std::vector<std::vector<int>> from(size_t(halvings), std::vector<int>(size_t(k), -1));
+  for (int c = 0; c < halvings; ++c)
+    for (int b = 1 + c; b <= k - halvings + c; ++b) {
+      const double q = halving_quality(d, theta / double(1 << c), b);
+      if (c == 0) {
+        best[0][size_t(b)] = q;
+        continue;
+      }
+      for (int p = c; p < b; ++p)
+        if (best[size_t(c) - 1][size_t(p)] >= 0 && std::min(q, best[size_t(c) - 1][size_t(p)]) > best[size_t(c)][size_t(b)])
+          best[size_t(c)][size_t(b)] = std::min(q, best[size_t(c) - 1][size_t(p)]), from[size_t(c)][size_t(b)] = p;
+    }
+  int b = -1;
+  for (int r = 1; r < k; ++r)
+    if (best.back()[size_t(r)] >= 0 && (b < 0 || best.back()[size_t(r)] > best.back()[size_t(b)])) b = r;
+  std::vector<int> rows(static_cast<size_t>(halvings), 0);
+  for (int c = halvings - 1; c >= 0; --c) rows[size_t(c)] = b, b = from[size_t(c)][size_t(b)];
+  return rows;
+}
+
 }  // namespace
 
 std::vector<double> wall_heights(const NormalColumnSpec& spec) {
@@ -116,25 +158,43 @@ NormalColumns make_normal_columns(const std::vector<Vec2>& inner, const NormalCo
         else for (double& x : d) x *= f;
       }
     }
-    auto add = [&](Vec2 direction) {
+    auto add = [&](Vec2 direction, int shared) {
       c.base.push_back(inner[size_t(i)]);
       c.point.push_back(i);
       c.direction.push_back(direction);
       c.heights.push_back(d);
       c.capped.push_back(capped);
+      c.shared.push_back(shared);
     };
     if (fan[size_t(i)]) {
       c.fan_corners.push_back(i);
       const double t = turn[size_t(i)];
-      // At least floor(turn / fan_step) sectors, and enough that the fan's outer row is spaced no
-      // wider than the longer of the corner's two edges: the unstructured zone meets the ring's
-      // outer row, and edges there much longer than the sampling around them cost it its 30
-      // degrees (the first-layer triangles of the fan get a smaller apex instead).
+      const int k = spec.layers;
+      // The outer row has at least floor(turn / fan_step) sectors, and enough that it is spaced
+      // no wider than the longer of the corner's two edges: the unstructured zone meets the
+      // ring's outer row, and edges there much longer than the sampling around them cost it its
+      // 30 degrees. The corner has about `base` sectors, as many as fit fan_step; they halve D
+      // times on the way out (a row per halving, from row 1 to row k-1), so the corner gets
+      // ceil(outer / 2^D) of them, between base and 2 base unless the layers are too few.
       const double edge = std::max(dist(inner[size_t((i + n - 1) % n)], inner[size_t(i)]), dist(inner[size_t(i)], inner[size_t((i + 1) % n)]));
-      const int sectors = std::max({2, int(std::floor(std::abs(t) / step + 1e-9)), int(std::ceil(std::abs(t) * d.back() / edge - 1e-9))});
-      for (int s = 0; s <= sectors; ++s) add(rotate(edge_normal[size_t((i + n - 1) % n)], t * s / sectors));
+      const int base = std::max(2, int(std::floor(std::abs(t) / step + 1e-9)));
+      const int wanted = std::max(base, int(std::ceil(std::abs(t) * d.back() / edge - 1e-9)));
+      int halvings = 0;
+      while (halvings < std::min(k - 1, 20) && base * (2 << halvings) <= wanted) ++halvings;
+      const int corner_sectors = (wanted + (1 << halvings) - 1) >> halvings;
+      const std::vector<int> rows = halving_rows(d, std::abs(t) / corner_sectors, halvings);
+      std::vector<std::pair<double, int>> fan_columns;  // (fraction of the turn, rows shared)
+      for (int s = 0; s <= corner_sectors; ++s) fan_columns.emplace_back(double(s) / corner_sectors, s == 0 ? 0 : 1);
+      for (int b : rows) {
+        std::vector<std::pair<double, int>> next;
+        for (size_t s = 0; s + 1 < fan_columns.size(); ++s)
+          next.push_back(fan_columns[s]), next.emplace_back(0.5 * (fan_columns[s].first + fan_columns[s + 1].first), b + 1);
+        next.push_back(fan_columns.back());
+        fan_columns = std::move(next);
+      }
+      for (const auto& [fraction, shared] : fan_columns) add(rotate(edge_normal[size_t((i + n - 1) % n)], t * fraction), shared);
     } else {
-      add(dir[size_t(i)]);
+      add(dir[size_t(i)], 0);
     }
   }
   // Scale: the first node's distance to the (local) inner polyline is d_1. It is d_1 at scale 1
@@ -168,6 +228,7 @@ StructuredGrid build_grid(const NormalColumns& columns) {
   g.periodic = true;
   g.inner_orientation = columns.orientation;
   g.column_point = columns.point;
+  g.shared_rows = columns.shared;
   g.nodes.resize(size_t(g.ni) * size_t(g.nk + 1));
   for (int j = 0; j <= g.nk; ++j)
     for (int i = 0; i < g.ni; ++i) g.nodes[size_t(g.index(i, j))] = j == 0 ? columns.base[size_t(i)] : columns.node(i, j);

@@ -4,7 +4,11 @@
 // do not cross sharp corners); at a sharp convex corner (a trailing edge, the two corners of a
 // blunt trailing-edge base) a fan of collapsed columns all rising from the corner point turns
 // from the incoming edge's normal to the outgoing one, so the cells between two of them in the
-// first layer are triangles. The nodes of column i are base + scale_i d_j dir_i, where d_j are
+// first layer are triangles. A fan starts with few sectors (each at most fan_step wide, so the
+// first-layer triangles at the corner are not slivers) and halves them layer by layer as its
+// rows widen, until its outer row is spaced no wider than the wall: a column born at row b+1
+// bisects its sector and shares rows 0 .. b with its left neighbour, and the sector's cell at row
+// b becomes three triangles (StructuredGrid::CellKind). The nodes of column i are base + scale_i d_j dir_i, where d_j are
 // the wall-normal heights (geometric d_j = h1 (r^j - 1)/(r - 1), or thickness times a uniform or
 // tanh v_j) and scale_i >= 1 makes the first node's distance to the inner polyline exactly d_1
 // where the column leans off the local normal (at concave points and after smoothing).
@@ -36,11 +40,13 @@ struct NormalColumns {
   std::vector<double> scale;    // >= 1: node (i, j) = base + scale * heights[i][j] * direction
   std::vector<std::vector<double>> heights;  // per column d_0 = 0 .. d_k, wall-normal
   std::vector<bool> capped;     // the column's thickness was limited by max_thickness
+  std::vector<int> shared;       // rows 0 .. shared[i]-1 are column i-1's nodes (StructuredGrid::shared_rows)
   std::vector<int> fan_corners;  // inner points with a fan, ascending
   int orientation = 1;          // +1: the inner loop runs CCW
 
   int columns() const { return int(base.size()); }
   Vec2 node(int i, int j) const {
+    while (j < shared[size_t(i)]) --i;  // column 0 shares none
     return base[size_t(i)] + scale[size_t(i)] * heights[size_t(i)][size_t(j)] * direction[size_t(i)];
   }
   bool collapsed_after(int i) const {  // columns i and i+1 (periodic) rise from one point

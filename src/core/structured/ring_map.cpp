@@ -199,6 +199,30 @@ std::array<Vec2, 4> StructuredGrid::cell(int i, int j) const {
   return {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
 }
 
+StructuredGrid::CellKind StructuredGrid::cell_kind(int i, int j) const {
+  if (shared_rows.empty()) return CellKind::Quad;
+  const int s = shared_rows[static_cast<size_t>(index(i + 1, 0))];
+  if (j + 1 < s) return CellKind::Empty;
+  if (j + 1 == s) return CellKind::Triangle;
+  if (j == 0) return CellKind::Quad;
+  // The column owning node (i, j+1): was it born at row j (its node there its left neighbour's)?
+  int owner = index(i, 0);
+  while (j + 1 < shared_rows[static_cast<size_t>(owner)]) owner = index(owner - 1, 0);
+  return shared_rows[static_cast<size_t>(owner)] == j + 1 ? CellKind::Pair : CellKind::Quad;
+}
+
+StructuredGrid::CellCounts StructuredGrid::cell_counts() const {
+  CellCounts n;
+  for (int j = 0; j < nk; ++j)
+    for (int i = 0; i < cells_per_row(); ++i) switch (cell_kind(i, j)) {
+        case CellKind::Quad: ++n.quads; break;
+        case CellKind::Triangle: ++n.triangles; break;
+        case CellKind::Pair: n.triangles += 2; break;
+        case CellKind::Empty: break;
+      }
+  return n;
+}
+
 namespace {
 
 void check_layer_vector(const std::vector<double>& v) {
@@ -247,8 +271,15 @@ std::vector<FoldedCell> find_folded_cells(const StructuredGrid& grid) {
     for (int i = 0; i < grid.cells_per_row(); ++i) {
       const auto c = grid.cell(i, j);
       double worst = std::numeric_limits<double>::infinity();
-      if (grid.collapsed(i, j)) {
+      const StructuredGrid::CellKind kind = grid.cell_kind(i, j);
+      if (kind == StructuredGrid::CellKind::Empty) continue;
+      if (kind == StructuredGrid::CellKind::Triangle) {
         worst = expected * orient2d(c[0], c[2], c[3]);
+        if (!(worst > 0.0)) folded.push_back({i, j, worst});
+        continue;
+      }
+      if (kind == StructuredGrid::CellKind::Pair) {
+        worst = std::min(expected * orient2d(c[0], c[1], c[3]), expected * orient2d(c[1], c[2], c[3]));
         if (!(worst > 0.0)) folded.push_back({i, j, worst});
         continue;
       }

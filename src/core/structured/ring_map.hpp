@@ -110,12 +110,28 @@ struct StructuredGrid {
   // a fan repeats a corner point, and the first-layer cell between two such columns is a
   // triangle. Empty (the paper's map): column i rises from inner point i.
   std::vector<int> column_point;
+  // Normal columns only: rows 0 .. shared_rows[i] - 1 of column i are column i-1's nodes (one
+  // mesh node each). A fan's columns share row 0 (the corner point); a column born further out
+  // in a fan shares rows 0 .. b with its left neighbour and leaves it at row b + 1, halving a
+  // sector. Empty (the paper's map) or 0: the column's nodes are its own. Column 0 shares none.
+  std::vector<int> shared_rows;
 
-  // Cell (i, j) is the triangle (i,j), (i+1,j+1), (i,j+1): its two inner corners are one point.
-  bool collapsed(int i, int j) const {
-    return j == 0 && !column_point.empty() &&
-           column_point[static_cast<size_t>(i)] == column_point[static_cast<size_t>((i + 1) % ni)];
+  // The kind of cell (i, j) (corners (i,j), (i+1,j), (i+1,j+1), (i,j+1)):
+  //  Quad;  Triangle: (i,j), (i+1,j+1), (i,j+1), its two lower corners one node (a fan's first
+  //  cell, or the left half of a sector where column i+1 is born at row j);  Pair: the quad whose
+  //  left edge is a newborn column's slanted first edge, split into the triangles (i,j), (i+1,j),
+  //  (i,j+1) and (i+1,j), (i+1,j+1), (i,j+1);  Empty: all its corners are column i's (rows a
+  //  newborn column shares).
+  enum class CellKind { Quad, Triangle, Pair, Empty };
+  CellKind cell_kind(int i, int j) const;
+  bool shares(int i, int j) const {  // node (i, j) is node (i-1, j)
+    return !shared_rows.empty() && j < shared_rows[static_cast<size_t>(((i % ni) + ni) % ni)];
   }
+  bool collapsed(int i, int j) const { return cell_kind(i, j) == CellKind::Triangle; }
+  struct CellCounts {
+    int quads = 0, triangles = 0;
+  };
+  CellCounts cell_counts() const;  // Pair counts two triangles
 
   int index(int i, int j) const;  // i taken modulo ni when periodic
   Vec2 node(int i, int j) const { return nodes[static_cast<size_t>(index(i, j))]; }
@@ -137,7 +153,7 @@ struct FoldedCell {
 // For every cell, the corner value at each of its 4 corners is orient2d(corner, next, previous)
 // times the expected cell orientation (-inner_orientation): twice the area of the corner
 // triangle, positive when unfolded. Its sign is exact (geometry/predicates). A cell with any
-// corner value <= 0 is folded (or degenerate); they are listed in order j, then i. A collapsed
-// cell (grid.collapsed) is checked as its triangle.
+// corner value <= 0 is folded (or degenerate); they are listed in order j, then i. A Triangle
+// or Pair cell (grid.cell_kind) is checked as its triangles; an Empty one is skipped.
 std::vector<FoldedCell> find_folded_cells(const StructuredGrid& grid);
 }  // namespace hymesh
