@@ -3,7 +3,7 @@
 # meshed with its rings and written as .msh and .su2; gmsh reads the .msh (no error, the same
 # element count in its re-export), meshio (Debian's, /usr/bin/python3) reads both and they agree
 # with `hymesh mesh --stats`: one ring per airfoil element, the walls and the far field as named
-# boundaries, every quad positive, every triangle at 30 degrees or more. The cases whose rings do
+# boundaries, every quad positive, every triangle at 30 degrees or more (the fans' 10 or more). The cases whose rings do
 # not work yet (blunt trailing edges fold; a 0.1 % slot is thinner than an offset ring allows) are
 # meshed without their zones, so that their profiles, far field and density are known to be
 # valid, and checked the same way. Every file of the set is in one list or the other.
@@ -36,14 +36,17 @@ assert len(stats["zones"]) == rings, (name, stats["zones"])
 assert stats["conforming"] is True, name
 assert rings == 0 or (stats["quads"] > 0 and stats["min_scaled_jacobian"] > 0), (name, stats["min_scaled_jacobian"])
 # The unstructured zone's smallest angle; a normal-column ring's fan triangles are apart. The
-# paper's 30° holds without rings and round e211 and the 3 % slot; next to the blunt-TE rings it
-# is 29.0-29.9° (measured; the 30° target of issue 16 is not met there yet), and in the 0.1 %
-# slot, narrower than h allows (the narrow-gap warning), 8.7°.
-floor = 8.0 if name.startswith("main-flap-slot01") else 30.0 if rings == 0 or name in ("e211", "main-flap-slot3") else 29.0
+# paper's 30° holds without rings and next to every ring (30.0-32.2° measured, 29.0-29.9° next to
+# the blunt-TE rings while the fans were dense from the corner), except in the 0.1 % slot,
+# narrower than h allows (the narrow-gap warning): 8.7°.
+floor = 8.0 if name.startswith("main-flap-slot01") else 30.0
 assert stats["unstructured_min_angle_deg"] >= floor, (name, stats["unstructured_min_angle_deg"])
 if rings == 0: assert stats["min_angle_deg"] == stats["unstructured_min_angle_deg"], name
 for z in stats["zones"]:
-    assert z["min_scaled_jacobian"] >= 0.5, (name, z)
+    assert z["min_scaled_jacobian"] >= 0.9, (name, z)
+    # The fans halve their sectors layer by layer: no sliver at the corner (10.3-32.7° measured;
+    # 3.2-3.3° when they were dense from the corner).
+    assert z["fan_triangles"] == 0 or z["fan_min_angle_deg"] >= 10.0, (name, z)
 for ext in ("msh", "su2"):
     m = meshio.read(f"{tmp}/{name}.{ext}")
     count = lambda t: sum(len(b.data) for b in m.cells if b.type == t)

@@ -49,31 +49,46 @@ double halving_quality(const std::vector<double>& d, double theta, int b) {
 }
 
 // The rows b_1 < ... < b_D (1 <= b < k) at which a fan's sectors, `theta` wide at the corner, are
-// halved, chosen to make the smallest angle of the halvings' triangles as large as it can be
-// (halving c has sectors theta / 2^(c-1)); ties go to the lower rows.
+// halved (halving c has sectors theta / 2^(c-1)): those that make the smallest angle of the
+// halvings' triangles as large as it can be, and among them those with the largest sum of the
+// halvings' smallest angles (so the halvings that do not set the minimum are not left at poor
+// rows); ties go to the lower rows. Two passes of one dynamic programme over (halving, row).
 std::vector<int> halving_rows(const std::vector<double>& d, double theta, int halvings) {
   const int k = int(d.size()) - 1;
   if (halvings == 0) return {};
-  // best[c][b]: the best smallest angle of halvings 0..c with halving c at row b; from[c][b] its b_{c-1}.
-  std::vector<std::vector<double>> best(size_t(halvings), std::vector<double>(size_t(k), -1));
-  std::vector<std::vector<int>> from(size_t(halvings), std::vector<int>(size_t(k), -1));
+  std::vector<std::vector<double>> quality(size_t(halvings), std::vector<double>(size_t(k), -1));
   for (int c = 0; c < halvings; ++c)
-    for (int b = 1 + c; b <= k - halvings + c; ++b) {
-      const double q = halving_quality(d, theta / double(1 << c), b);
-      if (c == 0) {
-        best[0][size_t(b)] = q;
-        continue;
+    for (int b = 1 + c; b <= k - halvings + c; ++b) quality[size_t(c)][size_t(b)] = halving_quality(d, theta / double(1 << c), b);
+  auto solve = [&](bool by_sum, double floor, double& score) {
+    // best[c][b]: the best score of halvings 0..c with halving c at row b; from[c][b] its b_{c-1}.
+    std::vector<std::vector<double>> best(size_t(halvings), std::vector<double>(size_t(k), -1));
+    std::vector<std::vector<int>> from(size_t(halvings), std::vector<int>(size_t(k), -1));
+    for (int c = 0; c < halvings; ++c)
+      for (int b = 1 + c; b <= k - halvings + c; ++b) {
+        const double q = quality[size_t(c)][size_t(b)];
+        if (q < floor) continue;
+        if (c == 0) {
+          best[0][size_t(b)] = q;
+          continue;
+        }
+        for (int p = c; p < b; ++p) {
+          const double before = best[size_t(c) - 1][size_t(p)];
+          if (before < 0) continue;
+          const double with = by_sum ? before + q : std::min(before, q);
+          if (with > best[size_t(c)][size_t(b)]) best[size_t(c)][size_t(b)] = with, from[size_t(c)][size_t(b)] = p;
+        }
       }
-      for (int p = c; p < b; ++p)
-        if (best[size_t(c) - 1][size_t(p)] >= 0 && std::min(q, best[size_t(c) - 1][size_t(p)]) > best[size_t(c)][size_t(b)])
-          best[size_t(c)][size_t(b)] = std::min(q, best[size_t(c) - 1][size_t(p)]), from[size_t(c)][size_t(b)] = p;
-    }
-  int b = -1;
-  for (int r = 1; r < k; ++r)
-    if (best.back()[size_t(r)] >= 0 && (b < 0 || best.back()[size_t(r)] > best.back()[size_t(b)])) b = r;
-  std::vector<int> rows(static_cast<size_t>(halvings), 0);
-  for (int c = halvings - 1; c >= 0; --c) rows[size_t(c)] = b, b = from[size_t(c)][size_t(b)];
-  return rows;
+    int b = -1;
+    for (int r = 1; r < k; ++r)
+      if (best.back()[size_t(r)] >= 0 && (b < 0 || best.back()[size_t(r)] > best.back()[size_t(b)])) b = r;
+    score = best.back()[size_t(b)];
+    std::vector<int> rows(static_cast<size_t>(halvings), 0);
+    for (int c = halvings - 1; c >= 0; --c) rows[size_t(c)] = b, b = from[size_t(c)][size_t(b)];
+    return rows;
+  };
+  double smallest = 0, sum = 0;
+  solve(false, 0, smallest);
+  return solve(true, smallest, sum);
 }
 
 }  // namespace
