@@ -7,7 +7,9 @@
 # so a folded or clockwise quad is negative), the triangles' minimum angle in degrees, and the
 # first-cell height over the walls: for every wall edge (a line element in a physical group
 # whose name is not in --farfield) the cell that has that edge, and the distance from each of
-# its other nodes to the line through the edge; min, median and max over all walls.
+# its other nodes to the walls (the nearest wall edge, as a segment: the wall-normal height, also
+# where a column leans off its edge's normal next to a corner, where the distance to the line
+# through the cell's own edge was up to 2.6 % short); min, median and max over all walls.
 # Usage: mesh_quality.py MESH.msh [--farfield NAME[,NAME...]] (default farfield)
 import json
 import sys
@@ -65,16 +67,19 @@ def main():
             for row in cells:
                 for i in range(k):
                     edge_cell[frozenset((int(row[i]), int(row[(i + 1) % k])))] = row
-        for a, b in np.concatenate(wall):
+        edges = np.concatenate(wall)
+        first = set()
+        for a, b in edges:
             row = edge_cell.get(frozenset((int(a), int(b))))
-            if row is None:
-                continue
-            t = p[b] - p[a]
-            t = t / np.linalg.norm(t)
-            for v in row:
-                if v != a and v != b:
-                    d = p[v] - p[a]
-                    heights.append(abs(t[0] * d[1] - t[1] * d[0]))
+            if row is not None:
+                first.update(int(v) for v in row if v != a and v != b)
+        wall_nodes = set(int(v) for v in edges.ravel())
+        pa, pb = p[edges[:, 0]], p[edges[:, 1]]
+        ab = pb - pa
+        ab2 = (ab * ab).sum(1)
+        for v in sorted(first - wall_nodes):
+            s = np.clip(((p[v] - pa) * ab).sum(1) / ab2, 0.0, 1.0)
+            heights.append(float(np.min(np.linalg.norm(pa + s[:, None] * ab - p[v], axis=1))))
     if heights:
         h = np.array(heights)
         result["first_height"] = {"min": float(h.min()), "median": float(np.median(h)), "max": float(h.max())}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Lessons and animations through the real program: `hymesh lesson` renders lesson 6 (every beat a
-# PNG and an SVG, an index.html naming each beat's title and figure); every shipped lesson passes
+# PNG and an SVG, an index.html naming each beat's title and figure) and lesson 4's comparison of
+# the two column correspondences; every shipped lesson passes
 # `hymesh lesson --check`; a lesson with an unknown stage, a step beyond the end of its stage or a
 # missing domain fails with one line naming the file and the JSON path, exit status 2, and writes
 # nothing; `hymesh animate` writes a GIF with more than one frame. Usage: lessons.sh HYMESH SOURCE_DIR
@@ -42,6 +43,20 @@ if timeout 120 "$hymesh" lesson "$src/lessons/05-structured-layers.json" --out "
   [[ "$captions" != *"finished"* && "$captions" != *"Advancing-front"* ]] || fail "lesson 5 captions: $captions"
 else
   fail "lesson 5 render: $(cat "$tmp/log")"
+fi
+
+# 1c. Lesson 4's last beat shows both column correspondences on one trailing edge: its page names
+#    them, its figure is the side-by-side one (the caption names both pipelines) and is written.
+if timeout 120 "$hymesh" lesson "$src/lessons/04-the-h-mapping.json" --out "$tmp/l4" --size 320x200 >"$tmp/log" 2>&1; then
+  html4="$tmp/l4/index.html"
+  grep -q '<h2>5. The correspondence decides the quality</h2>' "$html4" || fail "lesson 4 lacks beat 5"
+  grep -q 'chord-length correspondence' "$html4" && grep -q 'columns normal to the wall' "$html4" ||
+    fail "lesson 4 beat 5 does not name both correspondences"
+  cap5=$(grep -o '<figcaption>[^<]*</figcaption>' "$html4" | sed -n 5p)
+  [[ "$cap5" == *"zones[0].columns=chord"*"zones[0].columns=normal"* ]] || fail "lesson 4 beat 5 caption: $cap5"
+  [[ -s "$tmp/l4/05-the-correspondence-decides-the-quality.png" ]] || fail "lesson 4 beat 5 has no figure"
+else
+  fail "lesson 4 render: $(cat "$tmp/log")"
 fi
 
 # 2. Every shipped lesson validates, and every beat of every lesson reaches its position and

@@ -3,6 +3,7 @@
 #include "io/input_error.hpp"
 #include "io/lesson.hpp"
 #include "scene/camera.hpp"
+#include "stages/structured_zones.hpp"
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -297,4 +298,41 @@ TEST_CASE("a beat's figure is mesh, histogram or histogram:NAME", "[lesson]") {
   CHECK_THAT(error_of(doc), Catch::StartsWith("l.json: beats[0].figure: expected \"mesh\", \"histogram\""));
   doc["beats"][0]["figure"] = "histogram:angles";
   CHECK_THAT(error_of(doc), Catch::Contains("got 'histogram:angles'"));
+}
+
+TEST_CASE("lesson 4 beat 5 shows both column correspondences on one trailing edge, and their quality", "[lesson]") {
+  const Lesson lesson = read_lesson_file(std::string(HYMESH_SOURCE_DIR) + "/lessons/04-the-h-mapping.json");
+  REQUIRE(lesson.beats.size() >= 5);
+  const LessonBeat& beat = lesson.beats[4];
+  REQUIRE(beat.title == "The correspondence decides the quality");
+  CHECK(beat.text.find("chord-length correspondence") != std::string::npos);
+  CHECK(beat.text.find("columns normal to the wall") != std::string::npos);
+  REQUIRE(beat.compare_domain != nullptr);
+  REQUIRE(beat.domain->zones.size() == 1);
+  CHECK(beat.domain->zones[0].columns == "chord");
+  CHECK(beat.compare_domain->zones[0].columns == "normal");
+  const std::vector<std::uint64_t> steps = resolve_beat_steps(lesson);
+  Pipeline a(beat.domain);
+  a.run_to_end();
+  a.seek(steps[4]);
+  Pipeline b(beat.compare_domain, beat_compare_options(beat, PipelineOptions{}));
+  b.run_to_end();
+  b.seek(compare_step(beat.at, b, "beat 5"));
+  // The point of the beat: the chord map shears at the trailing edge, the normal columns do not.
+  const RingZone& chord = a.state().get<StructuredState>().rings.at(0);
+  const RingZone& normal = b.state().get<StructuredState>().rings.at(0);
+  CHECK(chord.quality.scaled_jacobian.min < 0.3);
+  CHECK(normal.quality.scaled_jacobian.min > 0.9);
+  CHECK(chord.grid.cell_counts().triangles == 0);
+  CHECK(normal.grid.cell_counts().triangles > 0);  // the fan at the trailing edge
+  // Its figure: both panels, each labelled with its correspondence, the fan's triangles drawn.
+  const Scene scene = beat_compare_scene(a, b, beat);
+  const std::string text = to_text(scene);
+  CHECK(text.find("zones[0].columns=chord") != std::string::npos);
+  CHECK(text.find("zones[0].columns=normal") != std::string::npos);
+  REQUIRE(scene.insets.size() >= 2);  // the two panels
+  CHECK(scene.insets[0].content.triangles.empty());
+  CHECK_FALSE(scene.insets[0].content.quads.empty());
+  CHECK_FALSE(scene.insets[1].content.triangles.empty());
+  CHECK_FALSE(scene.insets[1].content.quads.empty());
 }

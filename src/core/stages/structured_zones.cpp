@@ -29,8 +29,9 @@ std::string StructuredZonesStage::describe(const PipelineState& state) const {
     const ZoneSpec& z = d.zones[size_t(e->zone)];
     if (ring.normal_columns()) {
       const NormalColumns& c = ring.normal;
-      return narrate("zone {} set up with normal columns: {} columns from the {} points of '{}' along their smoothed "
-                     "normals, {} fan{} of collapsed columns at sharp convex corners; {} {} layers, first height {:.6g}, "
+      return narrate("zone {} set up with normal columns (the wall-normal correspondence, not the paper's chord-length "
+                     "H(u,v)): {} columns from the {} points of '{}' along their smoothed normals, {} fan{} of collapsed "
+                     "columns at sharp convex corners, their sectors halved layer by layer; {} {} layers, first height {:.6g}, "
                      "thickness {:.6g}{}",
                      e->zone, c.columns(), c.point.back() + 1, d.loops[size_t(z.inner_loop)].name,
                      c.fan_corners.size(), c.fan_corners.size() == 1 ? "" : "s", z.layers, z.distribution,
