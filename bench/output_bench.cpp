@@ -10,11 +10,14 @@
 // mesh and the pipeline state). Then, for each --hymesh BINARY given (e.g. an old build and the
 // new one), the whole command `BINARY mesh DOMAIN -o X.msh --stats X.json` in a child process:
 // wall and CPU seconds, the pipeline's share (the stage seconds of --stats) and the rest.
-// Usage: output_bench [DOMAIN.json] [--factor F] [--hymesh BINARY]... [--runs N]
+// Usage: output_bench [DOMAIN.json] [--factor F] [--hymesh BINARY]... [--runs N] [--no-writers]
+// (--no-writers: stop after mesh_stats and check_mesh).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -180,6 +183,30 @@ std::string legacy_su2(const HybridMesh& m) {
 }
 
 
+// mesh_stats' triangle loop as it was (triangle_quality, two atan2, for every triangle): the old
+// side of the quality figures, compared with mesh_stats' to the last bit.
+struct TriangleFigures {
+  double min_angle = 180, max_angle = 0, radius_ratio_sum = 0;
+  std::array<std::size_t, 6> histogram{};
+  std::vector<double> zone_min;
+  bool operator==(const TriangleFigures&) const = default;
+};
+TriangleFigures triangle_figures(const HybridMesh& m) {
+  TriangleFigures f;
+  const Histogram bins = make_histogram({}, 0, 60, int(f.histogram.size()));
+  f.zone_min.assign(m.zone_names.size(), 180.0);
+  for (size_t k = 0; k < m.triangles.size(); ++k) {
+    const auto& t = m.triangles[k];
+    const TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
+    f.min_angle = std::min(f.min_angle, tq.min_angle_deg);
+    f.zone_min[size_t(m.triangle_zone[k])] = std::min(f.zone_min[size_t(m.triangle_zone[k])], tq.min_angle_deg);
+    f.max_angle = std::max(f.max_angle, tq.max_angle_deg);
+    ++f.histogram[size_t(bins.bin_of(tq.min_angle_deg))];
+    f.radius_ratio_sum += tq.radius_ratio;
+  }
+  return f;
+}
+
 }  // namespace legacy
 
 namespace {
@@ -221,11 +248,13 @@ std::string scaled_domain(const std::string& source, double factor, const std::s
   return path;
 }
 
-void in_process(const std::string& domain_path, const std::string& dir) {
+void in_process(const std::string& domain_path, const std::string& dir, bool no_writers) {
   auto domain = std::make_shared<Domain>(read_domain_file(domain_path));
   std::printf("in one process (%s):\n", domain_path.c_str());
   Timer t;
-  auto p = std::make_unique<Pipeline>(std::shared_ptr<const Domain>(domain));
+  PipelineOptions batch;  // as hymesh mesh runs it: no narration, no checkpoints
+  batch.narrate = false;
+  auto p = std::make_unique<Pipeline>(std::shared_ptr<const Domain>(domain), batch);
   p->run_to_end();
   if (p->failed()) throw std::runtime_error("the pipeline failed: " + p->state().error);
   row("pipeline (batch)", t.wall_s(), t.cpu_s());
@@ -234,11 +263,22 @@ void in_process(const std::string& domain_path, const std::string& dir) {
   row("assemble_mesh", t.wall_s(), t.cpu_s());
   std::printf("  %zu nodes, %zu triangles, %zu quads\n", m->nodes.size(), m->triangles.size(), m->quads.size());
   t = {};
+  const legacy::TriangleFigures old_figures = legacy::triangle_figures(*m);
+  row("old triangle quality loop (two atan2 a triangle)", t.wall_s(), t.cpu_s());
+  t = {};
   const MeshStats s = mesh_stats(*m);
   row("mesh_stats (quality figures + check_mesh)", t.wall_s(), t.cpu_s(), s.conforming ? "conforming" : "NOT conforming");
+  {
+    legacy::TriangleFigures f{s.min_angle_deg, s.max_angle_deg, s.mean_radius_ratio * double(s.triangles),
+                              s.min_angle_histogram, s.zone_min_angle_deg};
+    f.radius_ratio_sum = old_figures.radius_ratio_sum / double(s.triangles) == s.mean_radius_ratio ? old_figures.radius_ratio_sum : -1;
+    std::printf("  %s\n", f == old_figures ? "mesh_stats' triangle figures: the same as the old loop's, bit for bit"
+                                           : "mesh_stats' triangle figures DIFFER FROM THE OLD LOOP'S");
+  }
   t = {};
   const std::string problem = check_mesh(*m);
   row("  of which check_mesh", t.wall_s(), t.cpu_s());
+  if (no_writers) return;
 
   struct Format {
     const char* name;
@@ -326,12 +366,14 @@ int main(int argc, char** argv) {
   std::string source = default_domain();
   double factor = 0.0735;
   int runs = 1;
+  bool no_writers = false;
   std::vector<std::string> binaries;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--factor" && i + 1 < argc) factor = std::stod(argv[++i]);
     else if (a == "--hymesh" && i + 1 < argc) binaries.push_back(argv[++i]);
     else if (a == "--runs" && i + 1 < argc) runs = std::stoi(argv[++i]);
+    else if (a == "--no-writers") no_writers = true;
     else source = a;
   }
   char dir_template[] = "/tmp/output_bench.XXXXXX";
@@ -341,7 +383,7 @@ int main(int argc, char** argv) {
   try {
     const std::string domain = scaled_domain(source, factor, dir);
     std::printf("output_bench: %s, density x %.4g\n", source.c_str(), factor);
-    in_process(domain, dir);
+    in_process(domain, dir, no_writers);
     for (const std::string& binary : binaries)
       for (int k = 0; k < runs; ++k) {
         const CommandRun r = run_command(binary, domain, dir);

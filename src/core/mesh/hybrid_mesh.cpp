@@ -3,6 +3,7 @@
 #include "mesh/hybrid_mesh.hpp"
 #include "geometry/predicates.hpp"
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,36 @@
 #include <thread>
 
 namespace hymesh {
+
+namespace {
+
+// Whether two of the points are equal (x == x', y == y'; -0 equals 0), or a coordinate is NaN
+// (which the caller's sort then handles as it always did). Open addressing with linear probing
+// over the coordinates' bits, 4 bytes a slot, at most half the slots full.
+bool any_coincident_nodes(const std::vector<Vec2>& nodes) {
+  if (nodes.size() >= (std::size_t(1) << 30)) return true;
+  std::size_t slots = 16;
+  while (slots < 2 * nodes.size()) slots *= 2;
+  std::vector<std::uint32_t> table(slots, 0);  // node index + 1; 0 empty
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v == 0 ? 0.0 : v); };
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const Vec2 p = nodes[i];
+    if (std::isnan(p.x) || std::isnan(p.y)) return true;
+    std::uint64_t h = bits(p.x) * 0x9E3779B97F4A7C15ULL ^ bits(p.y) * 0xC2B2AE3D27D4EB4FULL;
+    h ^= h >> 29;
+    for (std::size_t s = std::size_t(h) & (slots - 1);; s = (s + 1) & (slots - 1)) {
+      if (table[s] == 0) {
+        table[s] = std::uint32_t(i + 1);
+        break;
+      }
+      const Vec2 q = nodes[table[s] - 1];
+      if (q.x == p.x && q.y == p.y) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 // The edge checks sort every element edge and boundary edge into the row of its smaller end
 // node (a counting sort into compressed rows, 4 bytes an edge, where a hash map took some 60 and
@@ -88,6 +119,10 @@ std::string check_mesh(const HybridMesh& m) {
     }
   }
   if (!boundary_problem.empty()) return boundary_problem;
+  // Coincident nodes: first a hash table of the coordinates finds in one pass whether any two
+  // nodes coincide (in a valid mesh none do); only then, or when a coordinate is NaN, the sort
+  // below names the pair it always named.
+  if (!any_coincident_nodes(m.nodes)) return "";
   // Coincident nodes: sorted by (x, y, index), with the coordinates alongside the index so the
   // sort reads no node list.
   struct Keyed {
@@ -134,15 +169,57 @@ MeshStats mesh_stats(const HybridMesh& m) {
   double rr = 0;
   const Histogram angle_bins = make_histogram({}, 0, 60, int(s.min_angle_histogram.size()));  // 10-degree bins
   s.zone_min_angle_deg.assign(m.zone_names.size(), 180.0);
+  // The figures are triangle_quality's, bit for bit, but its atan2 are taken only where they can
+  // decide one (see TriangleCosines): for a triangle whose smallest angle's cosine comes within
+  // the slack of the largest so far (overall or in its zone), whose largest angle's cosine comes
+  // within it of the smallest so far, or whose cosine is that close to a histogram edge's. Every
+  // other triangle's angle is further from the extreme than any rounding, and its bin follows
+  // from the cosine. The radius ratios are summed in triangle order as before.
+  constexpr double slack = kAngleCosineSlack;
+  std::array<double, 8> edge_cos{};  // the cosines of the inner bin edges, 10 .. 50 degrees
+  const int inner_edges = angle_bins.bins() - 1;
+  for (int e = 0; e < inner_edges; ++e) edge_cos[size_t(e)] = std::cos(angle_bins.edge(e + 1) * M_PI / 180.0);
+  double best_cos = -2, worst_cos = 2;  // the extreme cosines seen (smallest and largest angle)
+  std::vector<double> zone_best_cos(m.zone_names.size(), -2);
   for (size_t k = 0; k < m.triangles.size(); ++k) {
     const auto& t = m.triangles[k];
-    TriangleQuality tq = triangle_quality(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])]);
-    s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
-    double& zone_min = s.zone_min_angle_deg[size_t(m.triangle_zone[k])];
-    zone_min = std::min(zone_min, tq.min_angle_deg);
-    s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
-    ++s.min_angle_histogram[size_t(angle_bins.bin_of(tq.min_angle_deg))];
-    rr += tq.radius_ratio;
+    const Vec2 a = m.nodes[size_t(t[0])], b = m.nodes[size_t(t[1])], c = m.nodes[size_t(t[2])];
+    const TriangleCosines tc = triangle_cosines(a, b, c);
+    const size_t zone = size_t(m.triangle_zone[k]);
+    double& zone_min = s.zone_min_angle_deg[zone];
+    rr += tc.radius_ratio;
+    if (!tc.well_shaped) {
+      const TriangleQuality tq = triangle_quality(a, b, c);
+      s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
+      zone_min = std::min(zone_min, tq.min_angle_deg);
+      s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
+      ++s.min_angle_histogram[size_t(angle_bins.bin_of(tq.min_angle_deg))];
+      continue;
+    }
+    const double mc = tc.min_angle_cos;
+    int bin = 0;
+    bool exact_bin = false;
+    for (int e = 0; e < inner_edges; ++e) {
+      exact_bin |= std::abs(mc - edge_cos[size_t(e)]) <= slack;
+      bin += mc < edge_cos[size_t(e)];
+    }
+    const bool min_candidate = mc >= best_cos - slack || mc >= zone_best_cos[zone] - slack;
+    const bool max_candidate = tc.max_angle_cos <= worst_cos + slack;
+    if (exact_bin || min_candidate || max_candidate) {
+      const TriangleQuality tq = triangle_quality(a, b, c);
+      if (exact_bin) bin = angle_bins.bin_of(tq.min_angle_deg);
+      if (min_candidate) {
+        s.min_angle_deg = std::min(s.min_angle_deg, tq.min_angle_deg);
+        zone_min = std::min(zone_min, tq.min_angle_deg);
+        best_cos = std::max(best_cos, mc);
+        zone_best_cos[zone] = std::max(zone_best_cos[zone], mc);
+      }
+      if (max_candidate) {
+        s.max_angle_deg = std::max(s.max_angle_deg, tq.max_angle_deg);
+        worst_cos = std::min(worst_cos, tc.max_angle_cos);
+      }
+    }
+    ++s.min_angle_histogram[size_t(bin)];
   }
   if (!m.triangles.empty()) s.mean_radius_ratio = rr / double(m.triangles.size());
   if (checker.joinable()) checker.join();

@@ -25,6 +25,27 @@ double triangle_radius_ratio(Vec2 a, Vec2 b, Vec2 c) {
   return radius_ratio(dist(b, c), dist(c, a), dist(a, b), 0.5 * std::abs(cross(b - a, c - a)));
 }
 
+TriangleCosines triangle_cosines(Vec2 a, Vec2 b, Vec2 c) {
+  // The same side lengths, area and choices as triangle_quality below.
+  const double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
+  const double area = 0.5 * std::abs(cross(b - a, c - a));
+  TriangleCosines k;
+  k.radius_ratio = radius_ratio(la, lb, lc, area);
+  const double shortest = std::min({la, lb, lc}), longest = std::max({la, lb, lc});
+  k.well_shaped = 2 * area > 1e-6 * longest * longest;
+  if (!k.well_shaped) return k;
+  // The angle at a is between sides lc (to b) and lb (to c), and so on round.
+  const double cos_a = dot2(b - a, c - a) / (lb * lc);
+  const double near = shortest * (1 + 1e-9);
+  double m = -2;
+  if (la <= near) m = cos_a;
+  if (lb <= near) m = std::max(m, dot2(a - b, c - b) / (la * lc));
+  if (lc <= near) m = std::max(m, dot2(a - c, b - c) / (la * lb));
+  k.min_angle_cos = m;
+  k.max_angle_cos = longest == la ? cos_a : longest == lb ? dot2(a - b, c - b) / (la * lc) : dot2(a - c, b - c) / (la * lb);
+  return k;
+}
+
 TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c) {
   double la = dist(b, c), lb = dist(c, a), lc = dist(a, b);
   double area = 0.5 * std::abs(cross(b - a, c - a));

@@ -25,6 +25,22 @@ TriangleQuality triangle_quality(Vec2 a, Vec2 b, Vec2 c);
 // triangle_quality(a, b, c).radius_ratio, bit for bit, without the angles.
 double triangle_radius_ratio(Vec2 a, Vec2 b, Vec2 c);
 
+// What a loop over many triangles needs to find the exact figures of triangle_quality without
+// its two atan2: the cosines of the angles triangle_quality measures (the largest cosine of those
+// it compares for the smallest angle, the cosine of the one it takes as the largest), each within
+// a few units in the last place of the cosine of triangle_quality's angle, and the radius ratio
+// bit for bit. A loop orders triangles by these cosines (a smaller angle, a larger cosine) and
+// calls triangle_quality only where a comparison is closer than kAngleCosineSlack, far above the
+// cosines' error. well_shaped false (a nearly degenerate triangle, where triangle_quality compares
+// all three angles): no cosines, ask triangle_quality.
+struct TriangleCosines {
+  double min_angle_cos = 0, max_angle_cos = 0;
+  double radius_ratio = 0;
+  bool well_shaped = false;
+};
+inline constexpr double kAngleCosineSlack = 1e-9;
+TriangleCosines triangle_cosines(Vec2 a, Vec2 b, Vec2 c);
+
 struct QuadQuality {
   double scaled_jacobian = 0;  // min over corners of cross(e1,e2)/(|e1||e2|), oriented; 1 best
   double edge_ratio = 0;       // longest / shortest edge (Verdict's "edge ratio"); 1 best
