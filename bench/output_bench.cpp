@@ -207,6 +207,23 @@ TriangleFigures triangle_figures(const HybridMesh& m) {
   return f;
 }
 
+// check_mesh's coincident-node test as it was (every node sorted by x, y, index; 24 bytes a
+// node), now taken only when its hash table finds a pair: the old side of that part.
+bool coincident_by_sort(const HybridMesh& m) {
+  struct Keyed {
+    double x, y;
+    int index;
+  };
+  std::vector<Keyed> order(m.nodes.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = {m.nodes[i].x, m.nodes[i].y, int(i)};
+  std::sort(order.begin(), order.end(), [](const Keyed& p, const Keyed& q) {
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.index < q.index)));
+  });
+  for (size_t i = 1; i < order.size(); ++i)
+    if (order[i].x == order[i - 1].x && order[i].y == order[i - 1].y) return true;
+  return false;
+}
+
 }  // namespace legacy
 
 namespace {
@@ -278,6 +295,9 @@ void in_process(const std::string& domain_path, const std::string& dir, bool no_
   t = {};
   const std::string problem = check_mesh(*m);
   row("  of which check_mesh", t.wall_s(), t.cpu_s());
+  t = {};
+  const bool coincident = legacy::coincident_by_sort(*m);
+  row("  old coincident-node sort (now a hash table first)", t.wall_s(), t.cpu_s(), coincident ? "coincident nodes" : "");
   if (no_writers) return;
 
   struct Format {
