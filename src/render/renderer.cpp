@@ -1,8 +1,10 @@
-// The GL 3.3 core Scene renderer (see renderer.hpp). The CPU side maps world to pixels in double,
-// culls what lies outside the viewport (segments are clipped, so a line whose ends are far
-// off-screen keeps exact float pixel coordinates), and fills one buffer per layer; the GPU side
-// is three programs: "fill" (triangles with barycentric edges), "sdf" (instanced capsules,
-// circles, markers, arrows) and "text" (glyph quads textured from the glyph atlas).
+// The GL 3.3 core Scene renderer's drawing (see renderer.hpp; its GL set-up is gl_setup.cpp). The
+// CPU side maps world to pixels in double, culls what lies outside the viewport (segments are
+// clipped, so a line whose ends are far off-screen keeps exact float pixel coordinates), and
+// fills one buffer per layer, or keeps the fills in world coordinates and finds by hashing
+// which chunks of them changed; the GPU side is four programs: "fill" (triangles with barycentric
+// edges), "sdf" (instanced capsules, circles, markers, arrows), "text" (glyph quads textured from
+// the glyph atlas) and "field" (the colour-mapped density).
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -16,9 +18,10 @@
 #include "scene/text.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
+#include <cstring>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -26,19 +29,7 @@
 
 namespace hymesh::render {
 
-extern const std::pair<std::string_view, std::string_view> kEmbeddedShaders[];
-extern const int kEmbeddedShaderCount;
-
-std::string_view embedded_shader(std::string_view file_name) {
-  for (int i = 0; i < kEmbeddedShaderCount; ++i)
-    if (kEmbeddedShaders[i].first == file_name) return kEmbeddedShaders[i].second;
-  throw std::runtime_error("shader '" + std::string(file_name) +
-                           "' is not embedded (is it in shaders/ and was cmake re-run?)");
-}
-
 namespace {
-
-constexpr int kRoleCount = static_cast<int>(Role::Count);
 
 // Flags of fill vertices (packed << 8).
 constexpr std::uint32_t kHideEdge1 = 2, kHideEdge2 = 4;
@@ -49,89 +40,16 @@ constexpr std::uint32_t kCapsule = 0, kCircle = 1, kMarker = 2, kArrow = 3;
 using figure::kCullPadPx;
 using figure::PixelBox;
 
+// Items per chunk of a fill layer held in world coordinates: the unit of change detection and
+// upload (a step that changes one triangle of a million uploads 16384 x 3 vertices, 590 kB).
+constexpr std::size_t kChunkItems = 16384;
+// A fill layer is held in world coordinates while its extent from its origin, and the origin from
+// the camera centre, stay within this many pixels: float then places every vertex within
+// 2 x 16384 x 2^-24 = 0.002 pixels of where double does. Beyond (deep zooms) it is drawn in pixels.
+constexpr double kWorldLimitPx = 16384;
+
 std::uint32_t pack(Role r, std::uint32_t high) {
   return static_cast<std::uint32_t>(r) | (high << 8);
-}
-
-// Inserts "#define ROLE_COUNT" after the #version line, keeping the line numbers of the log.
-std::string with_defines(std::string_view source) {
-  const std::size_t version = source.find("#version");
-  if (version == std::string_view::npos) throw std::runtime_error("shader has no #version line");
-  const std::size_t eol = source.find('\n', version);
-  const std::size_t split = eol == std::string_view::npos ? source.size() : eol + 1;
-  const long line_after =
-      1 + std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(split), '\n');
-#ifdef __EMSCRIPTEN__
-  // WebGL2 takes GLSL ES 3.00: the same source with its version line swapped for one on the
-  // first line (WebGL allows nothing before it, not even comments) and default precisions (the
-  // browser build, cmake/web.cmake).
-  std::string out = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
-  out += source.substr(0, version);
-#else
-  std::string out(source.substr(0, split));
-#endif
-  out += "#define ROLE_COUNT " + std::to_string(kRoleCount) + "\n";
-  out += "#define COLOUR_MAP_SIZE " + std::to_string(kColourMapStops) + "\n";
-  // The figure geometry the SVG writer shares (scene/figure_geometry.hpp).
-  auto real = [](double v) { return std::to_string(v); };
-  out += "#define ARROW_HEAD_PER_LINE " + real(figure::kArrowHeadPerLine) + "\n";
-  out += "#define ARROW_HEAD_BASE_PX " + real(figure::kArrowHeadBasePx) + "\n";
-  out += "#define ARROW_HALF_WIDTH " + real(figure::kArrowHalfWidth) + "\n";
-  out += "#define ARROW_SHAFT_END " + real(figure::kArrowShaftEnd) + "\n";
-  out += "#define SQUARE_HALF_SIDE " + real(figure::kSquareHalfSide) + "\n";
-  out += "#define CROSS_ARM " + real(figure::kCrossArm) + "\n";
-  out += "#line " + std::to_string(line_after) + "\n";
-  out += source.substr(split);
-  return out;
-}
-
-GLuint compile_shader(GLenum type, std::string_view file_name) {
-  const std::string source = with_defines(embedded_shader(file_name));
-  const GLuint shader = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
-    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
-    throw std::runtime_error("shader " + std::string(file_name) + " failed to compile: " + log);
-  }
-  return shader;
-}
-
-GLuint link_program(std::string_view vert, std::string_view frag) {
-  const GLuint vs = compile_shader(GL_VERTEX_SHADER, vert);
-  GLuint fs = 0;
-  try {
-    fs = compile_shader(GL_FRAGMENT_SHADER, frag);
-  } catch (...) {
-    glDeleteShader(vs);
-    throw;
-  }
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    throw std::runtime_error("shader program " + std::string(vert) + " + " + std::string(frag) +
-                             " failed to link: " + log);
-  }
-  return program;
 }
 
 // World -> pixel in double, relative to the camera centre.
@@ -217,236 +135,234 @@ bool push_text(std::vector<Renderer::TextVertex>& out, GlyphAtlas& atlas, const 
   return true;
 }
 
-// Reallocates the bound buffer only when it must grow: a fresh 36 MB store every frame for a
-// million triangles costs more in page faults than the copy itself.
-template <class T>
-void upload(const std::vector<T>& data, std::size_t& capacity) {
-  const std::size_t bytes = data.size() * sizeof(T);
-  if (bytes > capacity) {
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data.data(), GL_DYNAMIC_DRAW);
-    capacity = bytes;
-  } else {
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data.data());
-  }
+// The hash of a chunk of items, of their coordinates' bits and roles (and the chunk's length).
+inline std::uint64_t mix(std::uint64_t h, std::uint64_t w) {
+  h ^= w * 0x9E3779B97F4A7C15ull;
+  h = (h << 27 | h >> 37) * 0xBF58476D1CE4E5B9ull;
+  return h;
+}
+template <std::size_t N>
+std::uint64_t hash_item(std::uint64_t h, const std::array<Vec2, N>& v, Role role) {
+  for (const Vec2& p : v) h = mix(mix(h, std::bit_cast<std::uint64_t>(p.x)), std::bit_cast<std::uint64_t>(p.y));
+  return mix(h, static_cast<std::uint64_t>(role));
 }
 
-void setup_fill_vao(unsigned& vao, unsigned& vbo) {
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  const auto stride = static_cast<GLsizei>(sizeof(Renderer::FillVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(Renderer::FillVertex, x)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribIPointer(1, 1, GL_UNSIGNED_INT, stride,
-                         reinterpret_cast<const void*>(offsetof(Renderer::FillVertex, packed)));
-  glBindVertexArray(0);
-}
-
-void setup_shape_vao(unsigned& vao, unsigned& vbo) {
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  const auto stride = static_cast<GLsizei>(sizeof(Renderer::ShapeInstance));
-  using SI = Renderer::ShapeInstance;
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(SI, x0)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(SI, x1)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(SI, radius)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, stride,
-                         reinterpret_cast<const void*>(offsetof(SI, packed)));
-  for (GLuint i = 0; i < 4; ++i) glVertexAttribDivisor(i, 1);
-  glBindVertexArray(0);
-}
-
-void setup_field_vao(unsigned& vao, unsigned& vbo) {
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  using FV = Renderer::FieldVertex;
-  const auto stride = static_cast<GLsizei>(sizeof(FV));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(FV, x)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(FV, t)));
-  glBindVertexArray(0);
-}
-
-void setup_text_vao(unsigned& vao, unsigned& vbo) {
-  glGenVertexArrays(1, &vao);
-  glGenBuffers(1, &vbo);
-  glBindVertexArray(vao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  using TV = Renderer::TextVertex;
-  const auto stride = static_cast<GLsizei>(sizeof(TV));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(TV, x)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(TV, u)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<const void*>(offsetof(TV, packed)));
-  glBindVertexArray(0);
+// The two triangles of a quad (its corners a, b, c, d in order) that split it along the diagonal
+// separating the other two corners (right for non-convex quads too); that diagonal hidden: the
+// edge opposite corner 1 of the first triangle and opposite corner 2 of the second. The split is
+// the same for any uniform scale of the corners, flipped or not.
+template <class Push>
+void split_quad(const Vec2 (&px)[4], std::uint32_t role, Push push) {
+  const Vec2 d02 = px[2] - px[0];
+  const bool use02 = cross(d02, px[1] - px[0]) * cross(d02, px[3] - px[0]) < 0;
+  const int s = use02 ? 0 : 1;
+  const Vec2 a = px[s], b = px[s + 1], c = px[s + 2], d = px[(s + 3) % 4];
+  push(a, b, c, role | (kHideEdge1 << 8));
+  push(a, c, d, role | (kHideEdge2 << 8));
 }
 
 }  // namespace
 
-Renderer::Renderer() {
-  fill_program_ = link_program("fill.vert", "fill.frag");
-  try {
-    sdf_program_ = link_program("sdf.vert", "sdf.frag");
-    text_program_ = link_program("text.vert", "text.frag");
-    field_program_ = link_program("field.vert", "field.frag");
-  } catch (...) {
-    glDeleteProgram(fill_program_);
-    if (sdf_program_) glDeleteProgram(sdf_program_);
-    if (text_program_) glDeleteProgram(text_program_);
-    throw;
-  }
-  setup_field_vao(field_.vao, field_.vbo);
-  for (FillLayer* l : {&triangles_, &quads_}) setup_fill_vao(l->vao, l->vbo);
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) setup_shape_vao(l->vao, l->vbo);
-  setup_text_vao(text_.vao, text_.vbo);
-  glGenTextures(1, &atlas_texture_);
-  glBindTexture(GL_TEXTURE_2D, atlas_texture_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
+Renderer::Renderer() : programs_(gl::create_programs()) { atlas_texture_ = gl::create_atlas_texture(); }
 
 Renderer::~Renderer() {
   glDeleteTextures(1, &atlas_texture_);
-  glDeleteBuffers(1, &text_.vbo);
-  glDeleteVertexArrays(1, &text_.vao);
-  glDeleteProgram(text_program_);
-  glDeleteBuffers(1, &field_.vbo);
-  glDeleteVertexArrays(1, &field_.vao);
-  glDeleteProgram(field_program_);
-  for (FillLayer* l : {&triangles_, &quads_}) {
-    glDeleteBuffers(1, &l->vbo);
-    glDeleteVertexArrays(1, &l->vao);
+  for (std::unique_ptr<Pass>& p : passes_) {
+    for (gl::VertexArray* va : {&p->field.va, &p->triangles.va, &p->quads.va, &p->circles.va, &p->segments.va,
+                                &p->arrows.va, &p->points.va, &p->top_segments.va, &p->text.va})
+      gl::destroy(*va);
   }
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) {
-    glDeleteBuffers(1, &l->vbo);
-    glDeleteVertexArrays(1, &l->vao);
-  }
-  glDeleteProgram(fill_program_);
-  glDeleteProgram(sdf_program_);
+  gl::delete_programs(programs_);
 }
 
-void Renderer::set_uniforms(const Palette& palette, const Camera& camera) {
-  std::vector<float> fill(4 * kRoleCount), stroke(4 * kRoleCount), line(kRoleCount),
-      point(kRoleCount);
-  std::vector<GLint> marker(kRoleCount);
-  for (int i = 0; i < kRoleCount; ++i) {
-    const RoleStyle& s = palette.styles[static_cast<std::size_t>(i)];
-    const float f[4] = {s.fill.r, s.fill.g, s.fill.b, s.fill.a};
-    const float k[4] = {s.stroke.r, s.stroke.g, s.stroke.b, s.stroke.a};
-    std::copy(f, f + 4, fill.begin() + 4 * i);
-    std::copy(k, k + 4, stroke.begin() + 4 * i);
-    line[static_cast<std::size_t>(i)] = s.line_px;
-    point[static_cast<std::size_t>(i)] = s.point_px;
-    marker[static_cast<std::size_t>(i)] = static_cast<GLint>(s.marker);
+template <class T>
+void Renderer::sync(Layer<T>& layer) {
+  const std::size_t bytes = layer.data.size() * sizeof(T);
+  if (!layer.held_valid || layer.data.size() != layer.held.size() ||
+      (bytes && std::memcmp(layer.data.data(), layer.held.data(), bytes) != 0)) {
+    if (bytes) {
+      gl::upload(layer.va, layer.data.data(), bytes);
+      ++stats_.uploads;
+      stats_.uploaded_bytes += bytes;
+    }
+    layer.held.swap(layer.data);
+    layer.held_valid = true;
   }
-  const float viewport[2] = {static_cast<float>(camera.width), static_cast<float>(camera.height)};
-  glUseProgram(field_program_);
-  glUniform2fv(glGetUniformLocation(field_program_, "u_viewport"), 1, viewport);
-  std::vector<float> map;
-  for (const Rgba& c : colour_map_stops("viridis")) map.insert(map.end(), {c.r, c.g, c.b});
-  glUniform3fv(glGetUniformLocation(field_program_, "u_map"), kColourMapStops, map.data());
-  for (GLuint program : {fill_program_, sdf_program_, text_program_}) {
-    glUseProgram(program);
-    glUniform2fv(glGetUniformLocation(program, "u_viewport"), 1, viewport);
-    glUniform4fv(glGetUniformLocation(program, "u_fill"), kRoleCount, fill.data());
-    glUniform4fv(glGetUniformLocation(program, "u_stroke"), kRoleCount, stroke.data());
-    glUniform1fv(glGetUniformLocation(program, "u_line_px"), kRoleCount, line.data());
-    const GLint point_loc = glGetUniformLocation(program, "u_point_px");
-    if (point_loc >= 0) glUniform1fv(point_loc, kRoleCount, point.data());
-    const GLint marker_loc = glGetUniformLocation(program, "u_marker");
-    if (marker_loc >= 0) glUniform1iv(marker_loc, kRoleCount, marker.data());
-    const GLint bg_loc = glGetUniformLocation(program, "u_background");
-    const Rgba& bg = palette.background;
-    if (bg_loc >= 0) glUniform4f(bg_loc, bg.r, bg.g, bg.b, bg.a);
+  layer.drawn = layer.held.size();
+}
+
+void Renderer::sync_fill(FillLayer& layer) {
+  if (!layer.world) {
+    sync(layer);
+    return;
   }
+  const std::size_t bytes = layer.data.size() * sizeof(FillVertex);
+  if (gl::reserve(layer.va, bytes)) layer.whole = true;
+  if (layer.whole) {
+    if (bytes) {
+      gl::upload_range(layer.va, 0, layer.data.data(), bytes);
+      ++stats_.uploads;
+      stats_.uploaded_bytes += bytes;
+    }
+  } else {
+    for (const auto& [first, count] : layer.dirty) {
+      gl::upload_range(layer.va, first * sizeof(FillVertex), layer.data.data() + first, count * sizeof(FillVertex));
+      ++stats_.uploads;
+      stats_.uploaded_bytes += count * sizeof(FillVertex);
+    }
+  }
+  layer.dirty.clear();
+  layer.whole = false;
+  layer.drawn = layer.data.size();
 }
 
 void Renderer::draw_fill(FillLayer& layer) {
-  if (layer.data.empty()) return;
-  glUseProgram(fill_program_);
-  glBindVertexArray(layer.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
-  upload(layer.data, layer.capacity);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.data.size()));
+  sync_fill(layer);
+  if (layer.drawn == 0) return;
+  glUseProgram(programs_.fill);
+  glUniform2f(programs_.fill_scale, layer.scale[0], layer.scale[1]);
+  glUniform2f(programs_.fill_offset, layer.offset[0], layer.offset[1]);
+  glBindVertexArray(layer.va.vao);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.drawn));
+  stats_.triangles += layer.drawn / 3;
   ++stats_.draw_calls;
 }
 
 void Renderer::draw_field() {
-  if (field_.data.empty()) return;
-  glUseProgram(field_program_);
-  glBindVertexArray(field_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, field_.vbo);
-  upload(field_.data, field_.capacity);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(field_.data.size()));
+  auto& layer = pass().field;
+  sync(layer);
+  if (layer.drawn == 0) return;
+  glUseProgram(programs_.field);
+  glBindVertexArray(layer.va.vao);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.drawn));
   ++stats_.draw_calls;
 }
 
 void Renderer::draw_shapes(ShapeLayer& layer) {
-  if (layer.data.empty()) return;
-  glUseProgram(sdf_program_);
-  glBindVertexArray(layer.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, layer.vbo);
-  upload(layer.data, layer.capacity);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(layer.data.size()));
-  stats_.instances += layer.data.size();
+  sync(layer);
+  if (layer.drawn == 0) return;
+  glUseProgram(programs_.sdf);
+  glBindVertexArray(layer.va.vao);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(layer.drawn));
+  stats_.instances += layer.drawn;
   ++stats_.draw_calls;
 }
 
 void Renderer::draw_text() {
-  if (text_.data.empty()) return;
+  auto& layer = pass().text;
+  sync(layer);
+  if (layer.drawn == 0) return;
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, atlas_texture_);
   if (atlas_.changed() || atlas_texture_height_ != atlas_.height()) {
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, GlyphAtlas::kWidth, atlas_.height(), 0, GL_RG, GL_UNSIGNED_BYTE,
-                 atlas_.pixels().data());
+    gl::upload_atlas(GlyphAtlas::kWidth, atlas_.height(), atlas_.pixels().data());
+    ++stats_.uploads;
+    stats_.uploaded_bytes += atlas_.pixels().size();
     atlas_texture_height_ = atlas_.height();
     atlas_.mark_uploaded();
   }
-  glUseProgram(text_program_);
-  glUniform1i(glGetUniformLocation(text_program_, "u_atlas"), 0);
-  glUniform2f(glGetUniformLocation(text_program_, "u_atlas_size"), static_cast<float>(GlyphAtlas::kWidth),
+  glUseProgram(programs_.text);
+  glUniform1i(glGetUniformLocation(programs_.text, "u_atlas"), 0);
+  glUniform2f(glGetUniformLocation(programs_.text, "u_atlas_size"), static_cast<float>(GlyphAtlas::kWidth),
               static_cast<float>(atlas_.height()));
-  glBindVertexArray(text_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, text_.vbo);
-  upload(text_.data, text_.capacity);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(text_.data.size()));
+  glBindVertexArray(layer.va.vao);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(layer.drawn));
   glBindTexture(GL_TEXTURE_2D, 0);
+  stats_.glyphs += layer.drawn / 12;
   ++stats_.draw_calls;
 }
 
 void Renderer::clear_layers() {
-  field_.data.clear();
-  for (FillLayer* l : {&triangles_, &quads_}) l->data.clear();
-  for (ShapeLayer* l : {&circles_, &segments_, &arrows_, &points_, &top_segments_}) l->data.clear();
-  text_.data.clear();
+  Pass& p = pass();
+  p.field.data.clear();
+  for (ShapeLayer* l : {&p.circles, &p.segments, &p.arrows, &p.points, &p.top_segments}) l->data.clear();
+  p.text.data.clear();
   text_fits_ = true;
 }
 
 void Renderer::add_text(const std::string& text, float size_px, double x, double y, Role role) {
-  if (text_fits_ && !push_text(text_.data, atlas_, layout_text(text, size_px), static_cast<float>(x),
+  if (text_fits_ && !push_text(pass().text.data, atlas_, layout_text(text, size_px), static_cast<float>(x),
                                static_cast<float>(y), role))
     text_fits_ = false;
+}
+
+// emit(item, map, push) pushes the item's triangles through push(a, b, c, packed), in pixels
+// (map: world to pixels) or world coordinates relative to the origin (map: p - origin).
+template <class Item, class Emit>
+void Renderer::collect_fill(FillLayer& layer, const std::vector<Item>& items, const Camera& camera, Emit emit) {
+  constexpr std::size_t kVerts = std::tuple_size_v<decltype(Item::v)> == 3 ? 3 : 6;
+  // One pass over the items: the chunks' hashes and the box of all corners.
+  const std::size_t n = items.size(), chunks = (n + kChunkItems - 1) / kChunkItems;
+  std::vector<std::uint64_t> hashes(chunks);
+  BBox box;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const std::size_t end = std::min(n, (c + 1) * kChunkItems);
+    std::uint64_t h = end - c * kChunkItems;
+    double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
+    for (std::size_t i = c * kChunkItems; i < end; ++i) {
+      h = hash_item(h, items[i].v, items[i].role);
+      for (const Vec2& p : items[i].v) {
+        lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x);
+        lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+      }
+    }
+    hashes[c] = h;
+    box.add({lo_x, lo_y}), box.add({hi_x, hi_y});
+  }
+  const double ppu = camera.pixels_per_unit;
+  auto fits = [&](Vec2 origin) {
+    if (box.empty()) return true;
+    const double extent = std::max({std::abs(box.lo.x - origin.x), std::abs(box.hi.x - origin.x),
+                                    std::abs(box.lo.y - origin.y), std::abs(box.hi.y - origin.y)});
+    const double offset = std::max(std::abs(origin.x - camera.center.x), std::abs(origin.y - camera.center.y));
+    return std::isfinite(extent) && extent * ppu < kWorldLimitPx && offset * ppu + camera.width + camera.height < kWorldLimitPx;
+  };
+  const bool keep = layer.world && fits(layer.origin);
+  const Vec2 centre = box.empty() ? Vec2{0, 0} : 0.5 * (box.lo + box.hi);
+  if (!keep && !fits(centre)) {
+    // Pixels, culled, as every other layer.
+    layer.world = false;
+    layer.chunk_hash.clear();
+    layer.scale[0] = layer.scale[1] = 1;
+    layer.offset[0] = layer.offset[1] = 0;
+    layer.data.clear();
+    layer.data.reserve(kVerts * n);
+    const PixelMap map(camera);
+    auto push = [&](Vec2 a, Vec2 b, Vec2 c, std::uint32_t packed) { push_fill_triangle(layer.data, a, b, c, packed); };
+    for (const Item& item : items) emit(item, [&](Vec2 p) { return map(p); }, push, &map);
+    return;
+  }
+  const bool fresh = !keep;
+  if (fresh) {
+    layer.world = true;
+    layer.origin = centre;
+    layer.chunk_hash.clear();
+    layer.held_valid = false;  // the pixel copy no longer is what the buffer holds
+    layer.whole = true;
+  }
+  const Vec2 origin = layer.origin;
+  layer.scale[0] = static_cast<float>(ppu);
+  layer.scale[1] = static_cast<float>(-ppu);
+  layer.offset[0] = static_cast<float>((origin.x - camera.center.x) * ppu + 0.5 * camera.width);
+  layer.offset[1] = static_cast<float>(0.5 * camera.height - (origin.y - camera.center.y) * ppu);
+  layer.data.resize(kVerts * n);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    if (!fresh && c < layer.chunk_hash.size() && layer.chunk_hash[c] == hashes[c]) continue;
+    const std::size_t first = c * kChunkItems, end = std::min(n, first + kChunkItems);
+    FillVertex* out = layer.data.data() + kVerts * first;
+    auto push = [&](Vec2 a, Vec2 b, Vec2 c3, std::uint32_t packed) {
+      for (Vec2 p : {a, b, c3}) *out++ = {static_cast<float>(p.x), static_cast<float>(p.y), packed};
+    };
+    for (std::size_t i = first; i < end; ++i) emit(items[i], [&](Vec2 p) { return p - origin; }, push, nullptr);
+    if (!fresh) {
+      if (!layer.dirty.empty() && layer.dirty.back().first + layer.dirty.back().second == kVerts * first)
+        layer.dirty.back().second += kVerts * (end - first);
+      else
+        layer.dirty.push_back({kVerts * first, kVerts * (end - first)});
+    }
+  }
+  layer.chunk_hash = std::move(hashes);
+  layer.items = n;
 }
 
 void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& palette,
@@ -457,30 +373,21 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
       const Vec2 px[3] = {map(f.points[t[0]]), map(f.points[t[1]]), map(f.points[t[2]])};
       if (map.outside(px, 3, kCullPadPx)) continue;
       for (int k = 0; k < 3; ++k)
-        field_.data.push_back({static_cast<float>(px[k].x), static_cast<float>(px[k].y),
-                               static_cast<float>(field_parameter(f, f.values[t[size_t(k)]]))});
+        pass().field.data.push_back({static_cast<float>(px[k].x), static_cast<float>(px[k].y),
+                                     static_cast<float>(field_parameter(f, f.values[t[size_t(k)]]))});
     }
   }
-  triangles_.data.reserve(3 * scene.triangles.size());
-  for (const SceneTriangle& t : scene.triangles) {
-    const Vec2 px[3] = {map(t.v[0]), map(t.v[1]), map(t.v[2])};
-    if (map.outside(px, 3, kCullPadPx)) continue;
-    push_fill_triangle(triangles_.data, px[0], px[1], px[2], pack(t.role, 0));
-  }
-  quads_.data.reserve(6 * scene.quads.size());
-  for (const SceneQuad& q : scene.quads) {
-    Vec2 px[4] = {map(q.v[0]), map(q.v[1]), map(q.v[2]), map(q.v[3])};
-    if (map.outside(px, 4, kCullPadPx)) continue;
-    // Split along the diagonal that separates the other two corners (right for non-convex quads
-    // too) and hide that diagonal: the edge opposite corner 1 of the first triangle and
-    // opposite corner 2 of the second.
-    const Vec2 d02 = px[2] - px[0];
-    const bool use02 = cross(d02, px[1] - px[0]) * cross(d02, px[3] - px[0]) < 0;
-    const int s = use02 ? 0 : 1;
-    const Vec2 a = px[s], b = px[s + 1], c = px[s + 2], d = px[(s + 3) % 4];
-    push_fill_triangle(quads_.data, a, b, c, pack(q.role, kHideEdge1));
-    push_fill_triangle(quads_.data, a, c, d, pack(q.role, kHideEdge2));
-  }
+  // to(p): p in the layer's coordinates; cull: the pixel map when culling (pixel coordinates).
+  collect_fill(pass().triangles, scene.triangles, camera, [](const SceneTriangle& t, auto to, auto push, const PixelMap* cull) {
+    const Vec2 px[3] = {to(t.v[0]), to(t.v[1]), to(t.v[2])};
+    if (cull && cull->outside(px, 3, kCullPadPx)) return;
+    push(px[0], px[1], px[2], pack(t.role, 0));
+  });
+  collect_fill(pass().quads, scene.quads, camera, [](const SceneQuad& q, auto to, auto push, const PixelMap* cull) {
+    const Vec2 px[4] = {to(q.v[0]), to(q.v[1]), to(q.v[2]), to(q.v[3])};
+    if (cull && cull->outside(px, 4, kCullPadPx)) return;
+    split_quad(px, pack(q.role, 0), push);
+  });
 
   const double viewport_diag = std::hypot(map.w, map.h);
   for (const SceneCircle& c : scene.circles) {
@@ -493,7 +400,7 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
     const double farthest = std::hypot(std::max(center.x, map.w - center.x),
                                        std::max(center.y, map.h - center.y));
     if (no_fill && r > farthest + kCullPadPx && r > viewport_diag) continue;  // ring is off-screen
-    push_shape(circles_.data, center, center, r, pack(c.role, kCircle));
+    push_shape(pass().circles.data, center, center, r, pack(c.role, kCircle));
   }
   std::vector<Vec2> curve_px;
   for (const SceneCurve& c : scene.curves) {
@@ -501,23 +408,23 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
     for (std::size_t i = 1; i < curve_px.size(); ++i) {
       Vec2 a = curve_px[i - 1], b = curve_px[i];
       if (!clip_segment(a, b, map, kCullPadPx)) continue;
-      push_shape(segments_.data, a, b, 0, pack(c.role, kCapsule));
+      push_shape(pass().segments.data, a, b, 0, pack(c.role, kCapsule));
     }
   }
   for (const SceneSegment& s : scene.segments) {
     Vec2 a = map(s.a), b = map(s.b);
     if (!clip_segment(a, b, map, kCullPadPx)) continue;
-    push_shape((figure::drawn_over_points(s.role) ? top_segments_ : segments_).data, a, b, 0, pack(s.role, kCapsule));
+    push_shape((figure::drawn_over_points(s.role) ? pass().top_segments : pass().segments).data, a, b, 0, pack(s.role, kCapsule));
   }
   for (const SceneArrow& ar : scene.arrows) {
     const Vec2 px[2] = {map(ar.from), map(ar.to)};
     if (map.outside(px, 2, kCullPadPx)) continue;
-    push_shape(arrows_.data, px[0], px[1], 0, pack(ar.role, kArrow));
+    push_shape(pass().arrows.data, px[0], px[1], 0, pack(ar.role, kArrow));
   }
   for (const ScenePoint& p : scene.points) {
     const Vec2 px = map(p.p);
     if (map.outside(&px, 1, kCullPadPx)) continue;
-    push_shape(points_.data, px, px, 0, pack(p.role, kMarker));
+    push_shape(pass().points.data, px, px, 0, pack(p.role, kMarker));
   }
   // Labels where the placement pass puts them (scene/label_layout.hpp): at their anchors, or
   // moved with a leader, or dropped; on whole pixels so the glyphs stay crisp. Text size follows
@@ -526,7 +433,7 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
   const figure::LabelLayout placed = figure::layout_labels(scene.labels, camera, palette, obstacles);
   for (const figure::PlacedLabel& l : placed.placed) {
     const Role role = scene.labels[l.index].role;
-    if (l.moved) push_shape(segments_.data, l.anchor, l.leader_end, 0, pack(role, kCapsule));
+    if (l.moved) push_shape(pass().segments.data, l.anchor, l.leader_end, 0, pack(role, kCapsule));
     add_text(scene.labels[l.index].text, figure::text_height(palette.style(role), scale), l.x, l.y, role);
   }
   stats_.labels_moved += placed.moved;
@@ -534,20 +441,29 @@ void Renderer::collect(const Scene& scene, const Camera& camera, const Palette& 
 }
 
 void Renderer::submit() {
-  stats_.triangles += triangles_.data.size() / 3 + quads_.data.size() / 3;
-  stats_.glyphs += text_.data.size() / 12;
+  Pass& p = pass();
   draw_field();
-  draw_fill(triangles_);
-  draw_fill(quads_);
-  draw_shapes(circles_);
-  draw_shapes(segments_);
-  draw_shapes(arrows_);
-  draw_shapes(points_);
-  draw_shapes(top_segments_);
+  draw_fill(p.triangles);
+  draw_fill(p.quads);
+  draw_shapes(p.circles);
+  draw_shapes(p.segments);
+  draw_shapes(p.arrows);
+  draw_shapes(p.points);
+  draw_shapes(p.top_segments);
   draw_text();
 }
 
 void Renderer::collect_pass(const std::function<void()>& fill) {
+  current_ = next_pass_++;
+  if (current_ == passes_.size()) {
+    auto p = std::make_unique<Pass>();
+    gl::create(p->field.va, gl::Layout::Field);
+    for (gl::VertexArray* va : {&p->triangles.va, &p->quads.va}) gl::create(*va, gl::Layout::Fill);
+    for (gl::VertexArray* va : {&p->circles.va, &p->segments.va, &p->arrows.va, &p->points.va, &p->top_segments.va})
+      gl::create(*va, gl::Layout::Shape);
+    gl::create(p->text.va, gl::Layout::Text);
+    passes_.push_back(std::move(p));
+  }
   clear_layers();
   fill();
   if (text_fits_) return;
@@ -582,7 +498,7 @@ void Renderer::draw_inset(const SceneInset& inset, const figure::InsetFrame& fra
     const Vec2 corners[4] = {{p.x0 + half, p.y0 + half}, {p.x1 - half, p.y0 + half}, {p.x1 - half, p.y1 - half},
                              {p.x0 + half, p.y1 - half}};
     for (int k = 0; k < 4; ++k)
-      push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(Role::Axis, kCapsule));
+      push_shape(pass().segments.data, corners[k], corners[(k + 1) % 4], 0, pack(Role::Axis, kCapsule));
     for (const figure::PlacedText& t : frame.texts) add_text(t.text, text_px, t.x, t.y, Role::Label);
   });
   // The panel cleared to the background, and everything drawn in it clipped to it.
@@ -604,15 +520,15 @@ void Renderer::draw_legend(const SceneField& field, const figure::LegendFrame& f
       const auto x0 = static_cast<float>(b.x0), x1 = static_cast<float>(b.x1);
       for (const FieldVertex& v : {FieldVertex{x0, y0, t0}, {x1, y0, t0}, {x1, y1, t1}, {x0, y0, t0}, {x1, y1, t1},
                                    {x0, y1, t1}})
-        field_.data.push_back(v);
+        pass().field.data.push_back(v);
     }
     const double half = 0.5 * palette.style(field.role).line_px;
     const Vec2 corners[4] = {{p.x0 + half, p.y0 + half}, {p.x1 - half, p.y0 + half}, {p.x1 - half, p.y1 - half},
                              {p.x0 + half, p.y1 - half}};
     for (int k = 0; k < 4; ++k)
-      push_shape(segments_.data, corners[k], corners[(k + 1) % 4], 0, pack(field.role, kCapsule));
+      push_shape(pass().segments.data, corners[k], corners[(k + 1) % 4], 0, pack(field.role, kCapsule));
     for (const figure::LegendTick& t : frame.ticks) {
-      push_shape(segments_.data, {b.x1, t.y}, {b.x1 + figure::kLegendTickPx, t.y}, 0, pack(field.role, kCapsule));
+      push_shape(pass().segments.data, {b.x1, t.y}, {b.x1 + figure::kLegendTickPx, t.y}, 0, pack(field.role, kCapsule));
       add_text(t.text.text, text_px, t.text.x, t.text.y, Role::Label);
     }
     add_text(frame.title.text, text_px, frame.title.x, frame.title.y, Role::Label);
@@ -624,6 +540,7 @@ void Renderer::draw_legend(const SceneField& field, const figure::LegendFrame& f
 
 void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& base_palette) {
   stats_ = {};
+  next_pass_ = 0;
   const Palette spaced = figure::spaced_markers(base_palette, scene.point_spacing, camera.pixels_per_unit);
   // Over a field the element fills are transparent, so its colours show between the edges.
   const Palette palette = scene.fields.empty() ? spaced : palette_over_field(spaced);
@@ -654,7 +571,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& bas
     glClearColor(bg.r, bg.g, bg.b, bg.a);
     glClear(GL_COLOR_BUFFER_BIT);
   }
-  set_uniforms(palette, camera);
+  gl::set_palette_uniforms(programs_, palette, camera.width, camera.height);
   submit();
   for (std::size_t k = 0; k < insets.size(); ++k) draw_inset(scene.insets[k], insets[k], camera, palette, text_px);
   for (std::size_t k = 0; k < legends.size(); ++k) draw_legend(scene.fields[k], legends[k], camera, palette, text_px);
@@ -669,12 +586,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Palette& bas
   }
   glBindVertexArray(0);
   glUseProgram(0);
-  const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) {
-    char code[16];
-    std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(error));
-    throw std::runtime_error(std::string("OpenGL error ") + code + " while drawing the scene");
-  }
+  gl::check_error("while drawing the scene");
 }
 
 }  // namespace hymesh::render

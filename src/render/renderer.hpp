@@ -1,10 +1,8 @@
 // The GL 3.3 core renderer: draws a Scene through a Camera with a Palette into the currently
 // bound framebuffer (camera.width x camera.height). It never creates a context: the headless
 // OSMesa context and the GLFW viewer both make theirs current and call draw().
-// World coordinates are transformed to pixels on the CPU in double (relative to the camera
-// centre) before they become floats, so deep zooms show no jitter. Every layer is one buffer and
-// one draw call: triangles and quads as unindexed triangles whose edges the fragment shader
-// draws from barycentric coordinates; circles, segments, arrows and points as instanced quads
+// Every layer is one buffer and one draw call: triangles and quads as unindexed triangles whose
+// edges the fragment shader draws from barycentric coordinates (fill and edges in one pass); circles, segments, arrows and points as instanced quads
 // shaded by signed distance (analytic anti-aliasing, real pixel widths); a Scene's fields (the
 // density) first, under everything, as triangles coloured by a colour map in the fragment shader,
 // each with its legend panel drawn after the insets; text (labels, the title)
@@ -13,7 +11,17 @@
 // line, overlapping ones dropped). A Scene's insets are drawn last, each in its corner panel
 // (scene/figure_layout.hpp) cleared to the background and clipped by the scissor box, through its
 // own camera; then its caption in a band below the picture. No paper equation: presentation only.
+//
+// The buffers are kept across frames: a layer whose content is what its buffer holds is not
+// uploaded again (DrawStats counts what was), so an unchanged Scene uploads nothing. The fills,
+// the big layers, are held in world coordinates relative to an origin of their own while float
+// keeps them within a few thousandths of a pixel (the camera is then two uniforms: panning and
+// zooming upload nothing), in chunks of items whose hashes tell which ones a step changed, and
+// only those are uploaded. At deeper zooms, and for every other layer, world coordinates are
+// transformed to pixels on the CPU in double (relative to the camera centre) before they become
+// floats, culled to the viewport, so deep zooms show no jitter.
 #pragma once
+#include "render/gl_setup.hpp"
 #include "render/glyph_atlas.hpp"
 #include "scene/camera.hpp"
 #include "scene/figure_layout.hpp"
@@ -21,8 +29,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace hymesh::render {
@@ -39,12 +49,16 @@ struct RenderOptions {
 
 // What the last draw() sent to GL (after culling to the viewport).
 struct DrawStats {
-  std::size_t triangles = 0;  // fill triangles, quads counted as two
+  std::size_t triangles = 0;  // fill triangles, quads counted as two (not culled when held in world coordinates)
   std::size_t instances = 0;  // circles + segments + arrows + points
   std::size_t glyphs = 0;          // glyphs of all text (each a halo and a glyph quad)
   std::size_t labels_moved = 0;    // labels placed off their anchors, with a leader line
   std::size_t labels_dropped = 0;  // labels in view left out: no free place (scene/label_layout.hpp)
   int draw_calls = 0;              // the insets' panels included
+  // What went to the GPU: buffer stores written (whole or a range; the glyph atlas texture
+  // counted too) and their bytes. 0 when nothing drawn differs from what the buffers held.
+  int uploads = 0;
+  std::size_t uploaded_bytes = 0;
 };
 
 class Renderer {
@@ -81,45 +95,74 @@ class Renderer {
   };
 
  private:
-  struct FillLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FillVertex> data; };
-  struct ShapeLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<ShapeInstance> data; };
-  void set_uniforms(const Palette& palette, const Camera& camera);
+  // One layer's buffer and what it holds. data: this frame's vertices (or instances); held: the
+  // buffer's content, compared with data to skip the upload.
+  template <class T>
+  struct Layer {
+    gl::VertexArray va;
+    std::vector<T> data, held;
+    bool held_valid = false;
+    std::size_t drawn = 0;  // vertices or instances in the buffer to draw
+  };
+  // A fill layer (triangles or quads), in world coordinates relative to origin when world, its
+  // data then kept whole across frames with one hash per chunk of items; else in pixels as any
+  // layer. Ranges of data to upload (first, count in vertices) are gathered by collect.
+  struct FillLayer : Layer<FillVertex> {
+    bool world = false;
+    Vec2 origin{0, 0};
+    std::size_t items = 0;
+    std::vector<std::uint64_t> chunk_hash;
+    std::vector<std::pair<std::size_t, std::size_t>> dirty;
+    bool whole = false;  // upload all of data
+    float scale[2] = {1, 1}, offset[2] = {0, 0};  // fill.vert's u_scale, u_offset
+  };
+  using ShapeLayer = Layer<ShapeInstance>;
+  // The layers of one pass of draw(): the picture, each inset, each legend, the caption band. Each
+  // keeps its buffers across frames.
+  struct Pass {
+    Layer<FieldVertex> field;
+    FillLayer triangles, quads;
+    ShapeLayer circles, segments, arrows, points;
+    ShapeLayer top_segments;  // segments drawn over the points (figure::drawn_over_points)
+    Layer<TextVertex> text;
+  };
+  Pass& pass() { return *passes_[current_]; }
   void clear_layers();
   // Appends the scene's items, culled to the viewport, to the layers' data; labels as the
   // placement pass puts them, clear of each other and of the obstacles.
   void collect(const Scene& scene, const Camera& camera, const Palette& palette,
                const std::vector<figure::PixelBox>& obstacles);
-  void submit();  // draws the layers in order
+  template <class Item, class Emit>
+  void collect_fill(FillLayer& layer, const std::vector<Item>& items, const Camera& camera, Emit emit);
+  void submit();  // uploads what changed, draws the layers in order
   // Clears box to the background and leaves the scissor test on, clipping to it.
   void clear_box(const figure::PixelBox& box, const Camera& camera, const Palette& palette);
   // An inset in its corner panel (scene/figure_layout.hpp), over what is drawn.
   void draw_inset(const SceneInset& inset, const figure::InsetFrame& frame, const Camera& camera,
                   const Palette& palette, float text_px);
-  // Runs fill on cleared layers; when its text did not fit the glyph atlas, clears the atlas and
-  // runs it again (std::runtime_error if it still does not fit).
+  // Starts the next pass and runs fill on its cleared layers; when its text did not fit the glyph
+  // atlas, clears the atlas and runs it again (std::runtime_error if it still does not fit).
   void collect_pass(const std::function<void()>& fill);
   // Text whose top-left corner is at (x, y), into the text layer (text_fits_ false if the atlas is full).
   void add_text(const std::string& text, float size_px, double x, double y, Role role);
   // A field's legend in its panel (scene/figure_layout.hpp), over what is drawn.
   void draw_legend(const SceneField& field, const figure::LegendFrame& frame, const Camera& camera,
                    const Palette& palette, float text_px);
+  template <class T>
+  void sync(Layer<T>& layer);  // uploads data unless the buffer holds it already
+  void sync_fill(FillLayer& layer);
   void draw_fill(FillLayer& layer);
   void draw_field();
   void draw_shapes(ShapeLayer& layer);
   void draw_text();
 
-  unsigned fill_program_ = 0, sdf_program_ = 0, text_program_ = 0, field_program_ = 0;
-  struct FieldLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<FieldVertex> data; };
-  FieldLayer field_;
-  FillLayer triangles_, quads_;
-  struct TextLayer { unsigned vao = 0, vbo = 0; std::size_t capacity = 0; std::vector<TextVertex> data; };
-  TextLayer text_;
+  gl::Programs programs_;
+  std::vector<std::unique_ptr<Pass>> passes_;
+  std::size_t current_ = 0, next_pass_ = 0;
   GlyphAtlas atlas_;
   bool text_fits_ = true;
   unsigned atlas_texture_ = 0;
   int atlas_texture_height_ = 0;
-  ShapeLayer circles_, segments_, arrows_, points_;
-  ShapeLayer top_segments_;  // segments drawn over the points (figure::drawn_over_points)
   RenderOptions options_;
   DrawStats stats_;
 };
