@@ -317,9 +317,16 @@ void Renderer::collect_fill(FillLayer& layer, const std::vector<Item>& items, co
     const double offset = std::max(std::abs(origin.x - camera.center.x), std::abs(origin.y - camera.center.y));
     return std::isfinite(extent) && extent * ppu < kWorldLimitPx && offset * ppu + camera.width + camera.height < kWorldLimitPx;
   };
-  const bool keep = layer.world && fits(layer.origin);
-  const Vec2 centre = box.empty() ? Vec2{0, 0} : 0.5 * (box.lo + box.hi);
-  if (!keep && !fits(centre)) {
+  // The origin is a function of the box alone (its centre rounded to a power of two near its
+  // size), not of earlier frames: the same Scene and camera draw the same pixels whatever was
+  // drawn before, and a step that changes the box a little keeps the origin and the buffer.
+  Vec2 origin = box.empty() ? Vec2{0, 0} : box.center();
+  const double span = std::max(box.size().x, box.size().y);
+  if (span > 0 && std::isfinite(span)) {
+    const double q = std::exp2(std::floor(std::log2(span)));
+    origin = {std::round(origin.x / q) * q, std::round(origin.y / q) * q};
+  }
+  if (!fits(origin)) {
     // Pixels, culled, as every other layer.
     layer.world = false;
     layer.chunk_hash.clear();
@@ -332,15 +339,14 @@ void Renderer::collect_fill(FillLayer& layer, const std::vector<Item>& items, co
     for (const Item& item : items) emit(item, [&](Vec2 p) { return map(p); }, push, &map);
     return;
   }
-  const bool fresh = !keep;
+  const bool fresh = !layer.world || layer.origin != origin;
   if (fresh) {
     layer.world = true;
-    layer.origin = centre;
+    layer.origin = origin;
     layer.chunk_hash.clear();
     layer.held_valid = false;  // the pixel copy no longer is what the buffer holds
     layer.whole = true;
   }
-  const Vec2 origin = layer.origin;
   layer.scale[0] = static_cast<float>(ppu);
   layer.scale[1] = static_cast<float>(-ppu);
   layer.offset[0] = static_cast<float>((origin.x - camera.center.x) * ppu + 0.5 * camera.width);

@@ -1,7 +1,7 @@
 // The renderer keeps its GPU buffers across frames (render/renderer.hpp): a second draw of an
 // unchanged Scene uploads nothing, a changed layer uploads only itself, a changed triangle only
 // its chunk of the fill layer, and a pan or zoom (fills held in world coordinates) no fill at
-// all; what is drawn is the same as a fresh renderer draws. Counted by DrawStats::uploads and
+// all; what is drawn is the same as a fresh renderer draws, whatever was drawn before. Counted by DrawStats::uploads and
 // uploaded_bytes.
 #include "snapshot_check.hpp"
 
@@ -98,6 +98,13 @@ TEST_CASE("an unchanged Scene uploads nothing; a changed layer or chunk uploads 
   // And drawn again there: nothing.
   ctx.render_rgba(triangle_moved, moved, palette);
   CHECK(ctx.renderer().last_stats().uploads == 0);
+
+  // What is drawn does not depend on what was drawn before: after a scene of another extent the
+  // first scene draws the same pixels as at first.
+  SceneBuilder other;
+  other.triangle({-3.7, 0.2}, {500.1, 1.9}, {7.3, 299.5}, Role::Quad);
+  ctx.render_rgba(std::move(other).build(), camera, palette);
+  CHECK(ctx.render_rgba(first, camera, palette) == image0);
 }
 
 TEST_CASE("deep zooms draw the fills in pixels, and coming back re-uploads them once", "[snapshot][uploads]") {
