@@ -96,10 +96,14 @@ void HeadlessContext::resize_targets(int width, int height) {
 
 std::vector<std::uint8_t> HeadlessContext::render_rgba(const Scene& scene, const Camera& camera,
                                                        const Palette& palette) {
-  resize_targets(camera.width, camera.height);
+  return render_rgba_with(camera.width, camera.height, [&] { renderer_->draw(scene, camera, palette); });
+}
+
+std::vector<std::uint8_t> HeadlessContext::render_rgba_with(int width, int height, const std::function<void()>& draw) {
+  resize_targets(width, height);
   Impl& m = *impl_;
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ ? m.fbo : 0);
-  renderer_->draw(scene, camera, palette);
+  draw();
   if (samples_) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -8,6 +8,7 @@
 #include "scene/scene.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,10 @@ class HeadlessContext {
   // camera.width * camera.height * 4 bytes, rows from the top.
   std::vector<std::uint8_t> render_rgba(const Scene& scene, const Camera& camera,
                                         const Palette& palette);
+  // The same for any drawing: draw() runs with the (multisampled) target bound and a width x height
+  // viewport's worth of buffer, then the image is resolved and read back (benchmarks draw bare
+  // GL with it).
+  std::vector<std::uint8_t> render_rgba_with(int width, int height, const std::function<void()>& draw);
   render::Renderer& renderer() { return *renderer_; }
   std::string gl_version() const;  // e.g. "4.5 (Core Profile) Mesa 22.3.6"
   int samples() const { return samples_; }

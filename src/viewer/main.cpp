@@ -271,10 +271,17 @@ int main(int argc, char** argv) {
       ViewerApp app(window, scripted, screen_scale, opt.ui_scale);
       g_app = &app;
       glfwSetDropCallback(window, on_drop);
+      // Exposed or resized: the next frame draws even if nothing in it changed.
+      glfwSetWindowRefreshCallback(window, [](GLFWwindow*) {
+        if (g_app) g_app->request_redraw();
+      });
       if (opt.lesson) app.session().open_lesson(*opt.lesson);
       else if (!opt.file.empty()) app.session().open(opt.file);
       if (scripted) {
-        for (int i = 0; i < 2; ++i) app.frame(), glfwSwapBuffers(window), glfwPollEvents();  // settle the layout
+        for (int i = 0; i < 2; ++i) {  // settle the layout
+          if (app.frame()) glfwSwapBuffers(window);
+          glfwPollEvents();
+        }
         // --check-layout: what does not fit after each command (its last frame, when the layout
         // has settled), once per window and kind of problem.
         std::vector<hymesh::viewer::LayoutProblem> clipped;
@@ -291,8 +298,7 @@ int main(int argc, char** argv) {
           const int frames = run_command(app, c);
           for (int f = 0; f < frames; ++f) {
             glfwPollEvents();
-            app.frame();
-            glfwSwapBuffers(window);
+            if (app.frame()) glfwSwapBuffers(window);
           }
           collect();
           if (c.op == ScriptOp::Play) app.session().set_playing(false);
@@ -300,7 +306,8 @@ int main(int argc, char** argv) {
               (c.op == ScriptOp::Set && app.session().status().rfind("set failed", 0) == 0))
             throw std::runtime_error(*opt.script + ":" + std::to_string(c.line) + ": " + app.session().status());
         }
-        app.frame();  // the final frame is read back before it is swapped
+        app.request_redraw();  // the final frame is drawn, and read back before it is swapped
+        app.frame();
         if (opt.screenshot) app.save_window_png(*opt.screenshot);
         glfwSwapBuffers(window);
         collect();
@@ -314,8 +321,8 @@ int main(int argc, char** argv) {
         while (!glfwWindowShouldClose(window)) {
           if (app.animating()) glfwPollEvents();
           else glfwWaitEventsTimeout(0.1);  // idle: wake for input, the 1 s file poll, or 10 fps
-          app.frame();
-          glfwSwapBuffers(window);
+          // A frame that would draw what the window shows draws nothing and is not swapped.
+          if (app.frame()) glfwSwapBuffers(window);
         }
       }
       g_app = nullptr;

@@ -235,11 +235,11 @@ void ViewTarget::resize_targets(int w, int h) {
   view_dirty_ = true;
 }
 
-void ViewTarget::render() {
+bool ViewTarget::render() {
   if (stale()) rebuild_scene();
   if (need_fit_ && camera_.width > 1) fit();
   resize_targets(camera_.width, camera_.height);
-  if (!view_dirty_) return;
+  if (!view_dirty_) return false;
   glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   renderer_->draw(shown_, camera_, palette_);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
@@ -247,6 +247,8 @@ void ViewTarget::render() {
   glBlitFramebuffer(0, 0, target_w_, target_h_, 0, 0, target_w_, target_h_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   view_dirty_ = false;
+  ++draws_;
+  return true;
 }
 
 void ViewTarget::blit_to_window(int x, int y) const {

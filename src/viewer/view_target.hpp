@@ -65,8 +65,9 @@ class ViewTarget {
 
   // The Scene as drawn (filtered, with highlights), rebuilt when stale.
   const Scene& shown();
-  // Draws into the view framebuffers when anything changed since the last call.
-  void render();
+  // Draws into the view framebuffers when anything changed since the last call; true if it drew.
+  bool render();
+  std::uint64_t draws() const { return draws_; }  // how many times render() drew
   // Copies the rendered view into the window's framebuffer at (x, y) from its bottom-left.
   void blit_to_window(int x, int y) const;
   int width() const { return target_w_; }
@@ -106,6 +107,7 @@ class ViewTarget {
   unsigned msaa_fbo_ = 0, msaa_rb_ = 0, resolve_fbo_ = 0, resolve_rb_ = 0;
   int samples_ = 4;
   int target_w_ = 0, target_h_ = 0;
+  std::uint64_t draws_ = 0;
 };
 
 }  // namespace hymesh::viewer

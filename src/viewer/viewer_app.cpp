@@ -196,19 +196,50 @@ std::string ViewerApp::report() const {
   if (GLFWmonitor* m = glfwGetPrimaryMonitor())
     if (const GLFWvidmode* mode = glfwGetVideoMode(m)) mw = mode->width, mh = mode->height;
   const BBox v = view_->camera().visible_world();
-  char buf[512];
+  char buf[640];
   std::snprintf(buf, sizeof buf,
                 "window %dx%d, framebuffer %dx%d, monitor %dx%d, fullscreen %s, ui-scale %.3g, canvas-scale %.3g, follow %s, "
-                "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu, granularity %s, sub-step %zu",
+                "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu, granularity %s, sub-step %zu, "
+                "frames %llu, redrawn %llu, view drawn %llu",
                 ww, wh, fw, fh, mw, mh, glfwGetWindowMonitor(window_) ? "on" : "off", double(ui_.scale),
                 double(view_->canvas_scale()), view_->follow() ? "on" : "off", v.lo.x, v.lo.y, v.hi.x, v.hi.y,
                 static_cast<unsigned long long>(ui_.seek_field), static_cast<unsigned long long>(session_.step()),
                 session_.sub_steps() ? "sub-step" : "operation",
-                session_.pipeline() ? session_.pipeline()->sub_step() : std::size_t{0});
+                session_.pipeline() ? session_.pipeline()->sub_step() : std::size_t{0},
+                static_cast<unsigned long long>(frames_), static_cast<unsigned long long>(redraws_),
+                static_cast<unsigned long long>(view_->draws()));
   return buf;
 }
 
 // ---------------------------------------------------------------- frame
+
+// What ImGui would draw: its vertices, indices and commands (clip boxes, textures, ranges). Equal
+// hashes: the same picture.
+static std::uint64_t draw_data_hash(const ImDrawData& d) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto add = [&h](const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  add(&d.DisplayPos, sizeof d.DisplayPos);
+  add(&d.DisplaySize, sizeof d.DisplaySize);
+  add(&d.FramebufferScale, sizeof d.FramebufferScale);
+  for (int k = 0; k < d.CmdListsCount; ++k) {
+    const ImDrawList& l = *d.CmdLists[k];
+    add(l.VtxBuffer.Data, size_t(l.VtxBuffer.Size) * sizeof(ImDrawVert));
+    add(l.IdxBuffer.Data, size_t(l.IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& c : l.CmdBuffer) {
+      add(&c.ClipRect, sizeof c.ClipRect);
+      add(&c.TextureId, sizeof c.TextureId);
+      add(&c.VtxOffset, sizeof c.VtxOffset);
+      add(&c.IdxOffset, sizeof c.IdxOffset);
+      add(&c.ElemCount, sizeof c.ElemCount);
+      const bool callback = c.UserCallback != nullptr;
+      add(&callback, sizeof callback);
+    }
+  }
+  return h;
+}
 
 void ViewerApp::layout() {
   int ww = 0, wh = 0;
@@ -286,7 +317,7 @@ void ViewerApp::apply_scale() {
   built_lesson_ = lesson;
 }
 
-void ViewerApp::frame() {
+bool ViewerApp::frame() {
   apply_scale();
   ++frames_;
   layout();
@@ -328,6 +359,13 @@ void ViewerApp::frame() {
   }
 
   view_->render();
+  // (an export may have drawn the view between frames: its draw count tells)
+  const std::uint64_t hash = draw_data_hash(*ImGui::GetDrawData());
+  if (view_->draws() == drawn_view_ && !force_redraw_ && hash == drawn_hash_) return false;  // on screen already
+  force_redraw_ = false;
+  drawn_hash_ = hash;
+  drawn_view_ = view_->draws();
+  ++redraws_;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb_w_, fb_h_);
   glDisable(GL_SCISSOR_TEST);
@@ -336,6 +374,7 @@ void ViewerApp::frame() {
   glClear(GL_COLOR_BUFFER_BIT);
   view_->blit_to_window(int(std::lround(ui_.view.x * fb_sx_)), fb_h_ - view_->height());  // the view's block, at the top
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return true;
 }
 
 }  // namespace hymesh::viewer

@@ -83,8 +83,13 @@ class ViewerApp {
   ViewTarget& view() { return *view_; }
   UiState& ui() { return ui_; }
 
-  // One frame: input, playing, panels, drawing into the back buffer (the caller swaps).
-  void frame();
+  // One frame: input, playing, panels, and drawing into the back buffer, unless nothing differs
+  // from the last frame drawn (the panels' ImGui draw data by its hash, the mesh view not redrawn)
+  // and no redraw was requested: then no GL drawing at all. True if it drew (the caller swaps).
+  bool frame();
+  // The next frame draws whatever changed (the window was exposed or resized, a screenshot).
+  void request_redraw() { force_redraw_ = true; }
+  std::uint64_t redraws() const { return redraws_; }
   // RGB pixels of the back buffer (the whole window) to a PNG.
   void save_window_png(const std::string& path) const;
 
@@ -98,7 +103,8 @@ class ViewerApp {
   bool animating() const { return session_.playing() || dragging_; }
   // One line of the window's state for scripts: "window 1920x1080, framebuffer 1920x1080,
   // monitor 3840x2160, fullscreen off, ui-scale 2, canvas-scale 2, follow on, view [x0 y0 x1 y1],
-  // go-to-step 300, step 300" (the view: the world box shown; go-to-step: the timeline's field).
+  // go-to-step 300, step 300, ..., frames 120, redrawn 14, view drawn 3" (the view: the world box
+  // shown; go-to-step: the timeline's field; frames run, frames that drew, mesh view draws).
   std::string report() const;
 
   // What the last frame drew that does not fit, read from ImGui's windows after the panels: any
@@ -130,6 +136,10 @@ class ViewerApp {
   float built_scale_ = 0;        // of the fonts
   std::string built_lesson_;     // whose characters the fonts hold
   std::uint64_t frames_ = 0;
+  std::uint64_t redraws_ = 0;       // frames that drew
+  std::uint64_t drawn_hash_ = 0;    // of the ImGui draw data last drawn
+  std::uint64_t drawn_view_ = 0;    // the view's draws() then
+  bool force_redraw_ = true;
   int windowed_[4] = {0, 0, 1400, 900};  // position and size before full screen
 
   struct MouseEvent { float x, y; bool down; };

@@ -137,6 +137,7 @@ EMSCRIPTEN_KEEPALIVE int hymesh_export(const char* path) {
 // to PATH as a PNG, as the native viewer's --screenshot does.
 EMSCRIPTEN_KEEPALIVE void hymesh_canvas_png(const char* path) {
   if (!g_app) return;
+  g_app->request_redraw();  // drawn even if nothing changed: the canvas is read back now
   g_app->frame();
   g_app->save_window_png(path);
 }
