@@ -18,7 +18,6 @@
 #include "scene/text.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -141,9 +140,14 @@ inline std::uint64_t mix(std::uint64_t h, std::uint64_t w) {
   h = (h << 27 | h >> 37) * 0xBF58476D1CE4E5B9ull;
   return h;
 }
+inline std::uint64_t bits(double d) {
+  std::uint64_t u;
+  std::memcpy(&u, &d, sizeof u);
+  return u;
+}
 template <std::size_t N>
 std::uint64_t hash_item(std::uint64_t h, const std::array<Vec2, N>& v, Role role) {
-  for (const Vec2& p : v) h = mix(mix(h, std::bit_cast<std::uint64_t>(p.x)), std::bit_cast<std::uint64_t>(p.y));
+  for (const Vec2& p : v) h = mix(mix(h, bits(p.x)), bits(p.y));
   return mix(h, static_cast<std::uint64_t>(role));
 }
 
