@@ -349,6 +349,7 @@ void Renderer::collect_fill(FillLayer& layer, const std::vector<Item>& items, co
     layer.origin = origin;
     layer.chunk_hash.clear();
     layer.held_valid = false;  // the pixel copy no longer is what the buffer holds
+    std::vector<FillVertex>().swap(layer.held);
     layer.whole = true;
   }
   layer.scale[0] = static_cast<float>(ppu);
