@@ -200,7 +200,7 @@ std::string ViewerApp::report() const {
   std::snprintf(buf, sizeof buf,
                 "window %dx%d, framebuffer %dx%d, monitor %dx%d, fullscreen %s, ui-scale %.3g, canvas-scale %.3g, follow %s, "
                 "view [%.6g %.6g %.6g %.6g], go-to-step %llu, step %llu, granularity %s, sub-step %zu, "
-                "frames %llu, redrawn %llu, view drawn %llu",
+                "frames %llu, redrawn %llu, mesh drawn %llu",
                 ww, wh, fw, fh, mw, mh, glfwGetWindowMonitor(window_) ? "on" : "off", double(ui_.scale),
                 double(view_->canvas_scale()), view_->follow() ? "on" : "off", v.lo.x, v.lo.y, v.hi.x, v.hi.y,
                 static_cast<unsigned long long>(ui_.seek_field), static_cast<unsigned long long>(session_.step()),

@@ -103,8 +103,8 @@ class ViewerApp {
   bool animating() const { return session_.playing() || dragging_; }
   // One line of the window's state for scripts: "window 1920x1080, framebuffer 1920x1080,
   // monitor 3840x2160, fullscreen off, ui-scale 2, canvas-scale 2, follow on, view [x0 y0 x1 y1],
-  // go-to-step 300, step 300, ..., frames 120, redrawn 14, view drawn 3" (the view: the world box
-  // shown; go-to-step: the timeline's field; frames run, frames that drew, mesh view draws).
+  // go-to-step 300, step 300, ..., frames 120, redrawn 14, mesh drawn 3" (the view: the world box
+  // shown; go-to-step: the timeline's field; frames run, frames that drew, draws of the mesh view).
   std::string report() const;
 
   // What the last frame drew that does not fit, read from ImGui's windows after the panels: any

@@ -2,7 +2,7 @@
 # The viewer draws only what changed (issue 18): under Xvfb, a scripted viewer left idle for 60
 # frames redraws the window at most once and does not redraw its mesh view; a step redraws both
 # (the view once); a zoom redraws the view; idle again, nothing. Read from the `report` lines'
-# "frames F, redrawn R, view drawn V".
+# "frames F, redrawn R, mesh drawn V".
 # Usage: viewer_idle.sh HYMESH SOURCE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2
@@ -34,8 +34,8 @@ field() {  # report index, name: the number after the name
   [[ "${reports[$1]}" =~ $2\ ([0-9]+) ]] && echo "${BASH_REMATCH[1]}" || echo -1
 }
 for i in 0 1 2 3 4; do
-  r[$i]=$(field $i "redrawn"); v[$i]=$(field $i "view drawn"); f[$i]=$(field $i "frames")
-  [[ ${r[$i]} -ge 0 && ${v[$i]} -ge 1 ]] || fail "report $i has no redrawn / view drawn counts: ${reports[$i]}"
+  r[$i]=$(field $i "redrawn"); v[$i]=$(field $i "mesh drawn"); f[$i]=$(field $i "frames")
+  [[ ${r[$i]} -ge 0 && ${v[$i]} -ge 1 ]] || fail "report $i has no redrawn / mesh drawn counts: ${reports[$i]}"
 done
 (( f[1] - f[0] == 60 )) || fail "frames: expected 60 more between reports 0 and 1, got ${f[0]} -> ${f[1]}"
 (( r[1] - r[0] <= 1 )) || fail "idle: the window was redrawn $(( r[1] - r[0] )) times in 60 frames"
@@ -43,7 +43,7 @@ done
 (( v[2] == v[1] + 1 )) || fail "a step: the mesh view was drawn $(( v[2] - v[1] )) times, expected once"
 (( r[2] > r[1] )) || fail "a step: the window was not redrawn"
 (( v[3] == v[2] + 1 )) || fail "a zoom: the mesh view was drawn $(( v[3] - v[2] )) times, expected once"
-(( r[4] - r[3] <= 1 && v[4] == v[3] )) || fail "idle again: redrawn $(( r[4] - r[3] )), view drawn $(( v[4] - v[3] ))"
+(( r[4] - r[3] <= 1 && v[4] == v[3] )) || fail "idle again: redrawn $(( r[4] - r[3] )), mesh drawn $(( v[4] - v[3] ))"
 
 [[ $fails -eq 0 ]] && echo "viewer_idle: all checks passed"
 exit $(( fails > 0 ))
