@@ -20,7 +20,7 @@ endif()
 
 set(web_inc ${CMAKE_BINARY_DIR}/web-include)
 file(MAKE_DIRECTORY ${web_inc})
-foreach(dir glm nlohmann fmt stb)
+foreach(dir glm nlohmann fmt stb CLI)
   if(NOT EXISTS /usr/include/${dir})
     message(FATAL_ERROR "hymesh: /usr/include/${dir} is missing (scripts/install-deps.sh installs it)")
   endif()
@@ -48,7 +48,7 @@ target_include_directories(hymesh_core PUBLIC src/core src)
 target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})
 target_compile_definitions(hymesh_core PUBLIC HYMESH_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(src/core/geometry/predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-set_source_files_properties(src/core/scene/scene.cpp src/core/scene/field.cpp src/core/io/svg.cpp PROPERTIES
+set_source_files_properties(src/core/scene/scene.cpp src/core/scene/field.cpp src/core/io/svg.cpp src/core/io/number_format.cpp PROPERTIES
   COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/cmake/web_to_chars.hpp")
 
 file(GLOB HYMESH_SHADERS CONFIGURE_DEPENDS shaders/*.vert shaders/*.frag)
@@ -102,6 +102,20 @@ target_link_options(hymesh-web PRIVATE ${HYMESH_WEB_FLAGS} -sMIN_WEBGL_VERSION=2
   "SHELL:--preload-file ${CMAKE_SOURCE_DIR}/lessons@/hymesh/lessons"
   "SHELL:--preload-file ${HYMESH_FONT}@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 set_property(TARGET hymesh-web APPEND PROPERTY LINK_DEPENDS ${HYMESH_WEB_DATA})
+
+# ---- hymesh-node: the command line's check, steps, mesh and wall-spacing on the same wasm32 core,
+# run by node with the host's files (NODERAWFS): tests/web/node_cli.sh compares its narration and
+# meshes with the native program's, which finds a divergence of the wasm build step by step.
+# The commands that draw (OSMesa) are left out (HYMESH_CLI_NO_HEADLESS).
+set(HYMESH_NODE_CLI_SOURCES src/cli/main.cpp src/cli/command_line.cpp src/cli/options.cpp src/cli/report.cpp
+    src/cli/cmd_check_steps.cpp src/cli/cmd_mesh.cpp src/cli/cmd_wall_spacing.cpp)
+add_executable(hymesh-node ${HYMESH_NODE_CLI_SOURCES})
+set_target_properties(hymesh-node PROPERTIES OUTPUT_NAME hymesh-node SUFFIX ".js")
+target_include_directories(hymesh-node PRIVATE src)
+target_link_libraries(hymesh-node PRIVATE hymesh_core)
+target_compile_options(hymesh-node PRIVATE ${HYMESH_WARNINGS})
+target_compile_definitions(hymesh-node PRIVATE HYMESH_CLI_NO_HEADLESS)
+target_link_options(hymesh-node PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1 -sENVIRONMENT=node)
 
 # ---- the pages: web/ as it is, plus one generated page per lesson ----
 file(GLOB HYMESH_WEB_PAGES CONFIGURE_DEPENDS web/*)

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <type_traits>
 
@@ -16,6 +17,17 @@ template <class To, class From>
   requires(sizeof(To) == sizeof(From) && is_trivially_copyable_v<To> && is_trivially_copyable_v<From>)
 constexpr To bit_cast(const From& from) noexcept {
   return __builtin_bit_cast(To, from);
+}
+}  // namespace std
+#endif
+
+#if !defined(__cpp_lib_smart_ptr_for_overwrite)
+namespace std {
+// For arrays only (the writers' buffers): new T[n] default-initialises, as the real one does.
+template <class T>
+  requires is_unbounded_array_v<T>
+unique_ptr<T> make_unique_for_overwrite(size_t n) {
+  return unique_ptr<T>(new remove_extent_t<T>[n]);
 }
 }  // namespace std
 #endif

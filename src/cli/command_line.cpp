@@ -37,15 +37,21 @@ int checked_stdout_status(std::FILE* err) {
 
 namespace hymesh {
 
+// HYMESH_CLI_NO_HEADLESS: the commands that draw with OSMesa are left out (the node build of the
+// browser build, cmake/web.cmake, which compares its narration and meshes with the native ones).
 const std::vector<CommandSpec>& commands() {
   static const std::vector<CommandSpec> list = {
       {"check", "validate a domain file and print a summary", setup_check},
       {"steps", "print one narration line per step of the pipeline", setup_steps},
+#ifndef HYMESH_CLI_NO_HEADLESS
       {"render", "draw the pipeline state at a position, to PNG or SVG", setup_render},
+#endif
       {"mesh", "run the pipeline, write the mesh (.msh, .vtu or .svg)", setup_mesh},
+#ifndef HYMESH_CLI_NO_HEADLESS
       {"figures", "regenerate the figures of screenshots/", setup_figures},
       {"lesson", "render a lesson's beats and an index.html", setup_lesson},
       {"animate", "a GIF or MP4 of the steps between two positions", setup_animate},
+#endif
       {"wall-spacing", "the first-cell height for a target y+, Reynolds number and chord", setup_wall_spacing},
   };
   return list;

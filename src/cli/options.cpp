@@ -6,7 +6,9 @@
 #include "sizing/element_estimate.hpp"
 #include "sizing/memory_estimate.hpp"
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 namespace hymesh {
@@ -33,7 +35,7 @@ void add_budget_arg(CLI::App& cmd, long& max_elements) {
                  "refuse, before meshing, a domain whose estimated element count (the integral of 4 / (sqrt(3) h^2) "
                  "over the domain, the boundary points and the ring quads) exceeds N")
       ->type_name("N")
-      ->check(CLI::Range(1L, 1000000000000L))
+      ->check(CLI::Range(1L, long(std::min<long long>(1000000000000LL, std::numeric_limits<long>::max()))))  // wasm32: 32-bit long
       ->capture_default_str();
 }
 

@@ -256,21 +256,23 @@ Pieces msh41(const HybridMesh& m) {
 
 // Binary MSH 4.1 (file-type 1, data-size 8): the same sections and blocks as msh41 with the
 // numbers in native byte order: int for entity and physical tags, dimensions and element types,
-// size_t (8 bytes) for counts and node and element tags, double for coordinates.
+// 8-byte unsigned (data-size 8; std::uint64_t, not size_t, so that the wasm32 build with its
+// 4-byte size_t writes the same bytes) for counts and node and element tags, double for coordinates.
 Pieces msh41_binary(const HybridMesh& m) {
-  static_assert(sizeof(int) == 4 && sizeof(size_t) == 8 && sizeof(double) == 8);
+  static_assert(sizeof(int) == 4 && sizeof(double) == 8);
+  using u64 = std::uint64_t;
   Pieces out;
   msh_header(out, m, true);
   const size_t nloops = m.boundary_names.size(), nzones = m.zone_names.size();
   const BBox box = mesh_box(m);
   out << "$Entities\n";
-  for (size_t n : {size_t(0), nloops, nzones, size_t(0)}) out.raw(n);
+  for (u64 n : {u64(0), u64(nloops), u64(nzones), u64(0)}) out.raw(n);
   auto entity = [&](size_t tag, size_t physical) {
     out.raw(int(tag));
     for (double v : {box.lo.x, box.lo.y, 0.0, box.hi.x, box.hi.y, 0.0}) out.raw(v);
-    out.raw(size_t(1));
+    out.raw(u64(1));
     out.raw(int(physical));
-    out.raw(size_t(0));  // no bounding entities
+    out.raw(u64(0));  // no bounding entities
   };
   for (size_t l = 0; l < nloops; ++l) entity(l + 1, l + 1);
   for (size_t z = 0; z < nzones; ++z) entity(z + 1, nloops + z + 1);
@@ -278,11 +280,11 @@ Pieces msh41_binary(const HybridMesh& m) {
 
   const size_t nn = m.nodes.size();
   out << "$Nodes\n";
-  for (size_t n : {size_t(1), nn, size_t(1), nn}) out.raw(n);
+  for (u64 n : {u64(1), u64(nn), u64(1), u64(nn)}) out.raw(n);
   for (int v : {2, 1, 0}) out.raw(v);
-  out.raw(nn);
+  out.raw(u64(nn));
   out.each(nn, 8, [](char* p, size_t i) {
-    const size_t t = i + 1;
+    const u64 t = i + 1;
     std::memcpy(p, &t, 8);
     return p + 8;
   });
@@ -295,11 +297,11 @@ Pieces msh41_binary(const HybridMesh& m) {
 
   const MshBlocks b = msh_blocks(m);
   out << "$Elements\n";
-  for (size_t n : {b.count, b.total, size_t(1), b.total}) out.raw(n);
+  for (u64 n : {u64(b.count), u64(b.total), u64(1), u64(b.total)}) out.raw(n);
   size_t tag = 1;
   auto block = [&](int dim, size_t entity_tag, int type, size_t n) {
     for (int v : {dim, int(entity_tag), type}) out.raw(v);
-    out.raw(n);
+    out.raw(u64(n));
   };
   for (size_t l = 0; l < nloops; ++l) {
     const size_t n = b.lines.size(l), first = tag, from = b.lines.start[l];
@@ -307,7 +309,7 @@ Pieces msh41_binary(const HybridMesh& m) {
     block(1, l + 1, 1, n);
     out.each(n, 24, [&](char* p, size_t i) {
       const BoundaryEdge& e = m.boundary_edges[b.lines.order[from + i]];
-      const size_t v[3] = {first + i, size_t(e.a) + 1, size_t(e.b) + 1};
+      const u64 v[3] = {first + i, u64(e.a) + 1, u64(e.b) + 1};
       std::memcpy(p, v, 24);
       return p + 24;
     });
@@ -318,7 +320,7 @@ Pieces msh41_binary(const HybridMesh& m) {
       block(2, z + 1, 2, n);
       out.each(n, 32, [&](char* p, size_t i) {
         const auto& t = m.triangles[b.tris.order[from + i]];
-        const size_t v[4] = {first + i, size_t(t[0]) + 1, size_t(t[1]) + 1, size_t(t[2]) + 1};
+        const u64 v[4] = {first + i, u64(t[0]) + 1, u64(t[1]) + 1, u64(t[2]) + 1};
         std::memcpy(p, v, 32);
         return p + 32;
       });
@@ -328,7 +330,7 @@ Pieces msh41_binary(const HybridMesh& m) {
       block(2, z + 1, 3, n);
       out.each(n, 40, [&](char* p, size_t i) {
         const auto& q = m.quads[b.quads.order[from + i]];
-        const size_t v[5] = {first + i, size_t(q[0]) + 1, size_t(q[1]) + 1, size_t(q[2]) + 1, size_t(q[3]) + 1};
+        const u64 v[5] = {first + i, u64(q[0]) + 1, u64(q[1]) + 1, u64(q[2]) + 1, u64(q[3]) + 1};
         std::memcpy(p, v, 40);
         return p + 40;
       });
