@@ -43,11 +43,12 @@ add_custom_command(
   DEPENDS ${HYMESH_FONT} ${CMAKE_SOURCE_DIR}/cmake/embed_font.cmake
   COMMENT "Embedding the font")
 file(GLOB_RECURSE HYMESH_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_font.cpp)
+add_library(hymesh_core STATIC ${HYMESH_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_font.cpp
+            ${CMAKE_SOURCE_DIR}/cmake/web_libm.cpp)
 target_include_directories(hymesh_core PUBLIC src/core src)
 target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})
 target_compile_definitions(hymesh_core PUBLIC HYMESH_VERSION="${PROJECT_VERSION}")
-set_source_files_properties(src/core/geometry/predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/core/geometry/predicates.cpp cmake/web_libm.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(src/core/scene/scene.cpp src/core/scene/field.cpp src/core/io/svg.cpp src/core/io/number_format.cpp PROPERTIES
   COMPILE_OPTIONS "-include;${CMAKE_SOURCE_DIR}/cmake/web_to_chars.hpp")
 
