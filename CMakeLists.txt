@@ -70,7 +70,7 @@ target_link_libraries(hymesh_core PUBLIC glm::glm nlohmann_json::nlohmann_json f
 target_compile_options(hymesh_core PRIVATE ${HYMESH_WARNINGS})
 target_compile_definitions(hymesh_core PUBLIC HYMESH_VERSION="${PROJECT_VERSION}")
 # Exact predicates rely on IEEE double arithmetic without fused or extended intermediates.
-set_source_files_properties(src/core/geometry/predicates.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/core/geometry/predicates.cpp cmake/web_libm.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 # ---- shaders embedded at build time ----
 file(GLOB HYMESH_SHADERS CONFIGURE_DEPENDS shaders/*.vert shaders/*.frag)
@@ -143,7 +143,8 @@ if(BUILD_TESTING)
 
   file(GLOB HYMESH_UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
   # The exit-status helper of the program (src/cli/report.cpp) is tested here too: it needs only the core.
-  add_executable(hymesh_unit_tests ${HYMESH_UNIT_TESTS} src/cli/report.cpp)
+  # cmake/web_libm.cpp: the browser build's hypot, checked against the native one (test_web_libm.cpp).
+  add_executable(hymesh_unit_tests ${HYMESH_UNIT_TESTS} src/cli/report.cpp cmake/web_libm.cpp)
   target_link_libraries(hymesh_unit_tests PRIVATE hymesh_core hymesh_catch_main)
   target_compile_options(hymesh_unit_tests PRIVATE ${HYMESH_WARNINGS})
   target_compile_definitions(hymesh_unit_tests PRIVATE HYMESH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
