@@ -6,7 +6,8 @@
 # Ends with CTest's summary line of the main build. Usage: scripts/test.sh   (from anywhere)
 # Environment: HYMESH_BUILD_DIR (main build), HYMESH_HARDENING=0 skips the sanitizer and fuzz
 # runs, HYMESH_FUZZ_SECONDS (default 30) per fuzz target. HYMESH_UPDATE_SNAPSHOTS (rewrite the
-# snapshot goldens) is refused when CI is set.
+# snapshot goldens) is refused when CI is set. HYMESH_WEB_TESTS=1 (off by default) also builds the
+# browser site (scripts/install-deps.sh --web, scripts/web.sh) and runs tests/web/web_site.sh on it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [[ -n "${CI:-}" && -n "${HYMESH_UPDATE_SNAPSHOTS:-}" ]]; then
@@ -54,6 +55,13 @@ if [[ "${HYMESH_HARDENING:-1}" != 0 ]]; then
     fi
     grep -E '^Done [0-9]+ runs' "$work/fuzz.log" || tail -n 1 "$work/fuzz.log"
   done
+fi
+
+if [[ "${HYMESH_WEB_TESTS:-0}" == 1 ]]; then
+  # ---- the browser build (opt-in): the site, then its tests in headless Chromium ----
+  "$root/scripts/install-deps.sh" --web
+  HYMESH_JOBS="$(nproc)" "$root/scripts/web.sh"
+  (cd "$build" && bash "$root/tests/web/web_site.sh" "$build/hymesh" "$root" "${HYMESH_WEB_BUILD:-$root/build-web}/site")
 fi
 
 cd "$build"

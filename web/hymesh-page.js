@@ -75,7 +75,39 @@
       return true;
     },
   };
+  // Touch: the same view state the mouse moves (emscripten's GLFW has no touch events).
+  hymesh.touchZoom = function (x, y, factor) { call('hymesh_touch_zoom', null, ['number', 'number', 'number'], [x, y, factor]); };
+  hymesh.touchPan = function (dx, dy) { call('hymesh_touch_pan', null, ['number', 'number'], [dx, dy]); };
   window.hymesh = hymesh;
+
+  // One finger pans; two pinch (zoom about their midpoint) and pan with the midpoint. Points are
+  // CSS pixels from the canvas' top left.
+  var touches = null;
+  function touchPoints(e) {
+    var r = Module.canvas.getBoundingClientRect(), pts = [];
+    for (var i = 0; i < e.touches.length && i < 2; i++)
+      pts.push({ x: e.touches[i].clientX - r.left, y: e.touches[i].clientY - r.top });
+    return pts;
+  }
+  function onTouch(e) {
+    e.preventDefault();
+    var now = touchPoints(e);
+    if (e.type === 'touchmove' && touches && touches.length === now.length) {
+      if (now.length === 1) {
+        hymesh.touchPan(now[0].x - touches[0].x, now[0].y - touches[0].y);
+      } else if (now.length === 2) {
+        var mid = function (p) { return { x: 0.5 * (p[0].x + p[1].x), y: 0.5 * (p[0].y + p[1].y) }; };
+        var span = function (p) { return Math.hypot(p[0].x - p[1].x, p[0].y - p[1].y); };
+        var m0 = mid(touches), m1 = mid(now), d0 = span(touches), d1 = span(now);
+        hymesh.touchPan(m1.x - m0.x, m1.y - m0.y);
+        if (d0 > 0 && d1 > 0) hymesh.touchZoom(m1.x, m1.y, d1 / d0);
+      }
+    }
+    touches = now.length ? now : null;
+  }
+  ['touchstart', 'touchmove', 'touchend', 'touchcancel'].forEach(function (type) {
+    Module.canvas.addEventListener(type, onTouch, { passive: false });
+  });
 
   function openFile(file) {
     file.text().then(function (text) { hymesh.openText(file.name, text); });

@@ -11,6 +11,7 @@
 #include "io/names.hpp"
 #include "stages/pipeline.hpp"
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -63,7 +64,7 @@ const char* kIndexStyle =
     "@media (max-width:800px){section.beat{grid-template-columns:1fr}}\n";
 
 struct LessonArgs {
-  std::string file, out;
+  std::string file, out, web_site;
   FigureArgs figure;
   bool svg = false, check = false;
   long max_elements = 0;
@@ -74,6 +75,17 @@ int run_lesson(const LessonArgs& args) {
   const bool check_only = args.check;
   if (!check_only && args.out.empty()) throw UsageError("missing --out DIR");
   if (check_only && (!args.out.empty() || args.svg)) throw UsageError("--check writes nothing: drop --out and --svg");
+  // --web-site: each beat links to the browser build's page of this lesson at that beat
+  // (SITE/lesson-NN.html?beat=K, cmake/web_pages.cmake names the pages by the file's number).
+  std::string web_page;
+  if (!args.web_site.empty()) {
+    const std::string name = fs::path(file).filename().string();
+    if (name.size() < 2 || !std::isdigit(static_cast<unsigned char>(name[0])) ||
+        !std::isdigit(static_cast<unsigned char>(name[1])))
+      throw UsageError("--web-site: the lesson file's name must start with its two-digit number (as " + name +
+                       " does not), which names its page on the site");
+    web_page = args.web_site + (args.web_site.back() == '/' ? "" : "/") + "lesson-" + name.substr(0, 2) + ".html";
+  }
   const ImageSize size = args.figure.image();
   const Palette palette = parse_palette(args.figure.palette);
 
@@ -176,7 +188,11 @@ int run_lesson(const LessonArgs& args) {
       html += "<section class=\"beat\" id=\"beat-" + std::to_string(k + 1) + "\">\n<figure><img src=\"" + png +
               "\" alt=\"" + xml_escaped(beat.title) + "\"><figcaption>" + xml_escaped(caption) +
               "</figcaption></figure>\n<div class=\"text\">\n<h2>" + std::to_string(k + 1) + ". " +
-              xml_escaped(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + answer + "</div>\n</section>\n";
+              xml_escaped(beat.title) + "</h2>\n" + markdown_lite_to_html(beat.text) + answer +
+              (web_page.empty() ? std::string()
+                                : "<p class=\"web\"><a href=\"" + xml_escaped(web_page + "?beat=" + std::to_string(k + 1)) +
+                                      "\">Step through it in the browser</a></p>\n") +
+              "</div>\n</section>\n";
       std::printf("%s: %s\n", (target / png).string().c_str(), caption.c_str());
     }
     html += "</body>\n</html>\n";
@@ -200,6 +216,10 @@ CommandRun setup_lesson(CLI::App& cmd) {
   cmd.add_option("LESSON.json", args->file, "the lesson file")->required();
   cmd.add_option("--out", args->out, "the folder to write (replaced if it is an earlier lesson folder)")->type_name("DIR");
   cmd.add_flag("--svg", args->svg, "write each figure as SVG too");
+  cmd.add_option("--web-site", args->web_site,
+                 "link each beat to the browser build's page of the lesson at that beat: URL/lesson-NN.html?beat=K "
+                 "(URL absolute or relative to DIR; NN from the lesson file's name)")
+      ->type_name("URL");
   cmd.add_flag("--check", args->check, "validate only; write nothing");
   add_budget_arg(cmd, args->max_elements);
   add_figure_args(cmd, args->figure, "1200x900", false);

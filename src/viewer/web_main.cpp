@@ -141,6 +141,29 @@ EMSCRIPTEN_KEEPALIVE void hymesh_canvas_png(const char* path) {
   g_app->save_window_png(path);
 }
 
+// Touch (the page's touch handlers; emscripten's GLFW has no touch): a pinch zooms by FACTOR about
+// the canvas point (x, y) and a one-finger drag pans by (dx, dy), in CSS pixels from the canvas'
+// top left, on the same view the mouse wheel and drag move. Points outside the view are ignored.
+EMSCRIPTEN_KEEPALIVE void hymesh_touch_zoom(double x, double y, double factor) {
+  if (!g_app || !(factor > 0) || !std::isfinite(factor)) return;
+  const hymesh::viewer::Rect& v = g_app->ui().view;
+  if (x < v.x || y < v.y || x >= v.x + v.w || y >= v.y + v.h) return;
+  int fw = 0, fh = 0, ww = 0, wh = 0;
+  glfwGetFramebufferSize(g_window, &fw, &fh);
+  glfwGetWindowSize(g_window, &ww, &wh);
+  const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
+  g_app->view().zoom_about({(x - v.x) * sx, (y - v.y) * sy}, factor);
+}
+
+EMSCRIPTEN_KEEPALIVE void hymesh_touch_pan(double dx, double dy) {
+  if (!g_app || !std::isfinite(dx) || !std::isfinite(dy)) return;
+  int fw = 0, fh = 0, ww = 0, wh = 0;
+  glfwGetFramebufferSize(g_window, &fw, &fh);
+  glfwGetWindowSize(g_window, &ww, &wh);
+  const double sx = ww > 0 ? double(fw) / ww : 1.0, sy = wh > 0 ? double(fh) / wh : 1.0;
+  g_app->view().pan(dx * sx, dy * sy);
+}
+
 // One JSON object: where the session stands, what the page shows and where the view lies on the
 // canvas (framebuffer pixels, from the top left).
 EMSCRIPTEN_KEEPALIVE const char* hymesh_state() {
@@ -176,6 +199,8 @@ EMSCRIPTEN_KEEPALIVE const char* hymesh_state() {
   const double sx = ww > 0 ? double(fw) / ww : 1.0;
   j["canvas"] = {fw, fh};
   j["view"] = {std::lround(ui.view.x * sx), 0, g_app->view().width(), g_app->view().height()};
+  const hymesh::Camera& camera = g_app->view().camera();
+  j["camera"] = {{"center", {camera.center.x, camera.center.y}}, {"pixels_per_unit", camera.pixels_per_unit}};
   j["presentation"] = ui.presentation;
   j["frames"] = g_frames;
   j["first_frame_ms"] = g_first_frame_ms;

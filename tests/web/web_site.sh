@@ -2,14 +2,20 @@
 # The browser build's tests (CTest "web: site", registered with -DHYMESH_WEB_TESTS=ON; the site
 # must have been built by scripts/web.sh, else this fails). Serves the site with tests/web/session.html
 # beside it on 127.0.0.1 and loads pages in headless Chromium on SwiftShader (WebGL2 without a GPU):
-# (1) a scripted session through window.hymesh seeks to the first steps of each stage of NACA0012
-#     and the canvas' view block matches `hymesh render` of the same step and size (palette dark)
+# (1) a scripted session through window.hymesh seeks to the first steps of each stage of slot-plate
+#     and to its end, and the canvas' view block matches `hymesh render` of the same step and size (palette dark)
 #     in all but 1% of the pixels; the first frame comes within 2 s of the page script;
 # (2) every beat of every lesson, through the API, has the title and caption `hymesh lesson` writes;
 # (3) a lesson page opened by URL (lesson-04.html?beat=2) shows that beat's title and caption;
 # (4) a broken domain JSON dropped on the page shows the same one-line error as `hymesh render` on
 #     that file, and the domain before stays loaded;
-# (5) hymesh.wasm + hymesh.js are under 6 MB.
+# (5) hymesh.wasm + hymesh.js are under 6 MB;
+# (6) touch: a synthetic two-finger pinch to twice the spread doubles the camera's scale about the
+#     pinch's midpoint and a one-finger drag of 50 px pans by 50 px; the Delaunay step time;
+# (7) the wasm32 core under node (hymesh-node.js beside the site, cmake/web.cmake) narrates every
+#     step and writes the mesh byte for byte as the native program for the domains whose meshes
+#     need no sin, cos or atan (emscripten's musl and glibc differ in their last bits; see README
+#     "In the browser"), and the first differing step of the others is printed.
 # Usage: web_site.sh HYMESH SOURCE_DIR SITE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2; site=$3
@@ -39,8 +45,9 @@ dump() {
 }
 
 # (1) stages
-dump "session.html?case=stages&domain=naca0012" "$out/stages.html" 120000
-$py "$src/tests/web/compare.py" stages "$out/stages.html" "$hymesh" "$src/lessons/domains/naca0012.json" "$out" \
+# slot-plate (lesson 8): a domain the wasm core meshes as the native one (see (7))
+dump "session.html?case=stages&domain=slot-plate" "$out/stages.html" 120000
+$py "$src/tests/web/compare.py" stages "$out/stages.html" "$hymesh" "$src/lessons/domains/slot-plate.json" "$out" \
   | tee "$out/stages.txt" || fail "stages: canvas and hymesh render differ (see above)"
 first=$(sed -n 's/.*first frame \([0-9]*\) ms.*/\1/p' "$out/stages.txt")
 [[ -n "$first" && "$first" -lt 2000 ]] || fail "first frame after ${first:-?} ms, budget 2000"
@@ -78,6 +85,55 @@ $py "$src/tests/web/compare.py" bad "$out/bad.html" "$want" || fail "bad domain:
 size=$(( $(stat -c %s "$site/hymesh.wasm") + $(stat -c %s "$site/hymesh.js") ))
 echo "web: hymesh.wasm + hymesh.js = $size bytes, hymesh.data = $(stat -c %s "$site/hymesh.data") bytes"
 [[ $size -lt 6000000 ]] || fail "hymesh.wasm + hymesh.js = $size bytes, budget 6 MB"
+
+# (6) touch, and the time of a Delaunay step
+dump "session.html?case=touch&domain=naca0012" "$out/touch.html" 20000
+$py - "$out/touch.html" <<'PY' || fail "touch: pinch and drag did not zoom and pan the view"
+import html, json, re, sys
+r = json.loads(html.unescape(re.search(r'<pre id="out">(.*?)</pre>', open(sys.argv[1]).read(), re.S).group(1)))
+b, z, p = r['before'], r['pinched'], r['panned']
+ratio = z['pixels_per_unit'] / b['pixels_per_unit']
+moved = (b['center'][0] - z['center'][0], b['center'][1] - z['center'][1])
+pan = ((z['center'][0] - p['center'][0]) * p['pixels_per_unit'], (z['center'][1] - p['center'][1]) * p['pixels_per_unit'])
+print(f"web: touch: pinch x{ratio:.4f}, centre moved {moved[0]:.2e}, {moved[1]:.2e}; drag {pan[0]:.2f}, {pan[1]:.2f} px")
+assert abs(ratio - 2) < 1e-9, ratio
+assert abs(moved[0]) < 1e-9 * max(1, abs(b['center'][0])) + 2 / z['pixels_per_unit'] and abs(moved[1]) < 2 / z['pixels_per_unit'], moved
+assert abs(abs(pan[0]) - 50) < 1e-6 and abs(pan[1]) < 1e-6, pan
+assert p['pixels_per_unit'] == z['pixels_per_unit']
+PY
+# The page's clocks stand still under --virtual-time-budget: the wall time of 1000 Delaunay steps
+# is the difference of two page runs (0 and 1000 steps), against the native program's 1000 steps.
+wall_ms() { local t0; t0=$(date +%s%N); "$@" >/dev/null 2>&1; echo $(( ($(date +%s%N) - t0) / 1000000 )); }
+base=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=0" "$out/timing0.html" 60000)
+full=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=1000" "$out/timing.html" 60000)
+grep -q '"steps":1000' "$out/timing.html" || fail "timing: the page did not take 1000 Delaunay steps"
+native0=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1)
+native=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1000)
+echo "web: 1000 Delaunay steps of NACA0012: $((full - base)) ms in the page (each with state()), $((native - native0)) ms natively (hymesh steps)"
+
+# (7) the same steps and mesh under node
+node_cli=$site/../hymesh-node.js
+if [[ ! -f "$node_cli" ]]; then
+  fail "$node_cli is missing: build the site with scripts/web.sh"
+else
+  # Node 18+ has a fetch that emscripten 3.1.6's loader mistakes for a browser's.
+  node_run() { node --no-experimental-fetch "$node_cli" "$@"; }
+  for d in "$src"/lessons/domains/*.json; do
+    b=$(basename "$d" .json)
+    "$hymesh" steps "$d" >"$out/native-$b.steps" 2>&1
+    node_run steps "$d" >"$out/node-$b.steps" 2>&1
+    first=$(cmp "$out/native-$b.steps" "$out/node-$b.steps" 2>/dev/null >/dev/null || \
+            diff "$out/native-$b.steps" "$out/node-$b.steps" | sed -n '1s/^\([0-9]*\).*/\1/p')
+    case $b in
+      e211|four-curves|slot-plate)
+        [[ -z "$first" ]] || fail "node: $b: the wasm core's step $first differs from the native one"
+        "$hymesh" mesh "$d" -o "$out/native-$b.msh" >/dev/null 2>&1
+        node_run mesh "$d" -o "$out/node-$b.msh" >/dev/null 2>&1
+        cmp -s "$out/native-$b.msh" "$out/node-$b.msh" || fail "node: $b: the wasm core's .msh differs from the native one" ;;
+      *) echo "web: node: $b: ${first:+known divergence from step $first on (sin/cos/atan)}${first:-identical}" ;;
+    esac
+  done
+fi
 
 [[ $fails -eq 0 ]] && echo "web_site: all passed"
 exit $((fails > 0))
