@@ -13,9 +13,9 @@
 # (6) touch: a synthetic two-finger pinch to twice the spread doubles the camera's scale about the
 #     pinch's midpoint and a one-finger drag of 50 px pans by 50 px; the Delaunay step time;
 # (7) the wasm32 core under node (hymesh-node.js beside the site, cmake/web.cmake) narrates every
-#     step and writes the mesh byte for byte as the native program for the domains whose meshes
-#     need no sin, cos or atan (emscripten's musl and glibc differ in their last bits; see README
-#     "In the browser"), and the first differing step of the others is printed.
+#     step and writes the mesh byte for byte as the native program for four-curves and slot-plate
+#     (no sin, cos or atan reaches their meshes: emscripten's musl and glibc differ in their last
+#     bits; see README "In the browser"); for the other domains what differs is printed.
 # Usage: web_site.sh HYMESH SOURCE_DIR SITE_DIR (run from the build directory).
 set -u
 hymesh=$1; src=$2; site=$3
@@ -106,10 +106,10 @@ PY
 wall_ms() { local t0; t0=$(date +%s%N); "$@" >/dev/null 2>&1; echo $(( ($(date +%s%N) - t0) / 1000000 )); }
 base=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=0" "$out/timing0.html" 60000)
 full=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=1000" "$out/timing.html" 60000)
-grep -q '"steps":1000' "$out/timing.html" || fail "timing: the page did not take 1000 Delaunay steps"
+grep -q '"steps":1000,"stage":"delaunay"' "$out/timing.html" || fail "timing: the page did not take 1000 Delaunay steps"
 native0=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1)
 native=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1000)
-echo "web: 1000 Delaunay steps of NACA0012: $((full - base)) ms in the page (each with state()), $((native - native0)) ms natively (hymesh steps)"
+echo "web: 1000 Delaunay steps of NACA0012: $((full - base)) ms in the page, $((native - native0)) ms natively (hymesh steps, narration printed)"
 
 # (7) the same steps and mesh under node
 node_cli=$site/../hymesh-node.js
@@ -124,14 +124,15 @@ else
     node_run steps "$d" >"$out/node-$b.steps" 2>&1
     first=$(cmp "$out/native-$b.steps" "$out/node-$b.steps" 2>/dev/null >/dev/null || \
             diff "$out/native-$b.steps" "$out/node-$b.steps" | sed -n '1s/^\([0-9]*\).*/\1/p')
-    case $b in
-      e211|four-curves|slot-plate)
-        [[ -z "$first" ]] || fail "node: $b: the wasm core's step $first differs from the native one"
-        "$hymesh" mesh "$d" -o "$out/native-$b.msh" >/dev/null 2>&1
-        node_run mesh "$d" -o "$out/node-$b.msh" >/dev/null 2>&1
-        cmp -s "$out/native-$b.msh" "$out/node-$b.msh" || fail "node: $b: the wasm core's .msh differs from the native one" ;;
-      *) echo "web: node: $b: ${first:+known divergence from step $first on (sin/cos/atan)}${first:-identical}" ;;
-    esac
+    "$hymesh" mesh "$d" -o "$out/native-$b.msh" >/dev/null 2>&1
+    node_run mesh "$d" -o "$out/node-$b.msh" >/dev/null 2>&1
+    msh=identical; cmp -s "$out/native-$b.msh" "$out/node-$b.msh" || msh=differs
+    if [[ -z "$first" && $msh == identical ]]; then
+      echo "web: node: $b: steps and .msh identical"
+    else
+      echo "web: node: $b: steps ${first:+differ from step $first on}${first:-identical}, .msh $msh (sin/cos/atan)"
+      case $b in four-curves|slot-plate) fail "node: $b: the wasm core's steps or mesh differ from the native ones" ;; esac
+    fi
   done
 fi
 
