@@ -101,15 +101,17 @@ assert abs(moved[0]) < 1e-9 * max(1, abs(b['center'][0])) + 2 / z['pixels_per_un
 assert abs(abs(pan[0]) - 50) < 1e-6 and abs(pan[1]) < 1e-6, pan
 assert p['pixels_per_unit'] == z['pixels_per_unit']
 PY
-# The page's clocks stand still under --virtual-time-budget: the wall time of 1000 Delaunay steps
-# is the difference of two page runs (0 and 1000 steps), against the native program's 1000 steps.
+# The page's clocks stand still under --virtual-time-budget: the wall time of 3000 Delaunay steps
+# is the difference of two page runs (0 and 3000 steps), against the native program's 3000 steps.
 wall_ms() { local t0; t0=$(date +%s%N); "$@" >/dev/null 2>&1; echo $(( ($(date +%s%N) - t0) / 1000000 )); }
-base=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=0" "$out/timing0.html" 60000)
-full=$(wall_ms dump "session.html?case=timing&domain=naca0012&n=1000" "$out/timing.html" 60000)
-grep -q '"steps":1000,"stage":"delaunay"' "$out/timing.html" || fail "timing: the page did not take 1000 Delaunay steps"
-native0=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1)
-native=$(wall_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1000)
-echo "web: 1000 Delaunay steps of NACA0012: $((full - base)) ms in the page, $((native - native0)) ms natively (hymesh steps, narration printed)"
+# The smallest of three runs each, on this shared machine.
+min_ms() { local best=999999999 t; for _ in 1 2 3; do t=$(wall_ms "$@"); ((t < best)) && best=$t; done; echo $best; }
+base=$(min_ms dump "session.html?case=timing&domain=naca0012&n=0" "$out/timing0.html" 60000)
+full=$(min_ms dump "session.html?case=timing&domain=naca0012&n=3000" "$out/timing.html" 60000)
+grep -q '"steps":3000,"stage":"delaunay"' "$out/timing.html" || fail "timing: the page did not take 3000 Delaunay steps"
+native0=$(min_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 1)
+native=$(min_ms "$hymesh" steps "$src/lessons/domains/naca0012.json" --from delaunay:1 --count 3000)
+echo "web: 3000 Delaunay steps of NACA0012: $((full - base)) ms in the page, $((native - native0)) ms natively (hymesh steps, narration printed)"
 
 # (7) the same steps and mesh under node
 node_cli=$site/../hymesh-node.js
@@ -130,7 +132,8 @@ else
     if [[ -z "$first" && $msh == identical ]]; then
       echo "web: node: $b: steps and .msh identical"
     else
-      echo "web: node: $b: steps ${first:+differ from step $first on}${first:-identical}, .msh $msh (sin/cos/atan)"
+      steps=identical; [[ -z "$first" ]] || steps="differ from step $first on"
+      echo "web: node: $b: steps $steps, .msh $msh (sin/cos/atan)"
       case $b in four-curves|slot-plate) fail "node: $b: the wasm core's steps or mesh differ from the native ones" ;; esac
     fi
   done
