@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -97,11 +98,29 @@ int run_child(double factor, bool narrate, const std::string& path) {
   const double total = seconds_since(start), total_cpu = cpu_seconds() - cpu_start;
   const long assembled_rss_kib = peak_rss_kib();
   const MeshStats s = mesh_stats(mesh);
+  const long rss_kib = peak_rss_kib();
+  // Stepping mode: what going back costs, as the viewer's back and seek do it (restore the latest
+  // checkpoint before the target, replay from there): eight seeks backwards from the end to
+  // places spread over the run, the slowest one's seconds and the most steps one replayed.
+  double seek_max = 0;
+  std::uint64_t seek_replayed = 0;
+  const std::uint64_t end = p.step_count();
+  if (narrate) {
+    for (int k = 7; k >= 0; --k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      p.seek(end * std::uint64_t(2 * k + 1) / 16);
+      seek_max = std::max(seek_max, seconds_since(t0));
+      seek_replayed = std::max(seek_replayed, p.last_seek_replayed());
+    }
+  }
   std::printf("RESULT factor=%.17g elements=%zu quads=%zu triangles=%zu nodes=%zu rss_kib=%ld checkpoints=%zu "
+              "checkpoint_kib=%zu seek=%.6f,%llu steps=%llu "
               "min_angle=%.3f mean_radius_ratio=%.4f conforming=%d assemble=%.6f,%.6f,%ld total=%.6f,%.6f%s\n",
               factor, size_t(s.quads + s.triangles), size_t(s.quads), size_t(s.triangles), size_t(s.nodes),
-              peak_rss_kib(), p.checkpoint_count(), s.min_angle_deg, s.mean_radius_ratio, int(s.conforming),
-              assemble, assemble_cpu, assembled_rss_kib, total, total_cpu, stages.str().c_str());
+              rss_kib, p.checkpoint_count(), p.checkpoint_bytes() / 1024, seek_max,
+              static_cast<unsigned long long>(seek_replayed), static_cast<unsigned long long>(end),
+              s.min_angle_deg, s.mean_radius_ratio, int(s.conforming), assemble, assemble_cpu, assembled_rss_kib, total,
+              total_cpu, stages.str().c_str());
   return 0;
 }
 
@@ -125,7 +144,8 @@ struct RunResult {
   bool ok = false;
   double factor = 0, min_angle = 0, radius_ratio = 0;
   Seconds total, assemble;
-  size_t elements = 0, quads = 0, triangles = 0, checkpoints = 0;
+  size_t elements = 0, quads = 0, triangles = 0, checkpoints = 0, checkpoint_kib = 0, steps = 0, seek_replayed = 0;
+  double seek_seconds = 0;
   long rss_kib = 0;
   std::vector<std::pair<std::string, Seconds>> stages;
 };
@@ -147,6 +167,13 @@ RunResult parse_result(const std::string& line) {
     else if (key == "triangles") r.triangles = std::stoul(value);
     else if (key == "rss_kib") r.rss_kib = std::stol(value);
     else if (key == "checkpoints") r.checkpoints = std::stoul(value);
+    else if (key == "checkpoint_kib") r.checkpoint_kib = std::stoul(value);
+    else if (key == "steps") r.steps = std::stoul(value);
+    else if (key == "seek") {
+      const size_t comma = value.find(',');
+      r.seek_seconds = std::stod(value.substr(0, comma));
+      r.seek_replayed = std::stoul(value.substr(comma + 1));
+    }
     else if (key == "min_angle") r.min_angle = std::stod(value);
     else if (key == "mean_radius_ratio") r.radius_ratio = std::stod(value);
     else if (key == "assemble") r.assemble = parse_seconds(value);
@@ -270,6 +297,9 @@ int main(int argc, char** argv) {
         return 1;
       }
       print_run("stepping (narration on), same factor", s);
+      std::printf("    %zu steps; checkpoints hold %.1f MiB beyond the live state; seeking back (8 places): slowest "
+                  "%.3f s wall, at most %zu steps replayed\n",
+                  s.steps, double(s.checkpoint_kib) / 1024.0, s.seek_seconds, s.seek_replayed);
       std::printf("    stepping / batch time ratio: %.2f wall, %.2f cpu\n", s.total.wall / r.total.wall,
                   s.total.cpu / r.total.cpu);
     }

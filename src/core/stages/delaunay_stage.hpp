@@ -43,6 +43,14 @@ struct TriangulationState {
   // Drops the working data (the triangulation with its adjacency, about 30 bytes a triangle;
   // the Delaunay front) once the result has been taken over.
   void release();
+  // What taking the result over and release() leave, built without copying the triangulation
+  // (for a state a checkpoint shares).
+  TriangulationState released() const {
+    TriangulationState r;
+    r.cursor = cursor;
+    r.inserted = inserted;
+    return r;
+  }
 };
 
 class DelaunayStage final : public StageWithState<TriangulationState> {

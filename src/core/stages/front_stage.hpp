@@ -38,6 +38,8 @@ struct FrontState {
   void fingerprint(StateHasher& h) const;
   std::size_t bytes() const;
   void release() { front.reset(); }  // the points live on in the triangulation
+  // What release() leaves, built without copying the front (for a state a checkpoint shares).
+  FrontState released() const { return {cursor, boundary, std::nullopt}; }
 };
 
 class FrontStage final : public StageWithState<FrontState> {

@@ -1,9 +1,12 @@
 // Pipeline: stage order, global step counter, checkpoints for seek/back (see pipeline.hpp).
-// Checkpoints are copies of the PipelineState taken every checkpoint_interval_ steps; when more
-// than kMaxCheckpoints exist, every other one is dropped and the interval doubles, so memory stays
-// bounded on long runs while seeking anywhere costs at most one interval of replayed steps. The
-// same thinning runs while the checkpoints' estimated memory exceeds kCheckpointBudgetBytes
-// (step 0 always stays). In batch mode (options.narrate == false, nobody steps back) only the
+// Checkpoints are copies of the PipelineState taken every checkpoint_interval_ steps; while more
+// than kMaxCheckpoints exist or their memory exceeds checkpoint_budget() (a share of the largest
+// live state), the one whose neighbours are closest is dropped (step 0 always stays) and the
+// interval grows to the kept ones' mean spacing, so memory stays bounded on long runs while
+// seeking replays at most the longest gap between two checkpoints. That memory is what they do not share: a checkpoint
+// is a copy of the state whose stage states are shared copy-on-write (StageStateBox), so each
+// stores only the stage states that changed after it was taken (within a stage, the working
+// stage's own), and the finished stages' states exist once however many checkpoints there are. In batch mode (options.narrate == false, nobody steps back) only the
 // step-0 checkpoint is kept: later copies of the state would only cost memory and time.
 #include "stages/pipeline.hpp"
 #include "mesh/hybrid_mesh.hpp"
@@ -16,7 +19,10 @@ namespace hymesh {
 
 namespace {
 constexpr std::size_t kMaxCheckpoints = 64;
-constexpr std::size_t kCheckpointBudgetBytes = std::size_t{1} << 30;
+// The checkpoints may hold this share of the largest live state's memory beyond the live state
+// (at least the floor).
+constexpr double kCheckpointShareOfState = 1.5;
+constexpr std::size_t kCheckpointFloorBytes = std::size_t{4} << 20;
 }  // namespace
 
 const std::vector<std::string>& Pipeline::stage_names() {
@@ -105,23 +111,56 @@ void Pipeline::run_to_stage_end(const std::string& name) {
   while (!finished() && state_.stage <= target) step();
 }
 
-void Pipeline::maybe_checkpoint() {
-  if (state_.step % checkpoint_interval_ != 0) return;
-  if (!checkpoints_.empty() && checkpoints_.back().step >= state_.step) return;
-  if (!state_.options.narrate && !checkpoints_.empty()) return;  // batch mode: step 0 only
-  checkpoints_.push_back(state_);
-  auto total_bytes = [&] {
-    std::size_t bytes = 0;
-    for (const PipelineState& c : checkpoints_) bytes += estimated_bytes(c);
-    return bytes;
-  };
-  while (checkpoints_.size() > 1 && (checkpoints_.size() > kMaxCheckpoints || total_bytes() > kCheckpointBudgetBytes)) {
-    checkpoint_interval_ *= 2;
-    std::vector<PipelineState> kept;
-    for (auto& c : checkpoints_)
-      if (c.step % checkpoint_interval_ == 0) kept.push_back(std::move(c));
-    checkpoints_ = std::move(kept);
+std::size_t Pipeline::checkpoint_bytes() const {
+  std::vector<const void*> seen;
+  for (const StageStateBox& b : state_.stage_states) seen.push_back(b.identity());
+  std::size_t bytes = 0;
+  for (const Checkpoint& c : checkpoints_) {
+    bytes += c.own_bytes;
+    for (size_t k = 0; k < c.state.stage_states.size(); ++k) {
+      const void* id = c.state.stage_states[k].identity();
+      if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
+      seen.push_back(id);
+      bytes += c.box_bytes[k];
+    }
   }
+  return bytes;
+}
+
+std::size_t Pipeline::checkpoint_budget() const {
+  return std::max(kCheckpointFloorBytes, std::size_t(kCheckpointShareOfState * double(peak_state_bytes_)));
+}
+
+void Pipeline::maybe_checkpoint() {
+  if (!state_.options.narrate && !checkpoints_.empty()) return;  // batch mode: step 0 only
+  if (checkpoints_.empty() || state_.step >= checkpoints_.back().state.step + checkpoint_interval_) {
+    Checkpoint c{state_, {}, sizeof(PipelineState) + heap_bytes(state_.events) + heap_bytes(state_.stages)};
+    for (const StageStateBox& b : state_.stage_states) c.box_bytes.push_back(b.bytes());
+    checkpoints_.push_back(std::move(c));
+  } else if (!finished()) {
+    return;  // at the end, the checkpoints are held to the budget once more (the live state changed)
+  }
+  peak_state_bytes_ = std::max(peak_state_bytes_, estimated_bytes(state_));
+  const std::size_t budget = checkpoint_budget();
+  // Too many, or too much memory: drop, one at a time, the checkpoint whose neighbours are
+  // closest (the one whose loss lengthens the longest replay least), never step 0's; the newest
+  // only when it is the one other left.
+  bool thinned = false;
+  while (checkpoints_.size() > 1 && (checkpoints_.size() > kMaxCheckpoints || checkpoint_bytes() > budget)) {
+    std::size_t drop = checkpoints_.size() - 1;
+    std::uint64_t closest = ~std::uint64_t{0};
+    for (std::size_t k = 1; k + 1 < checkpoints_.size(); ++k) {
+      const std::uint64_t gap = checkpoints_[k + 1].state.step - checkpoints_[k - 1].state.step;
+      if (gap < closest) closest = gap, drop = k;
+    }
+    checkpoints_.erase(checkpoints_.begin() + std::ptrdiff_t(drop));
+    thinned = true;
+  }
+  // The next checkpoints as far apart as the kept ones are on average, so that checkpoints are
+  // not taken (and their states copied) only to be dropped at once.
+  if (thinned && checkpoints_.size() > 1)
+    checkpoint_interval_ = std::max(checkpoint_interval_, (checkpoints_.back().state.step - checkpoints_.front().state.step) /
+                                                              std::uint64_t(checkpoints_.size() - 1));
 }
 
 void Pipeline::seek(std::uint64_t n) {
@@ -129,8 +168,8 @@ void Pipeline::seek(std::uint64_t n) {
   // The latest checkpoint at or before n; restored when going back, or when it lies ahead of the
   // current step (a forward jump need not replay what a checkpoint already holds).
   const PipelineState* best = nullptr;
-  for (const PipelineState& c : checkpoints_)
-    if (c.step <= n) best = &c;
+  for (const Checkpoint& c : checkpoints_)
+    if (c.state.step <= n) best = &c.state;
   if (best && (n < state_.step || best->step > state_.step)) {
     state_ = *best;
     narration_.reset();

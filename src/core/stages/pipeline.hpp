@@ -1,7 +1,8 @@
 // The Pipeline runs the stages of a registry in order over one PipelineState (README "The
 // pipeline"): step, run to the end, run to a stage, seek(n) and back(k). Seeking backwards
-// restores the nearest checkpoint (a copy of the PipelineState, nothing else) and replays from
-// there, so it costs at most one checkpoint interval of steps. Determinism is a contract: any
+// restores the nearest checkpoint (a copy of the PipelineState, nothing else; its stage states are
+// shared copy-on-write, so a checkpoint stores only what changed since the one before) and
+// replays from there, so it costs at most one checkpoint interval of steps. Determinism is a contract: any
 // path to step n gives a bit-identical state.
 #pragma once
 #include "stages/stage.hpp"
@@ -107,6 +108,15 @@ class Pipeline {
   int drawn_stage_index() const;
 
   std::size_t checkpoint_count() const { return checkpoints_.size(); }
+  // The memory the checkpoints hold beyond the live state: each stage state they store counted
+  // once, those the live state still shares not at all. Held to checkpoint_budget() whenever a
+  // checkpoint is taken and when the run reaches its end.
+  std::size_t checkpoint_bytes() const;
+  // What they may hold: a share of the largest live state seen at a checkpoint (at least a floor),
+  // so that stepping needs a bounded multiple of batch mode's memory.
+  std::size_t checkpoint_budget() const;
+  // Steps between checkpoints (doubled each time they are thinned): a seek replays fewer.
+  std::uint64_t checkpoint_interval() const { return checkpoint_interval_; }
   // Steps the last seek() (or back()) had to execute after restoring a checkpoint.
   std::uint64_t last_seek_replayed() const { return last_seek_replayed_; }
 
@@ -120,8 +130,16 @@ class Pipeline {
   std::vector<std::unique_ptr<Stage>> stages_;  // configuration only
   PipelineState state_;
   mutable std::optional<std::string> narration_;  // of state_'s last step, once asked for
-  std::vector<PipelineState> checkpoints_;
+  // A checkpoint, with the bytes of each of its stage states (fixed once taken: a shared state is
+  // copied before it changes).
+  struct Checkpoint {
+    PipelineState state;
+    std::vector<std::size_t> box_bytes;
+    std::size_t own_bytes = 0;  // its events and bookkeeping
+  };
+  std::vector<Checkpoint> checkpoints_;
   std::uint64_t checkpoint_interval_ = 256;
+  std::size_t peak_state_bytes_ = 0;  // the largest estimated_bytes(state_) at a checkpoint
   std::uint64_t last_seek_replayed_ = 0;
   // The sub-step shown: sub_ of sub_count_ of the step that leads from state_ to *ahead_.
   std::size_t sub_ = 0, sub_count_ = 0;

@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hymesh {
@@ -77,6 +78,21 @@ struct PipelineState {
     for (const StageStateBox& b : stage_states)
       if (const S* s = b.get<S>()) return s;
     return nullptr;
+  }
+  // Whether stage type S's state is shared with a copy of this state (a checkpoint): a change
+  // through get<S>() would copy it first.
+  template <class S>
+  bool shared() const {
+    for (const StageStateBox& b : stage_states)
+      if (b.get<S>()) return b.shared();
+    return false;
+  }
+  // Puts `value` in place of stage type S's state, without copying the old one.
+  template <class S>
+  void replace(S value) {
+    for (StageStateBox& b : stage_states)
+      if (std::as_const(b).get<S>()) return b.replace(std::move(value));
+    throw std::logic_error("no stage of this pipeline keeps this state");
   }
   bool recording() const { return options.narrate; }
   template <class E>

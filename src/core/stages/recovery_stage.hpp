@@ -27,6 +27,8 @@ struct RecoveryState {
     std::vector<std::array<int, 2>>().swap(segments);
     active.reset();
   }
+  // What release() leaves, built without copying the rest (for a state a checkpoint shares).
+  RecoveryState released() const { return {cursor, {}, segments_done, std::nullopt, flips, delaunay_restored}; }
 };
 
 class RecoveryStage final : public StageWithState<RecoveryState> {

@@ -21,12 +21,24 @@ bool SmoothStage::applies(const PipelineState& state) const {
 
 void SmoothStage::set_up(PipelineState& state) const {
   SmoothingState& s = own(state);
-  TriangulationState& t = state.get<TriangulationState>();
-  s.mesh = std::move(t.result);
-  t.result = ZoneMesh{};
-  t.release();
-  state.get<FrontState>().release();
-  if (RecoveryState* r = state.find<RecoveryState>()) r->release();
+  // The working data of the earlier stages is dropped; a state a checkpoint still shares is
+  // replaced by what release() would leave of it rather than copied first just to be released.
+  const PipelineState& read = state;
+  if (state.shared<TriangulationState>()) {
+    s.mesh = read.get<TriangulationState>().result;
+    state.replace(read.get<TriangulationState>().released());
+  } else {
+    TriangulationState& t = state.get<TriangulationState>();
+    s.mesh = std::move(t.result);
+    t.result = ZoneMesh{};
+    t.release();
+  }
+  if (state.shared<FrontState>()) state.replace(read.get<FrontState>().released());
+  else state.get<FrontState>().release();
+  if (const RecoveryState* r = read.find<RecoveryState>()) {
+    if (state.shared<RecoveryState>()) state.replace(r->released());
+    else state.get<RecoveryState>().release();
+  }
   s.stars = build_star_rows(s.mesh.triangles, zone_boundary(state)->boundary_points, s.mesh.points.size());
   state.record(event::SetUp{name()});
 }
@@ -36,15 +48,15 @@ namespace {
 struct ZoneQuality {
   double min_angle = 180, mean_radius_ratio = 1;
 };
-ZoneQuality zone_quality(const ZoneMesh& m) {
+ZoneQuality zone_quality(const std::vector<Vec2>& points, const std::vector<std::array<int, 3>>& triangles) {
   ZoneQuality q;
   double rr = 0;
-  for (const auto& t : m.triangles) {
-    TriangleQuality tq = triangle_quality(m.points[size_t(t[0])], m.points[size_t(t[1])], m.points[size_t(t[2])]);
+  for (const auto& t : triangles) {
+    TriangleQuality tq = triangle_quality(points[size_t(t[0])], points[size_t(t[1])], points[size_t(t[2])]);
     q.min_angle = std::min(q.min_angle, tq.min_angle_deg);
     rr += tq.radius_ratio;
   }
-  if (!m.triangles.empty()) q.mean_radius_ratio = rr / double(m.triangles.size());
+  if (!triangles.empty()) q.mean_radius_ratio = rr / double(triangles.size());
   return q;
 }
 
@@ -53,8 +65,10 @@ ZoneQuality zone_quality(const ZoneMesh& m) {
 void SmoothStage::advance(PipelineState& state) const {
   SmoothingState& s = own(state);
   const bool recording = state.recording();
-  const ZoneQuality before = recording ? zone_quality(s.mesh) : ZoneQuality{};
   std::vector<NodeMoveRecord> moves;
+  // One record a node, and one event each (two for a star optimised): reserved exactly rather
+  // than grown by doubling, which at a million elements would hold twice the memory.
+  if (recording) moves.reserve(s.mesh.points.size() - zone_boundary(state)->boundary_points);
   const SweepSummary sum =
       laplacian_sweep(s.mesh.points, s.stars, zone_boundary(state)->boundary_points, recording ? &moves : nullptr);
   ++s.sweeps_done;
@@ -63,6 +77,7 @@ void SmoothStage::advance(PipelineState& state) const {
   s.cursor.done = s.sweeps_done >= state.options.smoothing_sweeps || sum.largest_move <= tolerance;
   if (s.cursor.done) s.stars = StarRows{};
   if (!recording) return;
+  state.events.reserve(state.events.size() + moves.size() + sum.optimised + 1);
   for (const NodeMoveRecord& m : moves) {
     if (m.move == SmoothingMove::Moved)
       state.record(event::NodeMoved{m.node, m.from, m.mean});
@@ -72,10 +87,8 @@ void SmoothStage::advance(PipelineState& state) const {
                                                                                : event::Refusal::AngleWorse});
     if (m.optimised) state.record(event::StarOptimised{m.node, m.move == SmoothingMove::Moved ? m.mean : m.from, m.to});
   }
-  const ZoneQuality after = zone_quality(s.mesh);
-  state.record(event::SweepDone{s.sweeps_done, state.options.smoothing_sweeps, sum.moved, sum.refused, sum.optimised,
-                                sum.largest_move, before.min_angle, after.min_angle, before.mean_radius_ratio,
-                                after.mean_radius_ratio});
+  state.record(
+      event::SweepDone{s.sweeps_done, state.options.smoothing_sweeps, sum.moved, sum.refused, sum.optimised, sum.largest_move});
 }
 
 std::string SmoothStage::describe(const PipelineState& state) const {
@@ -87,11 +100,20 @@ std::string SmoothStage::describe(const PipelineState& state) const {
                    zone_boundary(state)->boundary_points);
   const auto* e = find_event<event::SweepDone>(state.events);
   if (!e) return {};
+  // The mesh before the sweep: every node the sweep visited has an event with its old position
+  // (the sweep visits each node once), every other node stayed where it was.
+  std::vector<Vec2> before_points = s.mesh.points;
+  for (const StepEvent& ev : state.events) {
+    if (const auto* mv = std::get_if<event::NodeMoved>(&ev)) before_points[size_t(mv->node)] = mv->from;
+    else if (const auto* rf = std::get_if<event::MoveRefused>(&ev)) before_points[size_t(rf->node)] = rf->from;
+  }
+  const ZoneQuality before = zone_quality(before_points, s.mesh.triangles);
+  const ZoneQuality after = zone_quality(s.mesh.points, s.mesh.triangles);
   return narrate("sweep {} of {}: {} interior nodes moved to the mean of their neighbours (largest move {:.3g}), {} kept "
                  "(the move would invert a triangle or make an angle worse below {:.0f} deg), {} still below it moved by "
                  "max-min angle search; min angle {:.2f} -> {:.2f} deg, mean radius ratio {:.4f} -> {:.4f}",
                  e->sweep, e->of, e->moved, e->largest_move, e->refused, kSmoothingAngleBound, e->optimised,
-                 e->min_angle_before, e->min_angle_after, e->radius_ratio_before, e->radius_ratio_after);
+                 before.min_angle, after.min_angle, before.mean_radius_ratio, after.mean_radius_ratio);
 }
 
 double SmoothStage::progress(const PipelineState& state) const {

@@ -103,22 +103,26 @@ std::size_t heap_bytes(const std::vector<std::vector<T>>& v) {
   return b;
 }
 
-// A stage state of any type, copied by value (a checkpoint copies them all).
+// A stage state of any type, with value semantics and copy-on-write: copying a box shares its
+// state, and the first non-const access to a shared box copies the state for that box alone.
+// So a checkpoint (a copy of the PipelineState) stores only the stage states that change after
+// it: the finished stages' states, read-only from then on, and those not started yet stay shared
+// with the live state and with the other checkpoints. A state must therefore be changed only
+// through a non-const get() (never through a pointer kept from a const one).
 class StageStateBox {
  public:
   template <class S>
-  explicit StageStateBox(S state) : model_(std::make_unique<Model<S>>(std::move(state))) {}
-  StageStateBox(const StageStateBox& o) : model_(o.model_->clone()) {}
+  explicit StageStateBox(S state) : model_(std::make_shared<Model<S>>(std::move(state))) {}
+  StageStateBox(const StageStateBox&) = default;
   StageStateBox(StageStateBox&&) noexcept = default;
-  StageStateBox& operator=(const StageStateBox& o) {
-    if (this != &o) model_ = o.model_->clone();
-    return *this;
-  }
+  StageStateBox& operator=(const StageStateBox&) = default;
   StageStateBox& operator=(StageStateBox&&) noexcept = default;
 
   template <class S>
   S* get() {
-    return model_->type() == type_id<S>() ? &static_cast<Model<S>*>(model_.get())->value : nullptr;
+    if (model_->type() != type_id<S>()) return nullptr;
+    if (model_.use_count() > 1) model_ = model_->clone();
+    return &static_cast<Model<S>*>(model_.get())->value;
   }
   template <class S>
   const S* get() const {
@@ -126,6 +130,16 @@ class StageStateBox {
   }
   void fingerprint(StateHasher& h) const { model_->fingerprint(h); }
   std::size_t bytes() const { return model_->bytes(); }
+  // Puts `state` in place of the box's state without copying the old one (which stays with the
+  // copies that share it).
+  template <class S>
+  void replace(S state) {
+    model_ = std::make_shared<Model<S>>(std::move(state));
+  }
+  bool shared() const { return model_.use_count() > 1; }
+  // The same stored state (shared by copies until one of them is changed).
+  bool shares_state_with(const StageStateBox& o) const { return model_ == o.model_; }
+  const void* identity() const { return model_.get(); }
 
  private:
   using TypeId = const void*;
@@ -136,7 +150,7 @@ class StageStateBox {
   }
   struct Concept {
     virtual ~Concept() = default;
-    virtual std::unique_ptr<Concept> clone() const = 0;
+    virtual std::shared_ptr<Concept> clone() const = 0;
     virtual TypeId type() const = 0;
     virtual void fingerprint(StateHasher& h) const = 0;
     virtual std::size_t bytes() const = 0;
@@ -144,13 +158,13 @@ class StageStateBox {
   template <class S>
   struct Model final : Concept {
     explicit Model(S v) : value(std::move(v)) {}
-    std::unique_ptr<Concept> clone() const override { return std::make_unique<Model>(value); }
+    std::shared_ptr<Concept> clone() const override { return std::make_shared<Model>(value); }
     TypeId type() const override { return type_id<S>(); }
     void fingerprint(StateHasher& h) const override { value.fingerprint(h); }
     std::size_t bytes() const override { return sizeof(S) + value.bytes(); }
     S value;
   };
-  std::unique_ptr<Concept> model_;
+  std::shared_ptr<Concept> model_;
 };
 
 }  // namespace hymesh

@@ -157,11 +157,13 @@ struct StarOptimised {  // the max-min angle search moved the node
   int node = 0;
   Vec2 from{0, 0}, to{0, 0};
 };
+// The zone's quality before and after the sweep is not recorded: the narration measures it when
+// asked (the mesh after is the state's, the mesh before it that with every node visited put back
+// at its recorded `from`), so a step shown costs two quality passes and a step not shown none.
 struct SweepDone {
   int sweep = 0, of = 0;
   std::size_t moved = 0, refused = 0, optimised = 0;
   double largest_move = 0;
-  double min_angle_before = 0, min_angle_after = 0, radius_ratio_before = 0, radius_ratio_after = 0;
 };
 
 // ---- any stage: a measured item (for small stages with no events of their own) and a failure.
